@@ -1,0 +1,14 @@
+#pragma once
+// Subcommand registration for the coopsim CLI.
+//
+// Each cmd_<name>.cpp defines one `add_<name>_command(CLI::App&)`: it declares the
+// subcommand's options and sets the subcommand's callback, which does the work and
+// returns normally (exit 0) or throws coopsim::Error (exit 1, one-line cause) or
+// coopsim::UsageError / CLI11 errors (exit 2).
+#include <CLI/CLI.hpp>
+
+namespace coopsim::cli {
+
+void add_version_command(CLI::App& app);
+
+}  // namespace coopsim::cli

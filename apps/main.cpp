@@ -1,0 +1,38 @@
+// coopsim: closed-loop cooperative perception on SUMO traffic.
+// Exit codes: 0 success, 1 runtime failure (one-line cause on stderr), 2 bad usage.
+#include <spdlog/spdlog.h>
+
+#include <cstdio>
+#include <exception>
+
+#include "coopsim/common/error.hpp"
+#include "commands.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"coopsim: closed-loop cooperative perception (CORE) on SUMO traffic"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", COOPSIM_VERSION);
+  std::string log_level = "info";
+  app.add_option("--log-level", log_level, "trace, debug, info, warn, error")
+      ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error"}));
+  app.parse_complete_callback([&] { spdlog::set_level(spdlog::level::from_str(log_level)); });
+
+  coopsim::cli::add_version_command(app);
+
+  try {
+    app.parse(argc, argv);  // subcommand callbacks run inside parse
+  } catch (const CLI::ParseError& e) {
+    const int rc = app.exit(e);
+    return rc == 0 ? 0 : 2;
+  } catch (const coopsim::UsageError& e) {
+    std::fprintf(stderr, "coopsim: usage: %s\n", e.what());
+    return 2;
+  } catch (const coopsim::Error& e) {
+    std::fprintf(stderr, "coopsim: error: %s\n", e.what());
+    return 1;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "coopsim: error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

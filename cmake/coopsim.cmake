@@ -1,0 +1,47 @@
+# Shared build rules, so every component is built the same way.
+
+set(COOPSIM_WARNINGS -Wall -Wextra -Wno-unused-parameter)
+if(COOPSIM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# coopsim_add_component(NAME <folder> [PUBLIC_DEPS ...] [PRIVATE_DEPS ...])
+# Builds coopsim_<folder> from <folder>/src/*.cpp (+ extra SOURCES), public headers in
+# <folder>/include. Sources are globbed so each file-per-idea lands without editing here.
+function(coopsim_add_component)
+  cmake_parse_arguments(ARG "" "NAME" "PUBLIC_DEPS;PRIVATE_DEPS;SOURCES" ${ARGN})
+  file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp
+       ${CMAKE_CURRENT_SOURCE_DIR}/src/*.c)
+  list(APPEND srcs ${ARG_SOURCES})
+  set(target coopsim_${ARG_NAME})
+  add_library(${target} STATIC ${srcs})
+  target_include_directories(${target} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+                             PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  target_compile_options(${target} PRIVATE ${COOPSIM_WARNINGS})
+  target_link_libraries(${target} PUBLIC ${ARG_PUBLIC_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
+  set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+endfunction()
+
+# coopsim_add_test_suite(NAME <folder> LIBS ...): one GoogleTest binary per folder of
+# tests/, built from tests/<folder>/*_test.cpp, each test registered with ctest.
+function(coopsim_add_test_suite)
+  cmake_parse_arguments(ARG "" "NAME;TIMEOUT" "LIBS;SOURCES" ${ARGN})
+  file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+  list(APPEND srcs ${ARG_SOURCES})
+  if(NOT srcs)
+    return()
+  endif()
+  if(NOT ARG_TIMEOUT)
+    set(ARG_TIMEOUT 300)
+  endif()
+  set(target tests_${ARG_NAME})
+  add_executable(${target} ${srcs})
+  target_compile_options(${target} PRIVATE ${COOPSIM_WARNINGS})
+  target_link_libraries(${target} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${target} PRIVATE
+    COOPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    COOPSIM_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 120
+    PROPERTIES TIMEOUT ${ARG_TIMEOUT} LABELS ${ARG_NAME})
+endfunction()

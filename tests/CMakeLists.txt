@@ -1,0 +1,6 @@
+# Test suites mirror the source tree: tests/<folder>/ tests <folder>/.
+foreach(component common sim_bridge raycast core_model comm server agent apps scenarios)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${component}/CMakeLists.txt)
+    add_subdirectory(${component})
+  endif()
+endforeach()

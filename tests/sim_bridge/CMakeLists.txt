@@ -1,0 +1,1 @@
+coopsim_add_test_suite(NAME sim_bridge LIBS coopsim_sim_bridge pugixml::pugixml)
