@@ -47,7 +47,7 @@ endif()
 
 # --- Components: one library per folder, dependencies point one way ----------
 #   apps -> agent, server -> comm, core_model, raycast, sim_bridge -> common
-foreach(component common sim_bridge raycast core_model comm server agent)
+foreach(component common sim_bridge raycast dataset core_model comm server agent)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${component}/CMakeLists.txt)
     add_subdirectory(${component})
   endif()
