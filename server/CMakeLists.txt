@@ -1,0 +1,5 @@
+# Scoring, run store and HTTP API. Must not know torch or Embree: the scorer only
+# sees boxes, masks and byte counts, so it can score any method offline or live.
+coopsim_add_component(NAME server
+  PUBLIC_DEPS coopsim_common coopsim_dataset
+  PRIVATE_DEPS nlohmann_json::nlohmann_json)

@@ -1,0 +1,142 @@
+// The own PCD codec against PCL's reader and writer, both directions.
+#include <gtest/gtest.h>
+#include <pcl/io/pcd_io.h>
+#include <pcl/point_types.h>
+
+#include <cstring>
+#include <fstream>
+
+#include "coopsim/common/error.hpp"
+#include "coopsim/dataset/pcd_io.hpp"
+#include "temp_dir.hpp"
+
+using namespace coopsim;
+using namespace coopsim::dataset;
+
+namespace {
+
+PointCloud sample_cloud() {
+  PointCloud c;
+  c.push_back(1.5f, -2.25f, 0.125f, 0.75f, SemanticLabel::kVehicle, 42, 7);
+  c.push_back(-100.0f, 3.0e-3f, -1.9f, 0.0f, SemanticLabel::kRoad, kNoInstance, 63);
+  c.push_back(0.1f, 0.2f, 0.3f, 1.0f, SemanticLabel::kLaneMarking, 2147483647, 0);
+  return c;
+}
+
+void expect_same(const PointCloud& a, const PointCloud& b) {
+  ASSERT_EQ(a.size(), b.size());
+  EXPECT_EQ(a.x, b.x);
+  EXPECT_EQ(a.y, b.y);
+  EXPECT_EQ(a.z, b.z);
+  EXPECT_EQ(a.intensity, b.intensity);
+  EXPECT_EQ(a.label, b.label);
+  EXPECT_EQ(a.instance, b.instance);
+  EXPECT_EQ(a.ring, b.ring);
+}
+
+template <class T>
+T field_value(const pcl::PCLPointCloud2& pc, const std::string& name, std::size_t point) {
+  for (const auto& f : pc.fields) {
+    if (f.name != name) continue;
+    T v;
+    std::memcpy(&v, &pc.data[point * pc.point_step + f.offset], sizeof(T));
+    return v;
+  }
+  ADD_FAILURE() << "no field " << name;
+  return T{};
+}
+
+}  // namespace
+
+TEST(PcdIo, OwnRoundTripIsExact) {
+  test::TempDir dir;
+  const auto c = sample_cloud();
+  write_pcd(dir / "a.pcd", c);
+  expect_same(read_pcd(dir / "a.pcd"), c);
+}
+
+TEST(PcdIo, PclReadsOurBinaryFile) {
+  test::TempDir dir;
+  const auto c = sample_cloud();
+  write_pcd(dir / "a.pcd", c);
+  pcl::PCLPointCloud2 pc;
+  ASSERT_EQ(pcl::io::loadPCDFile(dir / "a.pcd", pc), 0);
+  EXPECT_EQ(pc.width, 3u);
+  EXPECT_EQ(pc.height, 1u);
+  EXPECT_EQ(pc.point_step, 23u);
+  ASSERT_EQ(pc.fields.size(), 7u);
+  EXPECT_EQ(pc.fields[4].name, "label");
+  EXPECT_EQ(pc.fields[4].datatype, pcl::PCLPointField::UINT8);
+  EXPECT_EQ(pc.fields[5].datatype, pcl::PCLPointField::INT32);
+  EXPECT_EQ(pc.fields[6].datatype, pcl::PCLPointField::UINT16);
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    EXPECT_EQ(field_value<float>(pc, "x", i), c.x[i]);
+    EXPECT_EQ(field_value<float>(pc, "intensity", i), c.intensity[i]);
+    EXPECT_EQ(field_value<std::uint8_t>(pc, "label", i), c.label[i]);
+    EXPECT_EQ(field_value<std::int32_t>(pc, "instance", i), c.instance[i]);
+    EXPECT_EQ(field_value<std::uint16_t>(pc, "ring", i), c.ring[i]);
+  }
+  // The typed PCL path (what OpenCOOD-like C++ tools use) maps x y z intensity by name.
+  pcl::PointCloud<pcl::PointXYZI> typed;
+  ASSERT_EQ(pcl::io::loadPCDFile(dir / "a.pcd", typed), 0);
+  ASSERT_EQ(typed.size(), 3u);
+  EXPECT_EQ(typed[1].x, -100.0f);
+  EXPECT_EQ(typed[0].intensity, 0.75f);
+}
+
+TEST(PcdIo, WeReadPclBinaryAndAscii) {
+  test::TempDir dir;
+  pcl::PointCloud<pcl::PointXYZI> typed;
+  for (int i = 0; i < 4; ++i) {
+    pcl::PointXYZI p;
+    p.x = 0.5f * i;
+    p.y = -1.25f * i;
+    p.z = 2.0f;
+    p.intensity = 0.25f * i;
+    typed.push_back(p);
+  }
+  ASSERT_EQ(pcl::io::savePCDFileBinary(dir / "b.pcd", typed), 0);
+  ASSERT_EQ(pcl::io::savePCDFileASCII(dir / "c.pcd", typed), 0);
+  for (const char* name : {"b.pcd", "c.pcd"}) {
+    const PointCloud c = read_pcd(dir / name);
+    ASSERT_EQ(c.size(), 4u) << name;
+    for (int i = 0; i < 4; ++i) {
+      EXPECT_FLOAT_EQ(c.x[i], 0.5f * i) << name;
+      EXPECT_FLOAT_EQ(c.y[i], -1.25f * i) << name;
+      EXPECT_FLOAT_EQ(c.intensity[i], 0.25f * i) << name;
+      EXPECT_EQ(c.instance[i], kNoInstance);  // absent field -> default
+      EXPECT_EQ(c.label[i], 0);
+    }
+  }
+}
+
+TEST(PcdIo, BadFilesNameTheFile) {
+  test::TempDir dir;
+  auto expect_error = [&](const std::string& path, const std::string& what) {
+    try {
+      read_pcd(path);
+      ADD_FAILURE() << "no error for " << path;
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+    }
+  };
+  {
+    std::ofstream(dir / "empty.pcd") << "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\n"
+                                        "COUNT 1 1 1\nWIDTH 0\nHEIGHT 1\nPOINTS 0\nDATA binary\n";
+  }
+  expect_error(dir / "empty.pcd", "empty point cloud");
+  {
+    std::ofstream(dir / "trunc.pcd") << "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\n"
+                                        "COUNT 1 1 1\nWIDTH 2\nHEIGHT 1\nPOINTS 2\nDATA binary\n"
+                                        "0123456789ab";
+  }
+  expect_error(dir / "trunc.pcd", "truncated");
+  {
+    std::ofstream(dir / "comp.pcd")
+        << "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\n"
+           "COUNT 1 1 1\nWIDTH 1\nHEIGHT 1\nPOINTS 1\nDATA binary_compressed\n";
+  }
+  expect_error(dir / "comp.pcd", "binary_compressed");
+  expect_error(dir / "missing.pcd", "cannot open");
+}
