@@ -44,7 +44,7 @@ class ByteStats {
 
   std::size_t messages() const { return per_message_.count(); }
   StatsSummary per_message() const { return per_message_.summary(); }
-  // Summary over links of each link's total bytes, and each link's own summary.
+  // Each link's own per-message summary (its total = bytes over that link).
   std::map<std::string, StatsSummary> per_link() const;
   // Summary over frames of the bytes sent in each frame (all links together).
   StatsSummary per_frame() const;
