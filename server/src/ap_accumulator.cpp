@@ -78,8 +78,8 @@ DetectionAccumulator::DetectionAccumulator(EvalArea area, std::vector<double> th
     throw Error("DetectionAccumulator", "negative evaluation area");
 }
 
-void DetectionAccumulator::add_frame(const std::vector<BevBox>& preds,
-                                     const std::vector<GtBox>& gts) {
+FrameCounts DetectionAccumulator::add_frame(const std::vector<BevBox>& preds,
+                                            const std::vector<GtBox>& gts) {
   std::vector<BevBox> p;
   std::vector<GtBox> g;
   for (const auto& b : preds) {
@@ -93,13 +93,24 @@ void DetectionAccumulator::add_frame(const std::vector<BevBox>& preds,
     g.push_back(b);
     visible += b.visible ? 1 : 0;
   }
+  FrameCounts counts;
+  counts.predictions = p.size();
+  counts.gt_visible = visible;
+  counts.gt_invisible = g.size() - visible;
   for (std::size_t t = 0; t < thresholds_.size(); ++t) {
     const auto outcome = match_frame(p, g, thresholds_[t]);
-    for (std::size_t i = 0; i < p.size(); ++i)
+    std::size_t n[3] = {0, 0, 0};  // indexed by MatchOutcome
+    for (std::size_t i = 0; i < p.size(); ++i) {
       scored_[t].push_back({p[i].score, frames_, outcome[i]});
+      ++n[static_cast<int>(outcome[i])];
+    }
+    counts.tp.push_back(n[static_cast<int>(MatchOutcome::kTruePositive)]);
+    counts.fp.push_back(n[static_cast<int>(MatchOutcome::kFalsePositive)]);
+    counts.ignored.push_back(n[static_cast<int>(MatchOutcome::kIgnored)]);
   }
   gt_per_frame_.push_back(visible);
   ++frames_;
+  return counts;
 }
 
 std::size_t DetectionAccumulator::threshold_index(double iou_threshold) const {

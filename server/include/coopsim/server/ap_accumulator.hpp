@@ -71,6 +71,12 @@ std::vector<MatchOutcome> match_frame(const std::vector<BevBox>& preds,
 // VOC 2010 all-point interpolated AP of a recall/precision sequence (recall ascending).
 double voc_ap(const std::vector<double>& recall, const std::vector<double>& precision);
 
+// What add_frame() decided for one frame (after the area filter), per threshold.
+struct FrameCounts {
+  std::size_t predictions = 0, gt_visible = 0, gt_invisible = 0;
+  std::vector<std::size_t> tp, fp, ignored;  // [threshold]
+};
+
 class DetectionAccumulator {
  public:
   explicit DetectionAccumulator(EvalArea area = {},
@@ -78,7 +84,7 @@ class DetectionAccumulator {
 
   // Adds one frame's predictions and GT (same frame of reference). Matching happens
   // here for every threshold, so memory stays O(predictions), not O(boxes^2).
-  void add_frame(const std::vector<BevBox>& preds, const std::vector<GtBox>& gts);
+  FrameCounts add_frame(const std::vector<BevBox>& preds, const std::vector<GtBox>& gts);
 
   // AP at one of the thresholds given at construction (Error otherwise).
   ApResult ap(double iou_threshold, ApSorting sorting = ApSorting::kGlobal) const;

@@ -1,0 +1,225 @@
+#include "coopsim/server/eval_runner.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+
+#include "coopsim/common/error.hpp"
+#include "coopsim/common/progress.hpp"
+#include "coopsim/dataset/dataset_reader.hpp"
+#include "coopsim/dataset/layout.hpp"
+#include "eval_json.hpp"
+#include "eval_png.hpp"
+
+namespace coopsim::server {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct WorkItem {
+  std::string scenario;
+  std::int64_t ego = 0;
+  std::vector<std::int64_t> others;
+  int frame = 0;
+};
+
+bool has_masks(const std::string& root, const std::string& split, const std::string& scenario,
+               std::int64_t cav, int frame) {
+  std::error_code ec;
+  for (const char* s : {"_road.png", "_lane.png", "_vehicle.png"}) {
+    if (!fs::is_regular_file(dataset::frame_file(root, split, scenario, cav, frame, s), ec))
+      return false;
+  }
+  return true;
+}
+
+// The GT union of all CAV records of a frame, in the ego's lidar frame.
+std::vector<GtBox> union_gt(const EvalFrame& f, const EvalArea& area) {
+  std::map<std::int64_t, GtBox> by_id;
+  auto add = [&](const dataset::FrameRecord& r) {
+    for (const auto& o : r.objects) {
+      if (o.id == f.ego.cav_id) continue;
+      auto it = by_id.find(o.id);
+      if (it == by_id.end()) {
+        by_id[o.id] = {dataset::to_ego_box(o, f.ego.lidar_pose), o.visible()};
+      } else {
+        it->second.visible = it->second.visible || o.visible();
+      }
+    }
+  };
+  add(f.ego);
+  for (const auto& r : f.others) add(r);
+  std::vector<GtBox> out;
+  for (const auto& [id, g] : by_id) {
+    if (area.contains(g.box.x_m, g.box.y_m)) out.push_back(g);
+  }
+  return out;
+}
+
+void write_text_atomic(const std::string& path, const std::string& text) {
+  {
+    std::ofstream out(path + ".tmp", std::ios::trunc);
+    if (!out) throw Error(path, "cannot open for writing");
+    out << text;
+    if (!out) throw Error(path, "write failed");
+  }
+  std::error_code ec;
+  fs::rename(path + ".tmp", path, ec);
+  if (ec) throw Error(path, "cannot rename into place: " + ec.message());
+}
+
+}  // namespace
+
+EvalSummary run_eval(const EvalConfig& cfg, EvalMethod& method) {
+  if (cfg.png_frames < 0) throw Error("eval", "png_frames < 0");
+  const dataset::DatasetReader reader(cfg.data_dir);
+  const fs::path split_dir = fs::path(cfg.data_dir) / cfg.split;
+  if (!fs::is_directory(split_dir))
+    throw Error(split_dir.string(), "split not found in the dataset");
+  std::error_code ec;
+  fs::create_directories(cfg.out_dir, ec);
+  if (ec) throw Error(cfg.out_dir, "cannot create output folder: " + ec.message());
+
+  std::vector<WorkItem> work;
+  std::map<std::string, BevGrid> grids;
+  for (const auto& scenario : reader.scenarios(cfg.split)) {
+    const auto cavs = reader.cavs(cfg.split, scenario);
+    if (cavs.empty()) continue;
+    grids[scenario] = reader.protocol(cfg.split, scenario).mask_grid;
+    for (const int frame : reader.frames(cfg.split, scenario, cavs[0])) {
+      WorkItem w{scenario, cavs[0], {}, frame};
+      for (std::size_t k = 1; k < cavs.size(); ++k) {
+        if (dataset::is_frame_complete(cfg.data_dir, cfg.split, scenario, cavs[k], frame))
+          w.others.push_back(cavs[k]);
+      }
+      work.push_back(w);
+    }
+  }
+  if (work.empty()) throw Error(split_dir.string(), "no complete frames to evaluate");
+
+  DetectionAccumulator det(cfg.area, cfg.thresholds);
+  SegIouAccumulator seg;
+  ByteStats bytes;
+  EvalSummary summary;
+  const std::string frames_path = (fs::path(cfg.out_dir) / "frames.jsonl").string();
+  std::ofstream frames_out(frames_path, std::ios::trunc);
+  if (!frames_out) throw Error(frames_path, "cannot open for writing");
+  ProgressLine progress("eval " + method.name(), work.size(), "frames");
+
+  for (std::size_t i = 0; i < work.size(); ++i) {
+    const WorkItem& w = work[i];
+    EvalFrame f;
+    f.split = cfg.split;
+    f.scenario = w.scenario;
+    f.frame = w.frame;
+    f.area = cfg.area;
+    f.mask_grid = grids[w.scenario];
+    f.ego = reader.load_frame(cfg.split, w.scenario, w.ego, w.frame, method.needs_clouds());
+    for (const auto cav : w.others)
+      f.others.push_back(
+          reader.load_frame(cfg.split, w.scenario, cav, w.frame, method.needs_clouds()));
+    f.gt = union_gt(f, cfg.area);
+    f.has_gt_masks = has_masks(cfg.data_dir, cfg.split, w.scenario, w.ego, w.frame);
+    if (f.has_gt_masks) f.gt_masks = reader.load_masks(cfg.split, w.scenario, w.ego, w.frame);
+
+    const MethodOutput out = method.infer(f);
+    const std::string where = w.scenario + "/" + dataset::frame_stem(w.frame);
+    const FrameCounts counts = det.add_frame(out.boxes, f.gt);
+    if (out.has_masks && f.has_gt_masks) {
+      try {
+        seg.add(SegClass::kVehicle, out.masks.vehicle, f.gt_masks.vehicle);
+        seg.add(SegClass::kRoad, out.masks.road, f.gt_masks.road);
+        seg.add(SegClass::kLane, out.masks.lane, f.gt_masks.lane);
+      } catch (const Error& e) {
+        throw Error("eval " + method.name() + " " + where, e.what());
+      }
+    }
+    std::uint64_t frame_bytes = 0;
+    for (const auto& m : out.messages) {
+      bytes.add_message(m.link, static_cast<std::int64_t>(i), m.bytes);
+      frame_bytes += m.bytes;
+    }
+
+    nlohmann::json line{{"scenario", w.scenario},
+                        {"frame", w.frame},
+                        {"ego", w.ego},
+                        {"partners", w.others.size()},
+                        {"predictions", counts.predictions},
+                        {"gt_visible", counts.gt_visible},
+                        {"gt_invisible", counts.gt_invisible},
+                        {"messages", out.messages.size()},
+                        {"bytes", frame_bytes}};
+    for (std::size_t t = 0; t < cfg.thresholds.size(); ++t) {
+      const std::string k = threshold_key(cfg.thresholds[t]);
+      line["tp"][k] = counts.tp[t];
+      line["fp"][k] = counts.fp[t];
+      line["ignored"][k] = counts.ignored[t];
+    }
+    frames_out << line.dump() << "\n" << std::flush;  // results as they come
+
+    if (static_cast<int>(i) < cfg.png_frames) {
+      const std::string png = (fs::path(cfg.out_dir) /
+                               ("bev_" + w.scenario + "_" + dataset::frame_stem(w.frame) + ".png"))
+                                  .string();
+      write_eval_png(png, f, out);
+      summary.png_paths.push_back(png);
+    }
+    progress.update(i + 1);
+  }
+  progress.finish();
+
+  nlohmann::json j;
+  j["method"] = method.name();
+  j["method_settings"] = nlohmann::json::parse(method.settings_json());
+  j["data"] = cfg.data_dir;
+  j["split"] = cfg.split;
+  j["frames"] = work.size();
+  j["ego_rule"] = "first CAV (numeric order) of each scenario";
+  j["eval_area"] = to_json(cfg.area);
+  j["ap_sorting"] = cfg.sorting == ApSorting::kGlobal ? "global" : "per_frame";
+  nlohmann::json curves;
+  for (const double t : cfg.thresholds) {
+    const std::string k = threshold_key(t);
+    const ApResult global = det.ap(t, ApSorting::kGlobal),
+                   per_frame = det.ap(t, ApSorting::kPerFrame);
+    const ApResult& chosen = cfg.sorting == ApSorting::kGlobal ? global : per_frame;
+    summary.ap.push_back(chosen);
+    j["ap"][k] = to_json(chosen);
+    j["ap_global"][k] = to_json(global);
+    j["ap_per_frame"][k] = to_json(per_frame);
+    nlohmann::json c = nlohmann::json::array();
+    for (const auto& p : global.curve) c.push_back({p.recall, p.precision, p.score});
+    curves[k] = {{"columns", {"recall", "precision", "score"}}, {"points", c}};
+  }
+  for (std::size_t c = 0; c < kNumSegClasses; ++c) {
+    const auto cls = static_cast<SegClass>(c);
+    summary.seg[c] = seg.result(cls);
+    j["seg_iou"][seg_class_name(cls)] = to_json(summary.seg[c]);
+  }
+  if (bytes.messages() > 0) {
+    summary.bytes_per_message = bytes.per_message();
+    j["bytes_per_message"] = to_json(bytes.per_message());
+    j["bytes_per_frame"] = to_json(bytes.per_frame());
+    for (const auto& [link, s] : bytes.per_link()) j["bytes_per_link"][link] = to_json(s);
+  } else {
+    j["bytes_per_message"] = nullptr;
+    j["bytes_reason"] = "method sent no messages";
+  }
+  nlohmann::json pngs = nlohmann::json::array();
+  for (const auto& p : summary.png_paths) pngs.push_back(fs::path(p).filename().string());
+  j["pngs"] = pngs;
+  j["frames_file"] = "frames.jsonl";
+
+  summary.frames = work.size();
+  summary.eval_json_path = (fs::path(cfg.out_dir) / "eval.json").string();
+  write_text_atomic((fs::path(cfg.out_dir) / "pr_curves.json").string(), curves.dump() + "\n");
+  write_text_atomic(summary.eval_json_path, j.dump(2) + "\n");
+  spdlog::info("eval: {} frames of {} scored with {} -> {}", work.size(), cfg.split, method.name(),
+               summary.eval_json_path);
+  return summary;
+}
+
+}  // namespace coopsim::server

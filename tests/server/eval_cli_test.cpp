@@ -1,0 +1,137 @@
+// Runs the built `coopsim eval` on a synthetic dataset and checks the numbers a
+// correct scorer must give (see eval_gt_methods.hpp for the perturbations).
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "coopsim/dataset/synthetic.hpp"
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+class EvalCli : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    root_ = fs::temp_directory_path() / ("coopsim_eval_cli_" + std::to_string(::getpid()));
+    fs::remove_all(root_);
+    coopsim::dataset::SyntheticSpec spec;  // 2 CAVs, 5 vehicles: 6 visible GT in the area
+    spec.num_frames = 4;
+    coopsim::dataset::write_synthetic_dataset((root_ / "data").string(), spec);
+  }
+  static void TearDownTestSuite() { fs::remove_all(root_); }
+
+  // Runs coopsim with `args`, returns the exit code; output goes to out_/log.txt.
+  int run(const std::string& name, const std::string& args) {
+    out_ = root_ / name;
+    fs::create_directories(out_);
+    const std::string cmd = std::string(COOPSIM_BINARY_DIR) + "/bin/coopsim eval --data " +
+                            (root_ / "data").string() + " --out " + out_.string() + " " + args +
+                            " > " + (out_ / "log.txt").string() + " 2>&1";
+    const int status = std::system(cmd.c_str());
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  }
+  json eval_json() const {
+    std::ifstream in(out_ / "eval.json");
+    return json::parse(in);
+  }
+  std::string log() const {
+    std::ifstream in(out_ / "log.txt");
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  }
+
+  static fs::path root_;
+  fs::path out_;
+};
+fs::path EvalCli::root_;
+
+}  // namespace
+
+TEST_F(EvalCli, GroundTruthScoresOne) {
+  ASSERT_EQ(run("gt", "--method gt --png-frames 2"), 0) << log();
+  const json j = eval_json();
+  EXPECT_EQ(j["method"], "gt");
+  EXPECT_EQ(j["frames"], 4);
+  EXPECT_EQ(j["ap_sorting"], "global");
+  for (const char* t : {"0.3", "0.5", "0.7"}) {
+    EXPECT_EQ(j["ap"][t]["value"], 1.0) << t;
+    EXPECT_EQ(j["ap"][t]["num_gt"], 24);  // 6 visible per frame; 901 is outside the area
+    EXPECT_EQ(j["ap"][t]["ignored"], 4);  // the invisible parked car, predicted by gt
+    EXPECT_EQ(j["ap"][t]["fp"], 0);
+    EXPECT_EQ(j["ap_per_frame"][t]["value"], 1.0);
+  }
+  for (const char* c : {"vehicle", "road", "lane"}) EXPECT_EQ(j["seg_iou"][c]["value"], 1.0) << c;
+  EXPECT_TRUE(j["bytes_per_message"].is_null());
+  EXPECT_EQ(j["bytes_reason"], "method sent no messages");
+  ASSERT_EQ(j["pngs"].size(), 2u);
+  for (const auto& p : j["pngs"]) EXPECT_TRUE(fs::exists(out_ / p.get<std::string>()));
+  std::ifstream frames(out_ / "frames.jsonl");
+  int lines = 0;
+  for (std::string line; std::getline(frames, line); ++lines)
+    EXPECT_EQ(json::parse(line)["gt_visible"], 6);
+  EXPECT_EQ(lines, 4);
+  EXPECT_NE(log().find("AP@0.7 1.0000"), std::string::npos) << log();
+}
+
+TEST_F(EvalCli, DroppingHalfTheBoxesHalvesAp) {
+  // 3 of 6 visible boxes kept per frame, all TPs at precision 1: AP = 12 / 24.
+  ASSERT_EQ(run("drop", "--method gt-perturbed --drop-fraction 0.5 --seed 3"), 0) << log();
+  const json j = eval_json();
+  for (const char* t : {"0.3", "0.5", "0.7"}) {
+    EXPECT_DOUBLE_EQ(j["ap"][t]["value"].get<double>(), 0.5) << t;
+    EXPECT_EQ(j["ap"][t]["tp"], 12);
+  }
+  EXPECT_EQ(j["method_settings"]["drop_fraction"], 0.5);
+  // The vehicle mask is re-rendered from the kept boxes: strictly below 1.
+  const double iou = j["seg_iou"]["vehicle"]["value"].get<double>();
+  EXPECT_GT(iou, 0.1);
+  EXPECT_LT(iou, 0.9);
+  EXPECT_EQ(j["seg_iou"]["road"]["value"], 1.0);
+  // Per frame it is 0.5 in every frame too.
+  ASSERT_EQ(run("drop_pf", "--method gt-perturbed --drop-fraction 0.5 --seed 3 --ap-per-frame"), 0);
+  EXPECT_EQ(eval_json()["ap_sorting"], "per_frame");
+  EXPECT_DOUBLE_EQ(eval_json()["ap"]["0.5"]["value"].get<double>(), 0.5);
+}
+
+TEST_F(EvalCli, LowScoredFalsePositivesLeaveVocApAtOne) {
+  // FP scores lie below every TP: precision only falls after full recall.
+  ASSERT_EQ(run("fp", "--method gt-perturbed --fp-per-frame 3"), 0) << log();
+  const json j = eval_json();
+  EXPECT_DOUBLE_EQ(j["ap"]["0.5"]["value"].get<double>(), 1.0);
+  EXPECT_EQ(j["ap"]["0.5"]["tp"], 24);
+  EXPECT_EQ(j["ap"]["0.5"]["fp"].get<int>() + j["ap"]["0.5"]["ignored"].get<int>(), 12 + 4);
+}
+
+TEST_F(EvalCli, PositionNoiseHurtsTightThresholdsMost) {
+  ASSERT_EQ(run("noise", "--method gt-perturbed --pos-sigma-m 0.4"), 0) << log();
+  const json j = eval_json();
+  const double ap3 = j["ap"]["0.3"]["value"], ap7 = j["ap"]["0.7"]["value"];
+  EXPECT_GT(ap3, 0.9);
+  EXPECT_LT(ap7, ap3);
+  EXPECT_LT(ap7, 0.8);
+}
+
+TEST_F(EvalCli, NoGroundTruthInAreaIsNullNotNaN) {
+  ASSERT_EQ(run("tiny", "--method gt --eval-range-m 0.5"), 0) << log();
+  const json j = eval_json();
+  EXPECT_TRUE(j["ap"]["0.5"]["value"].is_null());
+  EXPECT_EQ(j["ap"]["0.5"]["defined"], false);
+  EXPECT_EQ(j["ap"]["0.5"]["reason"], "no visible ground truth in the evaluation area");
+  EXPECT_NE(log().find("AP@0.5 n/a"), std::string::npos) << log();
+}
+
+TEST_F(EvalCli, BadInputGivesExitCodesAndNames) {
+  EXPECT_EQ(run("bad1", "--method nosuch"), 2);
+  EXPECT_NE(log().find("nosuch"), std::string::npos) << log();
+  EXPECT_EQ(run("bad2", "--method gt --drop-fraction 0.5"), 2) << log();
+  EXPECT_EQ(run("bad3", "--method gt-perturbed --drop-fraction 1.5"), 2) << log();
+  EXPECT_EQ(run("bad4", "--method gt --weights w.pt"), 2) << log();
+  EXPECT_EQ(run("bad5", "--method gt --split train"), 1) << log();
+  EXPECT_NE(log().find("train"), std::string::npos) << log();
+  EXPECT_NE(log().find("split not found"), std::string::npos) << log();
+}
