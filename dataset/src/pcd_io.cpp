@@ -1,9 +1,12 @@
 #include "coopsim/dataset/pcd_io.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <limits>
 #include <sstream>
+#include <type_traits>
 #include <vector>
 
 #include "coopsim/common/error.hpp"
@@ -152,29 +155,74 @@ PointCloud read_pcd(const std::string& path) {
   if (points == 0) throw Error(path, "empty point cloud (POINTS 0)");
 
   PointCloud c;
-  c.reserve(points);
-  std::vector<double> v(fields.size());
-  std::vector<char> buf(step);
-  for (std::size_t i = 0; i < points; ++i) {
-    if (data == "binary") {
-      if (!in.read(buf.data(), static_cast<std::streamsize>(step)))
-        throw Error(path, "truncated: " + std::to_string(i) + " of " + std::to_string(points) +
-                              " points present");
-      for (std::size_t k = 0; k < fields.size(); ++k)
-        v[k] = decode(buf.data() + fields[k].offset, fields[k]);
-    } else {
-      for (std::size_t k = 0; k < fields.size(); ++k) {
-        double extra = 0;
-        if (!(in >> v[k])) throw Error(path, "truncated ascii data at point " + std::to_string(i));
-        for (int e = 1; e < fields[k].count; ++e) in >> extra;
-      }
+  c.x.resize(points);
+  c.y.resize(points);
+  c.z.resize(points);
+  c.intensity.assign(points, 0.0f);
+  c.label.assign(points, static_cast<std::uint8_t>(SemanticLabel::kNone));
+  c.instance.assign(points, kNoInstance);
+  c.ring.assign(points, 0);
+  // Stores one decoded value; integer targets reject values they cannot hold (a cast
+  // would be undefined, a clamp would hide a foreign file's meaning).
+  auto store = [&](auto& out, std::size_t i, double value, const Field& f) {
+    using T = typename std::decay_t<decltype(out)>::value_type;
+    if constexpr (std::is_integral_v<T>) {
+      if (!(value >= static_cast<double>(std::numeric_limits<T>::lowest()) &&
+            value <= static_cast<double>(std::numeric_limits<T>::max())))
+        throw Error(path,
+                    "field '" + f.name + "' value out of range at point " + std::to_string(i));
     }
-    auto get = [&](int k, double dflt) { return k < 0 ? dflt : v[k]; };
-    c.push_back(static_cast<float>(v[ix]), static_cast<float>(v[iy]), static_cast<float>(v[iz]),
-                static_cast<float>(get(ii, 0.0)),
-                static_cast<SemanticLabel>(static_cast<std::uint8_t>(get(il, 0.0))),
-                static_cast<std::int32_t>(get(in_, kNoInstance)),
-                static_cast<std::uint16_t>(get(ir, 0.0)));
+    out[i] = static_cast<T>(value);
+  };
+  if (data == "binary") {
+    // Chunks of ~64 KiB through one small buffer: a cloud-sized temporary costs more in
+    // page faults than the decoding itself.
+    const std::size_t chunk = std::max<std::size_t>(1, 65536 / std::max<std::size_t>(1, step));
+    std::vector<char> blob(chunk * step);
+    for (std::size_t first = 0; first < points; first += chunk) {
+      const std::size_t n = std::min(chunk, points - first);
+      in.read(blob.data(), static_cast<std::streamsize>(n * step));
+      const auto got = static_cast<std::size_t>(in.gcount());
+      if (got < n * step)
+        throw Error(path, "truncated: " + std::to_string(first + got / step) + " of " +
+                              std::to_string(points) + " points present");
+      auto column = [&](int k, auto& out) {
+        if (k < 0) return;
+        const Field& f = fields[k];
+        const char* base = blob.data() + f.offset;
+        using T = typename std::decay_t<decltype(out)>::value_type;
+        if constexpr (std::is_same_v<T, float>) {
+          if (f.type == 'F' && f.size == 4) {
+            for (std::size_t i = 0; i < n; ++i) std::memcpy(&out[first + i], base + i * step, 4);
+            return;
+          }
+        }
+        for (std::size_t i = 0; i < n; ++i) store(out, first + i, decode(base + i * step, f), f);
+      };
+      column(ix, c.x);
+      column(iy, c.y);
+      column(iz, c.z);
+      column(ii, c.intensity);
+      column(il, c.label);
+      column(in_, c.instance);
+      column(ir, c.ring);
+    }
+    return c;
+  }
+  std::vector<double> v(fields.size());
+  for (std::size_t i = 0; i < points; ++i) {
+    for (std::size_t k = 0; k < fields.size(); ++k) {
+      double extra = 0;
+      if (!(in >> v[k])) throw Error(path, "truncated ascii data at point " + std::to_string(i));
+      for (int e = 1; e < fields[k].count; ++e) in >> extra;
+    }
+    store(c.x, i, v[ix], fields[ix]);
+    store(c.y, i, v[iy], fields[iy]);
+    store(c.z, i, v[iz], fields[iz]);
+    if (ii >= 0) store(c.intensity, i, v[ii], fields[ii]);
+    if (il >= 0) store(c.label, i, v[il], fields[il]);
+    if (in_ >= 0) store(c.instance, i, v[in_], fields[in_]);
+    if (ir >= 0) store(c.ring, i, v[ir], fields[ir]);
   }
   return c;
 }

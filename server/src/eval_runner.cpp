@@ -123,11 +123,27 @@ EvalSummary run_eval(const EvalConfig& cfg, EvalMethod& method) {
           reader.load_frame(cfg.split, w.scenario, cav, w.frame, method.needs_clouds()));
     f.gt = union_gt(f, cfg.area);
     f.has_gt_masks = has_masks(cfg.data_dir, cfg.split, w.scenario, w.ego, w.frame);
-    if (f.has_gt_masks) f.gt_masks = reader.load_masks(cfg.split, w.scenario, w.ego, w.frame);
+    if (f.has_gt_masks) {
+      f.gt_masks = reader.load_masks(cfg.split, w.scenario, w.ego, w.frame);
+      for (const Image* m : {&f.gt_masks.road, &f.gt_masks.lane, &f.gt_masks.vehicle}) {
+        if (m->width != f.mask_grid.cols() || m->height != f.mask_grid.rows()) {
+          throw Error(
+              dataset::frame_file(cfg.data_dir, cfg.split, w.scenario, w.ego, w.frame, "_*.png"),
+              "mask is " + std::to_string(m->width) + "x" + std::to_string(m->height) +
+                  " but data_protocol.yaml's mask_grid is " + std::to_string(f.mask_grid.cols()) +
+                  "x" + std::to_string(f.mask_grid.rows()));
+        }
+      }
+    }
 
     const MethodOutput out = method.infer(f);
     const std::string where = w.scenario + "/" + dataset::frame_stem(w.frame);
-    const FrameCounts counts = det.add_frame(out.boxes, f.gt);
+    FrameCounts counts;
+    try {
+      counts = det.add_frame(out.boxes, f.gt);
+    } catch (const Error& e) {
+      throw Error("eval " + method.name() + " " + where, e.what());
+    }
     if (out.has_masks && f.has_gt_masks) {
       try {
         seg.add(SegClass::kVehicle, out.masks.vehicle, f.gt_masks.vehicle);

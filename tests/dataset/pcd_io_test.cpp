@@ -53,6 +53,13 @@ TEST(PcdIo, OwnRoundTripIsExact) {
   const auto c = sample_cloud();
   write_pcd(dir / "a.pcd", c);
   expect_same(read_pcd(dir / "a.pcd"), c);
+  // Larger than the reader's 64 KiB chunk (2849 points of 23 bytes).
+  PointCloud big;
+  for (int i = 0; i < 10007; ++i)
+    big.push_back(0.25f * i, -0.5f * i, 1e-3f * i, (i % 100) / 100.0f, SemanticLabel::kBuilding,
+                  i - 5000, static_cast<std::uint16_t>(i % 64));
+  write_pcd(dir / "big.pcd", big);
+  expect_same(read_pcd(dir / "big.pcd"), big);
 }
 
 TEST(PcdIo, PclReadsOurBinaryFile) {
@@ -139,4 +146,21 @@ TEST(PcdIo, BadFilesNameTheFile) {
   }
   expect_error(dir / "comp.pcd", "binary_compressed");
   expect_error(dir / "missing.pcd", "cannot open");
+}
+
+TEST(PcdIo, ForeignValuesOutOfRangeAreErrorsNotCasts) {
+  test::TempDir dir;
+  {
+    std::ofstream(dir / "neg.pcd")
+        << "VERSION 0.7\nFIELDS x y z label\nSIZE 4 4 4 4\nTYPE F F F I\n"
+           "COUNT 1 1 1 1\nWIDTH 1\nHEIGHT 1\nPOINTS 1\nDATA ascii\n"
+           "1 2 3 -4\n";
+  }
+  try {
+    read_pcd(dir / "neg.pcd");
+    FAIL() << "a label of -4 was accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("'label' value out of range"), std::string::npos)
+        << e.what();
+  }
 }

@@ -1,0 +1,4 @@
+# Scoring cost: matching + AP over a split, global vs per-frame sorting.
+add_executable(bench_server ap_bench.cpp)
+target_compile_options(bench_server PRIVATE ${COOPSIM_WARNINGS})
+target_link_libraries(bench_server PRIVATE coopsim_server benchmark::benchmark benchmark::benchmark_main)
