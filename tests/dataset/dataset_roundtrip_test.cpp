@@ -7,6 +7,7 @@
 #include "coopsim/common/error.hpp"
 #include "coopsim/dataset/bev_masks.hpp"
 #include "coopsim/dataset/dataset_reader.hpp"
+#include "coopsim/dataset/dataset_writer.hpp"
 #include "coopsim/dataset/layout.hpp"
 #include "coopsim/dataset/synthetic.hpp"
 #include "temp_dir.hpp"
@@ -102,4 +103,21 @@ TEST(DatasetRoundTrip, SyntheticGroundTruthHasTheDocumentedValues) {
     rows_inside += std::abs(y_world) <= 3.5;
   }
   EXPECT_EQ(count_set(frames[0].masks.road), rows_inside * 64);
+}
+
+TEST(DatasetRoundTrip, FrameWithNoOtherVehiclesAndNegativeYaw) {
+  test::TempDir dir;
+  FrameRecord r;
+  r.cav_id = 7;
+  r.frame = 123456;
+  r.lidar_pose.x_m = -3.25;
+  r.lidar_pose.yaw_rad = -2.5;  // south-west: a negative coopsim yaw survives degrees
+  r.cloud.push_back(1, 2, 3, 0.5f, SemanticLabel::kTerrain, kNoInstance, 5);
+  DatasetWriter(dir.str()).write_frame("train", "s", r);
+  const FrameRecord back = DatasetReader(dir.str()).load_frame("train", "s", 7, 123456);
+  EXPECT_TRUE(back.objects.empty());
+  EXPECT_EQ(back.lidar_pose.x_m, -3.25);
+  EXPECT_NEAR(back.lidar_pose.yaw_rad, -2.5, 1e-12);
+  EXPECT_EQ(back.cloud.label[0], static_cast<std::uint8_t>(SemanticLabel::kTerrain));
+  EXPECT_TRUE(is_frame_complete(dir.str(), "train", "s", 7, 123456));
 }

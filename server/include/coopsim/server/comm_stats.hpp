@@ -36,6 +36,10 @@ class StreamingStats {
   double total_ = 0;
 };
 
+// Latency samples (one per delivered message, in ms by convention: name the series
+// `latency_ms`) use the same class: p50/p95/p99 of StatsSummary.
+using LatencyStats = StreamingStats;
+
 // Bytes on the wire: one add() per message sent over `link` (e.g. "cav_1->cav_0")
 // during `frame`.
 class ByteStats {
