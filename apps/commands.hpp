@@ -10,5 +10,7 @@
 namespace coopsim::cli {
 
 void add_version_command(CLI::App& app);
+void add_world_command(CLI::App& app);
+void add_scenario_command(CLI::App& app);
 
 }  // namespace coopsim::cli

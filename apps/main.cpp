@@ -18,6 +18,8 @@ int main(int argc, char** argv) {
   app.parse_complete_callback([&] { spdlog::set_level(spdlog::level::from_str(log_level)); });
 
   coopsim::cli::add_version_command(app);
+  coopsim::cli::add_world_command(app);
+  coopsim::cli::add_scenario_command(app);
 
   try {
     app.parse(argc, argv);  // subcommand callbacks run inside parse

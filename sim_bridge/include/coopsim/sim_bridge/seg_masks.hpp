@@ -1,0 +1,46 @@
+#pragma once
+// Segmentation ground truth for one ego pose: road (drivable area incl. junctions),
+// lane (painted lane markings) and vehicle (rotated boxes) as BEV masks in the ego
+// frame with the repo's one raster convention (common/bev_grid.hpp): cells[row][col],
+// row = y (left), col = x (forward).
+#include <cstdint>
+#include <vector>
+
+#include "coopsim/common/bev_grid.hpp"
+#include "coopsim/common/geometry.hpp"
+#include "coopsim/common/image.hpp"
+#include "coopsim/sim_bridge/static_world.hpp"
+
+namespace coopsim::sim_bridge {
+
+struct SegConfig {
+  double extent_m = 100.0;    // square side, centred on the ego
+  int size_px = 256;          // cells per side
+  double lane_width_m = 0.2;  // painted width in the mask; never thinner than a cell
+  bool lane_dashed = true;    // paint dashes as dashes (false: continuous lines)
+  void validate() const;      // throws coopsim::Error("SegConfig", ...)
+};
+
+struct BevMask {
+  BevGrid grid;
+  std::vector<std::uint8_t> cells;  // [row][col], 1 = class present, 0 = not
+  std::uint8_t at(int row, int col) const {
+    return cells[static_cast<size_t>(row) * grid.cols() + col];
+  }
+  int count() const;
+  // PNG orientation (image row = rows - 1 - row): 255 = present.
+  Image to_image() const;
+};
+
+struct SegMasks {
+  BevMask road, lane, vehicle;
+};
+
+SegMasks render_seg_masks(const StaticWorld& world, const Pose& ego,
+                          const std::vector<VehicleBox>& vehicles, const SegConfig& config = {});
+
+// A colour picture of the masks (road grey, lanes white, vehicles blue, buildings
+// brown, ego red) in the same orientation as BevMask::to_image.
+Image render_seg_overlay(const StaticWorld& world, const Pose& ego, const SegMasks& masks);
+
+}  // namespace coopsim::sim_bridge

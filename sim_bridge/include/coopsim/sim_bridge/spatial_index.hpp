@@ -1,0 +1,38 @@
+#pragma once
+// A uniform-grid spatial index over axis-aligned bounding boxes: the static world is
+// a few thousand items spread over a few km^2, so a hash grid of ~20 m cells answers
+// "everything within 80 m of this pose" by touching a few dozen cells.
+#include <cstdint>
+#include <unordered_map>
+#include <vector>
+
+#include "coopsim/common/geometry.hpp"
+
+namespace coopsim::sim_bridge {
+
+struct Bbox {
+  double xmin_m = 0, ymin_m = 0, xmax_m = 0, ymax_m = 0;
+  static Bbox of(const std::vector<Vec2>& pts);
+  double distance_to(Vec2 p) const;  // 0 inside
+};
+
+class SpatialIndex {
+ public:
+  explicit SpatialIndex(double cell_m = 20.0);
+
+  // Adds an item (any integer id the caller chooses) with its bounding box.
+  void insert(int item, const Bbox& box);
+  // Items whose bounding box comes within radius_m of centre, ascending, unique.
+  std::vector<int> query(Vec2 centre, double radius_m) const;
+  std::size_t size() const { return boxes_.size(); }
+  double cell_m() const { return cell_m_; }
+
+ private:
+  std::int64_t key(int cx, int cy) const;
+  double cell_m_;
+  std::vector<Bbox> boxes_;  // by insertion order
+  std::vector<int> items_;
+  std::unordered_map<std::int64_t, std::vector<int>> cells_;  // -> insertion slots
+};
+
+}  // namespace coopsim::sim_bridge

@@ -1,0 +1,125 @@
+// SUMO polygon files -> buildings. Heights: the `height` param (metres), else
+// `building:levels` x metres_per_level (what polyconvert keeps from OSM), else a
+// default by type. Broken outlines are skipped and counted, not fatal: OSM exports
+// routinely contain a few.
+#include <algorithm>
+#include <cmath>
+
+#include "coopsim/common/bev_box.hpp"
+#include "coopsim/common/error.hpp"
+#include "coopsim/sim_bridge/poly_model.hpp"
+#include "net_xml.hpp"
+
+namespace coopsim::sim_bridge {
+
+using detail::XmlFile;
+
+namespace {
+
+std::string param_of(const pugi::xml_node& poly, const char* key) {
+  for (const pugi::xml_node& p : poly.children("param")) {
+    if (std::string(p.attribute("key").value()) == key) return p.attribute("value").value();
+  }
+  return "";
+}
+
+bool is_house_type(const std::string& type) {
+  for (const char* t :
+       {"building.house", "building.detached", "building.garage", "building.garages",
+        "building.shed", "building.bungalow", "building.semidetached_house"}) {
+    if (type == t) return true;
+  }
+  return false;
+}
+
+double height_of(const XmlFile& f, const pugi::xml_node& poly, const std::string& type,
+                 const PolyConfig& cfg) {
+  const std::string w = f.where(poly);
+  const std::string h = param_of(poly, "height");
+  if (!h.empty()) {
+    // OSM heights may carry a unit suffix ("12 m"); metres are the only one we accept.
+    std::string num = h;
+    if (num.size() > 1 && num.back() == 'm') num.pop_back();
+    while (!num.empty() && num.back() == ' ') num.pop_back();
+    const double v = detail::parse_number(num, w + " param height");
+    if (v <= 0.0) throw Error(w, "param height must be > 0, got " + h);
+    return v;
+  }
+  const std::string lv = param_of(poly, "building:levels");
+  if (!lv.empty()) {
+    const double v = detail::parse_number(lv, w + " param building:levels");
+    if (v <= 0.0) throw Error(w, "param building:levels must be > 0, got " + lv);
+    return v * cfg.metres_per_level;
+  }
+  return is_house_type(type) ? cfg.default_house_height_m : cfg.default_height_m;
+}
+
+// Drops the closing duplicate and consecutive duplicates, orients counter-clockwise.
+std::vector<Vec2> clean_outline(std::vector<Vec2> pts) {
+  std::vector<Vec2> out;
+  for (const Vec2& p : pts) {
+    if (out.empty() || std::hypot(p.x - out.back().x, p.y - out.back().y) > 1e-6) out.push_back(p);
+  }
+  while (out.size() > 1 &&
+         std::hypot(out.front().x - out.back().x, out.front().y - out.back().y) <= 1e-6) {
+    out.pop_back();
+  }
+  if (out.size() >= 3 && polygon_area(out) < 0.0) std::reverse(out.begin(), out.end());
+  return out;
+}
+
+PolyData parse_doc(const XmlFile& f, const PolyConfig& cfg) {
+  PolyData out;
+  for (const pugi::xpath_node& xn : f.doc().select_nodes("//poly")) {
+    const pugi::xml_node n = xn.node();
+    const std::string type = n.attribute("type").value();
+    if (type.rfind("building", 0) != 0) {
+      ++out.ignored_polygons;
+      continue;
+    }
+    const std::string w = f.where(n);
+    const std::string geo = n.attribute("geo").value();
+    if (geo == "1" || geo == "true") {
+      out.warnings.push_back(
+          w + ": geo (lon/lat) shape skipped; convert it with polyconvert --net-file");
+      continue;
+    }
+    if (!n.attribute("shape")) throw Error(w, "poly without shape");
+    Building b;
+    b.id = n.attribute("id").value();
+    b.type = type;
+    b.outline = clean_outline(detail::parse_shape(n.attribute("shape").value(), w));
+    if (b.outline.size() < 3) {
+      out.warnings.push_back(w + ": building outline has fewer than 3 distinct points, skipped");
+      continue;
+    }
+    if (polygon_self_intersects(b.outline)) {
+      out.warnings.push_back(w + ": building outline intersects itself, skipped");
+      continue;
+    }
+    if (std::fabs(polygon_area(b.outline)) < 1e-6) {
+      out.warnings.push_back(w + ": building outline has zero area, skipped");
+      continue;
+    }
+    b.height_m = height_of(f, n, type, cfg);
+    out.buildings.push_back(std::move(b));
+  }
+  return out;
+}
+
+}  // namespace
+
+PolyData read_polygons(const std::string& path, const PolyConfig& config) {
+  XmlFile f;
+  XmlFile::load_file(path, f);
+  return parse_doc(f, config);
+}
+
+PolyData parse_polygons(const std::string& xml_text, const std::string& origin,
+                        const PolyConfig& config) {
+  XmlFile f;
+  XmlFile::load_text(xml_text, origin, f);
+  return parse_doc(f, config);
+}
+
+}  // namespace coopsim::sim_bridge

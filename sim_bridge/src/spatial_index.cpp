@@ -1,0 +1,75 @@
+#include "coopsim/sim_bridge/spatial_index.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "coopsim/common/error.hpp"
+
+namespace coopsim::sim_bridge {
+
+Bbox Bbox::of(const std::vector<Vec2>& pts) {
+  Bbox b;
+  if (pts.empty()) return b;
+  b.xmin_m = b.xmax_m = pts[0].x;
+  b.ymin_m = b.ymax_m = pts[0].y;
+  for (const Vec2& p : pts) {
+    b.xmin_m = std::min(b.xmin_m, p.x);
+    b.xmax_m = std::max(b.xmax_m, p.x);
+    b.ymin_m = std::min(b.ymin_m, p.y);
+    b.ymax_m = std::max(b.ymax_m, p.y);
+  }
+  return b;
+}
+
+double Bbox::distance_to(Vec2 p) const {
+  const double dx = std::max({xmin_m - p.x, 0.0, p.x - xmax_m});
+  const double dy = std::max({ymin_m - p.y, 0.0, p.y - ymax_m});
+  return std::hypot(dx, dy);
+}
+
+SpatialIndex::SpatialIndex(double cell_m) : cell_m_(cell_m) {
+  if (!(cell_m > 0.0)) throw Error("SpatialIndex", "cell_m must be > 0");
+}
+
+std::int64_t SpatialIndex::key(int cx, int cy) const {
+  return (static_cast<std::int64_t>(cx) << 32) ^ static_cast<std::uint32_t>(cy);
+}
+
+void SpatialIndex::insert(int item, const Bbox& box) {
+  const int slot = static_cast<int>(boxes_.size());
+  boxes_.push_back(box);
+  items_.push_back(item);
+  const int cx0 = static_cast<int>(std::floor(box.xmin_m / cell_m_));
+  const int cx1 = static_cast<int>(std::floor(box.xmax_m / cell_m_));
+  const int cy0 = static_cast<int>(std::floor(box.ymin_m / cell_m_));
+  const int cy1 = static_cast<int>(std::floor(box.ymax_m / cell_m_));
+  for (int cx = cx0; cx <= cx1; ++cx) {
+    for (int cy = cy0; cy <= cy1; ++cy) cells_[key(cx, cy)].push_back(slot);
+  }
+}
+
+std::vector<int> SpatialIndex::query(Vec2 c, double radius_m) const {
+  std::vector<int> slots;
+  const int cx0 = static_cast<int>(std::floor((c.x - radius_m) / cell_m_));
+  const int cx1 = static_cast<int>(std::floor((c.x + radius_m) / cell_m_));
+  const int cy0 = static_cast<int>(std::floor((c.y - radius_m) / cell_m_));
+  const int cy1 = static_cast<int>(std::floor((c.y + radius_m) / cell_m_));
+  for (int cx = cx0; cx <= cx1; ++cx) {
+    for (int cy = cy0; cy <= cy1; ++cy) {
+      const auto it = cells_.find(key(cx, cy));
+      if (it == cells_.end()) continue;
+      for (int s : it->second) {
+        if (boxes_[s].distance_to(c) <= radius_m) slots.push_back(s);
+      }
+    }
+  }
+  std::sort(slots.begin(), slots.end());
+  slots.erase(std::unique(slots.begin(), slots.end()), slots.end());
+  std::vector<int> out;
+  out.reserve(slots.size());
+  for (int s : slots) out.push_back(items_[s]);
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+}  // namespace coopsim::sim_bridge
