@@ -83,6 +83,9 @@ void write_sumocfg(const std::string& path, const SumocfgFiles& f, double step_s
         <collision.check-junctions value="true"/>
         <time-to-teleport value="120"/>
     </processing>
+    <!-- Our files are generated and tested; validation would need SUMO_HOME's schemas. -->
+    <xml-validation value="never"/>
+    <xml-validation.routes value="never"/>
     <random_number>
         <seed value=")" +
                         std::to_string(seed) + R"("/>

@@ -1,0 +1,12 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- The ramp feeds the acceleration lane (lane 0); the main line keeps lanes 1-3. -->
+<connections>
+    <connection from="ramp" to="accel" fromLane="0" toLane="0"/>
+    <connection from="main_in" to="accel" fromLane="0" toLane="1"/>
+    <connection from="main_in" to="accel" fromLane="1" toLane="2"/>
+    <connection from="main_in" to="accel" fromLane="2" toLane="3"/>
+    <connection from="accel" to="main_out" fromLane="0" toLane="0"/>
+    <connection from="accel" to="main_out" fromLane="1" toLane="0"/>
+    <connection from="accel" to="main_out" fromLane="2" toLane="1"/>
+    <connection from="accel" to="main_out" fromLane="3" toLane="2"/>
+</connections>

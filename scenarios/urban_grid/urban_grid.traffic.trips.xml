@@ -1,0 +1,43 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<routes xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/routes_file.xsd">
+    <trip id="veh0" depart="0.00" from="D0E0" to="A1A0" type="mixed" departLane="best" departSpeed="max"/>
+    <trip id="veh1" depart="1.50" from="B2B3" to="B1B0" type="mixed" departLane="best" departSpeed="max"/>
+    <trip id="veh2" depart="3.00" from="E1E2" to="A2A3" type="mixed" departLane="best" departSpeed="max"/>
+    <trip id="veh3" depart="4.50" from="C0D0" to="A1A0" type="mixed" departLane="best" departSpeed="max"/>
+    <trip id="veh4" depart="6.00" from="B1B0" to="C2C3" type="mixed" departLane="best" departSpeed="max"/>
+    <trip id="veh5" depart="7.50" from="A1A0" to="B0C0" type="mixed" departLane="best" departSpeed="max"/>
+    <trip id="veh6" depart="9.00" from="D0E0" to="C3C2" type="mixed" departLane="best" departSpeed="max"/>
+    <trip id="veh7" depart="10.50" from="B1B0" to="C4C3" type="mixed" departLane="best" departSpeed="max"/>
+    <trip id="veh8" depart="12.00" from="D4C4" to="A0A1" type="mixed" departLane="best" departSpeed="max"/>
+    <trip id="veh9" depart="13.50" from="D4C4" to="D1E1" type="mixed" departLane="best" departSpeed="max"/>
+    <trip id="veh10" depart="15.00" from="E3E2" to="B3B4" type="mixed" departLane="best" departSpeed="max"/>
+    <trip id="veh11" depart="16.50" from="E0D0" to="C4D4" type="mixed" departLane="best" departSpeed="max"/>
+    <trip id="veh12" depart="18.00" from="C3B3" to="E3E4" type="mixed" departLane="best" departSpeed="max"/>
+    <trip id="veh13" depart="19.50" from="D4E4" to="D0C0" type="mixed" departLane="best" departSpeed="max"/>
+    <trip id="veh14" depart="21.00" from="E0E1" to="C4B4" type="mixed" departLane="best" departSpeed="max"/>
+    <trip id="veh15" depart="22.50" from="D2C2" to="A1A2" type="mixed" departLane="best" departSpeed="max"/>
+    <trip id="veh16" depart="24.00" from="B1B2" to="B2C2" type="mixed" departLane="best" departSpeed="max"/>
+    <trip id="veh17" depart="25.50" from="D0D1" to="B4B3" type="mixed" departLane="best" departSpeed="max"/>
+    <trip id="veh18" depart="27.00" from="B4B3" to="B1A1" type="mixed" departLane="best" departSpeed="max"/>
+    <trip id="veh19" depart="28.50" from="B2B1" to="E2E3" type="mixed" departLane="best" departSpeed="max"/>
+    <trip id="veh20" depart="30.00" from="D0E0" to="C4D4" type="mixed" departLane="best" departSpeed="max"/>
+    <trip id="veh21" depart="31.50" from="B0A0" to="D2D3" type="mixed" departLane="best" departSpeed="max"/>
+    <trip id="veh22" depart="33.00" from="B0A0" to="B4C4" type="mixed" departLane="best" departSpeed="max"/>
+    <trip id="veh23" depart="34.50" from="E4E3" to="D0E0" type="mixed" departLane="best" departSpeed="max"/>
+    <trip id="veh24" depart="36.00" from="C3C4" to="D1D2" type="mixed" departLane="best" departSpeed="max"/>
+    <trip id="veh25" depart="37.50" from="E0D0" to="D3D4" type="mixed" departLane="best" departSpeed="max"/>
+    <trip id="veh26" depart="39.00" from="B1B2" to="A1A0" type="mixed" departLane="best" departSpeed="max"/>
+    <trip id="veh27" depart="40.50" from="B3B2" to="B2B1" type="mixed" departLane="best" departSpeed="max"/>
+    <trip id="veh28" depart="42.00" from="B1A1" to="E3D3" type="mixed" departLane="best" departSpeed="max"/>
+    <trip id="veh29" depart="43.50" from="E1E0" to="B3B2" type="mixed" departLane="best" departSpeed="max"/>
+    <trip id="veh30" depart="45.00" from="D1C1" to="C0B0" type="mixed" departLane="best" departSpeed="max"/>
+    <trip id="veh31" depart="46.50" from="E2E1" to="C1C2" type="mixed" departLane="best" departSpeed="max"/>
+    <trip id="veh32" depart="48.00" from="B2B1" to="B1C1" type="mixed" departLane="best" departSpeed="max"/>
+    <trip id="veh33" depart="49.50" from="C3C4" to="B2B1" type="mixed" departLane="best" departSpeed="max"/>
+    <trip id="veh34" depart="51.00" from="C4B4" to="E1E2" type="mixed" departLane="best" departSpeed="max"/>
+    <trip id="veh35" depart="52.50" from="E4E3" to="C2C3" type="mixed" departLane="best" departSpeed="max"/>
+    <trip id="veh36" depart="54.00" from="A3A2" to="D0D1" type="mixed" departLane="best" departSpeed="max"/>
+    <trip id="veh37" depart="55.50" from="D3E3" to="C0D0" type="mixed" departLane="best" departSpeed="max"/>
+    <trip id="veh38" depart="57.00" from="A2A1" to="B4C4" type="mixed" departLane="best" departSpeed="max"/>
+    <trip id="veh39" depart="58.50" from="E4E3" to="C3B3" type="mixed" departLane="best" departSpeed="max"/>
+</routes>

@@ -1,0 +1,123 @@
+// Every committed scenario loads with the one manifest loader, its SUMO files exist,
+// and its static world has the buildings (count and heights) its sources define.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+
+#include "coopsim/common/bev_box.hpp"
+#include "coopsim/sim_bridge/scenario_gen.hpp"
+#include "coopsim/sim_bridge/scenario_manifest.hpp"
+#include "coopsim/sim_bridge/static_world.hpp"
+
+namespace fs = std::filesystem;
+using namespace coopsim;
+using namespace coopsim::sim_bridge;
+
+namespace {
+
+const std::string kScenarios = std::string(COOPSIM_SOURCE_DIR) + "/scenarios/";
+
+std::vector<double> sorted_heights(const StaticWorld& w) {
+  std::vector<double> h;
+  for (const auto& b : w.buildings) h.push_back(b.height_m);
+  std::sort(h.begin(), h.end());
+  return h;
+}
+
+bool is_convex(const std::vector<Vec2>& p) {
+  for (size_t i = 0; i < p.size(); ++i) {
+    const Vec2 a = p[i], b = p[(i + 1) % p.size()], c = p[(i + 2) % p.size()];
+    if ((b.x - a.x) * (c.y - b.y) - (b.y - a.y) * (c.x - b.x) < -1e-9) return false;
+  }
+  return true;
+}
+
+StaticWorld load(const std::string& name) {
+  const ScenarioManifest m = load_scenario(kScenarios + name + "/scenario.yaml");
+  return static_world_from_sumocfg(m.sumocfg_path);
+}
+
+}  // namespace
+
+TEST(ScenarioManifests, EveryCommittedScenarioLoads) {
+  int found = 0;
+  for (const auto& entry : fs::directory_iterator(kScenarios)) {
+    const fs::path manifest = entry.path() / "scenario.yaml";
+    if (!fs::exists(manifest)) continue;
+    ++found;
+    SCOPED_TRACE(manifest.string());
+    const ScenarioManifest m = load_scenario(manifest.string());
+    EXPECT_EQ(m.name, entry.path().filename().string());
+    EXPECT_TRUE(fs::exists(m.sumocfg_path));
+    EXPECT_DOUBLE_EQ(m.step_length_s, 0.1);
+    EXPECT_EQ(m.duration_steps, 600);
+    EXPECT_EQ(m.cavs.mode, CavMode::kIds);
+    EXPECT_EQ(m.cavs.ids.size(), 5u);
+    EXPECT_EQ(m.lidar["preset"].as<std::string>(), "hdl64");
+    EXPECT_DOUBLE_EQ(m.connectivity["range_m"].as<double>(), 70.0);
+    EXPECT_EQ(m.connectivity["max_partners"].as<int>(), 7);
+    EXPECT_EQ(m.split_of(0), "train");
+    EXPECT_EQ(m.split_of(599), "test");
+    const StaticWorld w = static_world_from_sumocfg(m.sumocfg_path);
+    EXPECT_FALSE(w.net.lanes.empty());
+    EXPECT_FALSE(w.buildings.empty());
+    EXPECT_TRUE(w.warnings.empty());
+    EXPECT_LT(fs::file_size(w.net.path), 400u * 1024u);  // small enough to commit
+  }
+  EXPECT_GE(found, 4);
+}
+
+TEST(ScenarioManifests, UrbanGridBuildingsMatchTheGenerator) {
+  const StaticWorld w = load("urban_grid");
+  ScenarioGenConfig c;  // urban_grid/regenerate.sh uses the defaults with seed 42
+  c.out_dir = "unused";
+  const auto expected = grid_buildings(c);
+  ASSERT_EQ(w.buildings.size(), expected.size());
+  for (size_t i = 0; i < expected.size(); ++i) {
+    EXPECT_EQ(w.buildings[i].id, expected[i].id);
+    EXPECT_DOUBLE_EQ(w.buildings[i].height_m, expected[i].height_m);
+    EXPECT_GE(w.buildings[i].height_m, 8.0);
+    EXPECT_LE(w.buildings[i].height_m, 30.0);
+  }
+  EXPECT_EQ(w.net.normal_edge_count(), 80);  // 5 x 5 grid: 40 streets, both directions
+}
+
+TEST(ScenarioManifests, IntersectionBuildingsAndHeights) {
+  const StaticWorld w = load("intersection");
+  // 18, 24, 12, 9, 15, 10, 20, 8, 14, 4 levels x 3 m, a house (6 m); the park is ignored.
+  const std::vector<double> expected{6, 8, 9, 10, 12, 12, 14, 15, 18, 20, 24};
+  EXPECT_EQ(sorted_heights(w), expected);
+  EXPECT_EQ(w.ignored_polygons, 1);
+  EXPECT_TRUE(w.on_road({0.0, 0.0}));     // the junction
+  EXPECT_FALSE(w.on_road({20.0, 20.0}));  // the NE corner building
+}
+
+TEST(ScenarioManifests, HighwayMergeBuildingsAndLanes) {
+  const StaticWorld w = load("highway_merge");
+  const std::vector<double> expected{8, 9, 9, 11, 25};
+  EXPECT_EQ(sorted_heights(w), expected);
+  for (const auto& e : w.net.edges) {
+    if (e.id == "accel") {
+      EXPECT_EQ(e.lanes.size(), 4u);
+    } else if (e.id == "main_in") {
+      EXPECT_EQ(e.lanes.size(), 3u);
+    }
+  }
+}
+
+TEST(ScenarioManifests, TownIsAnOsmDerivedNet) {
+  const StaticWorld w = load("town");
+  // Heights from town.osm's tags: height, building:levels x 3 m, or the type default.
+  const std::vector<double> expected{6,  6,  6,  6,  7,  8,  9,  9,  9,  9,
+                                     10, 12, 12, 14, 15, 16, 18, 18, 22, 24};
+  EXPECT_EQ(sorted_heights(w), expected);
+  EXPECT_EQ(w.ignored_polygons, 1);  // the park
+  EXPECT_NE(w.net.location.proj_parameter.find("+proj=utm"), std::string::npos);
+  EXPECT_GT(w.net.internal_lane_count(), 20);
+  int multi_lane = 0, non_convex = 0;
+  for (const auto& e : w.net.edges) multi_lane += e.function.empty() && e.lanes.size() >= 2;
+  for (const auto& b : w.buildings) non_convex += !is_convex(b.outline);
+  EXPECT_GE(multi_lane, 2);  // the lanes=4 arm and the two-lane roundabout
+  EXPECT_GE(non_convex, 5);  // L, U, T outlines
+}
