@@ -28,3 +28,4 @@ python3 "$rt" -n town.net.xml -o town.traffic.trips.xml --seed 42 -b 0 -e 60 --i
   --prefix veh --validate --fringe-factor 5 --min-distance 150 \
   --trip-attributes 'type="mixed" departLane="best" departSpeed="max"'
 strip town.net.xml town.poly.xml town.cavs.trips.xml town.fill.trips.xml town.traffic.trips.xml
+rm -f routes.rou.xml routes.rou.alt.xml  # randomTrips --validate intermediates
