@@ -21,7 +21,7 @@ rt="$SUMO_HOME/tools/randomTrips.py"
 # CAVs: five cars from 0 s, on trips that cross the town; then a pre-fill at random
 # positions and the background flow (mixed vTypes from town.vtypes.add.xml).
 python3 "$rt" -n town.net.xml -o town.cavs.trips.xml --seed 43 -b 0 -e 5 -p 1 --prefix cav --validate \
-  --min-distance 250 --trip-attributes 'type="car" departLane="best" departSpeed="max"'
+  --min-distance 380 --trip-attributes 'type="car" departLane="best" departSpeed="max"'
 python3 "$rt" -n town.net.xml -o town.fill.trips.xml --seed 44 -b 0 -e 3 -p 0.12 --prefix fill --validate \
   --random-departpos --trip-attributes 'type="mixed" departLane="best" departSpeed="max"'
 python3 "$rt" -n town.net.xml -o town.traffic.trips.xml --seed 42 -b 0 -e 60 --insertion-rate 1800 \
