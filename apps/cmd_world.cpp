@@ -1,7 +1,6 @@
 // `coopsim world render`: pictures of a scenario's static world (whole net) and, with
 // a pose, the three segmentation masks the scorer uses, to check a scenario by eye.
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <sstream>
 
@@ -9,6 +8,7 @@
 #include "coopsim/common/error.hpp"
 #include "coopsim/common/image.hpp"
 #include "coopsim/sim_bridge/seg_masks.hpp"
+#include "coopsim/sim_bridge/seg_vehicles_file.hpp"
 #include "coopsim/sim_bridge/static_world.hpp"
 #include "coopsim/sim_bridge/static_world_render.hpp"
 
@@ -47,36 +47,6 @@ std::vector<double> parse_numbers(const std::string& text, const std::string& wh
   return out;
 }
 
-// One vehicle per line: x_m y_m yaw_deg length_m width_m [height_m]; '#' comments.
-std::vector<VehicleBox> read_vehicles(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw Error(path, "cannot open vehicles file");
-  std::vector<VehicleBox> out;
-  std::string line;
-  for (int ln = 1; std::getline(in, line); ++ln) {
-    const auto hash = line.find('#');
-    if (hash != std::string::npos) line.resize(hash);
-    if (line.find_first_not_of(" \t\r,") == std::string::npos) continue;
-    const std::string where = path + ":" + std::to_string(ln);
-    std::vector<double> v;
-    try {
-      v = parse_numbers(line, where, 5, 6);
-    } catch (const UsageError& e) {
-      throw Error(where, "expected 'x_m y_m yaw_deg length_m width_m [height_m]'");
-    }
-    if (v[3] <= 0 || v[4] <= 0) throw Error(where, "length and width must be > 0");
-    VehicleBox b;
-    b.pose.x_m = v[0];
-    b.pose.y_m = v[1];
-    b.pose.yaw_rad = deg_to_rad(v[2]);
-    b.length_m = v[3];
-    b.width_m = v[4];
-    b.height_m = v.size() > 5 ? v[5] : 1.5;
-    out.push_back(b);
-  }
-  return out;
-}
-
 struct RenderArgs {
   std::string net, out, pose, vehicles;
   std::vector<std::string> polys;
@@ -109,7 +79,8 @@ void run_render(const RenderArgs& a) {
   ego.x_m = p[0];
   ego.y_m = p[1];
   ego.yaw_rad = deg_to_rad(p[2]);
-  const auto vehicles = a.vehicles.empty() ? std::vector<VehicleBox>{} : read_vehicles(a.vehicles);
+  const auto vehicles =
+      a.vehicles.empty() ? std::vector<VehicleBox>{} : sim_bridge::read_vehicle_boxes(a.vehicles);
   const auto masks = sim_bridge::render_seg_masks(world, ego, vehicles, a.seg);
   const std::pair<const char*, const sim_bridge::BevMask*> files[] = {
       {"road.png", &masks.road}, {"lane.png", &masks.lane}, {"vehicle.png", &masks.vehicle}};

@@ -27,7 +27,8 @@ TEST_P(ScenarioSumoRun, RunsHeadlessWithCavsAndTraffic) {
   const ScenarioManifest m = load_scenario(kScenarios + GetParam() + "/scenario.yaml");
   const fs::path out = fs::path(COOPSIM_BINARY_DIR) / "test_out" / ("sumo_" + GetParam());
   fs::create_directories(out);
-  const std::string summary = (out / "summary.xml").string(), trips = (out / "tripinfo.xml").string();
+  const std::string summary = (out / "summary.xml").string(),
+                    trips = (out / "tripinfo.xml").string();
   const double end_s = m.duration_steps * m.step_length_s;
   const std::string cmd = "sumo -c '" + m.sumocfg_path + "' --end " + std::to_string(end_s) +
                           " --summary-output '" + summary + "' --tripinfo-output '" + trips +
@@ -35,8 +36,10 @@ TEST_P(ScenarioSumoRun, RunsHeadlessWithCavsAndTraffic) {
                           (out / "sumo.log").string() + "' 2>&1";
   const auto t0 = std::chrono::steady_clock::now();
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
-  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::printf("[ info ] %s: SUMO alone, %d steps in %.2f s\n", GetParam().c_str(), m.duration_steps, wall_s);
+  const double wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::printf("[ info ] %s: SUMO alone, %d steps in %.2f s\n", GetParam().c_str(), m.duration_steps,
+              wall_s);
 
   pugi::xml_document s;
   ASSERT_TRUE(s.load_file(summary.c_str()));
@@ -44,7 +47,8 @@ TEST_P(ScenarioSumoRun, RunsHeadlessWithCavsAndTraffic) {
   for (const auto& st : s.child("summary").children("step")) {
     ++steps;
     max_running = std::max(max_running, st.attribute("running").as_int());
-    if (std::abs(st.attribute("time").as_double() - 5.0) < 1e-6) running_at_5s = st.attribute("running").as_int();
+    if (std::abs(st.attribute("time").as_double() - 5.0) < 1e-6)
+      running_at_5s = st.attribute("running").as_int();
   }
   EXPECT_GE(steps, m.duration_steps);
   EXPECT_GE(running_at_5s, 15) << "a few dozen vehicles from the start";
@@ -53,7 +57,8 @@ TEST_P(ScenarioSumoRun, RunsHeadlessWithCavsAndTraffic) {
 
   pugi::xml_document t;
   ASSERT_TRUE(t.load_file(trips.c_str()));
-  std::map<std::string, std::pair<double, double>> cav;  // id -> depart, arrival (-1: still driving)
+  std::map<std::string, std::pair<double, double>>
+      cav;  // id -> depart, arrival (-1: still driving)
   std::map<std::string, int> types;
   for (const auto& ti : t.child("tripinfos").children("tripinfo")) {
     const std::string id = ti.attribute("id").value();
