@@ -37,7 +37,7 @@ void run_new(NewArgs& a) {
   try {
     a.gen.validate();
   } catch (const Error& e) {
-    throw UsageError(e.where(), e.what());
+    throw UsageError("", e.what());  // what() already names the option
   }
   sim_bridge::generate_scenario(a.gen);
   // The manifest must load with the one loader every subcommand uses.

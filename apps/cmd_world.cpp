@@ -55,6 +55,22 @@ struct RenderArgs {
 };
 
 void run_render(const RenderArgs& a) {
+  // Usage is checked before any work, so a bad option leaves no half-written output.
+  if (!a.vehicles.empty() && a.pose.empty())
+    throw UsageError("world render", "--vehicles needs --pose");
+  Pose ego;
+  if (!a.pose.empty()) {
+    const auto p = parse_numbers(a.pose, "--pose", 3, 3);
+    ego.x_m = p[0];
+    ego.y_m = p[1];
+    ego.yaw_rad = deg_to_rad(p[2]);
+  }
+  try {
+    a.seg.validate();
+  } catch (const Error& e) {
+    throw UsageError("", e.what());
+  }
+  if (!(a.m_per_px > 0.0)) throw UsageError("--m-per-px", "must be > 0");
   sim_bridge::StaticWorld world = sim_bridge::load_static_world(a.net, a.polys);
   for (const auto& w : world.warnings) std::cerr << "coopsim: warning: " << w << "\n";
   std::error_code ec;
@@ -70,15 +86,7 @@ void run_render(const RenderArgs& a) {
             << world.buildings.size() << ", ignored polygons " << world.ignored_polygons
             << ", warnings " << world.warnings.size() << "\n"
             << "wrote " << world_png << "\n";
-  if (a.pose.empty()) {
-    if (!a.vehicles.empty()) throw UsageError("world render", "--vehicles needs --pose");
-    return;
-  }
-  const auto p = parse_numbers(a.pose, "--pose", 3, 3);
-  Pose ego;
-  ego.x_m = p[0];
-  ego.y_m = p[1];
-  ego.yaw_rad = deg_to_rad(p[2]);
+  if (a.pose.empty()) return;
   const auto vehicles =
       a.vehicles.empty() ? std::vector<VehicleBox>{} : sim_bridge::read_vehicle_boxes(a.vehicles);
   const auto masks = sim_bridge::render_seg_masks(world, ego, vehicles, a.seg);
