@@ -36,6 +36,13 @@ std::int64_t SpatialIndex::key(int cx, int cy) const {
 }
 
 void SpatialIndex::insert(int item, const Bbox& box) {
+  constexpr double kLimitM = 1e8;
+  for (double v : {box.xmin_m, box.ymin_m, box.xmax_m, box.ymax_m}) {
+    if (!(std::fabs(v) <= kLimitM)) {
+      throw Error("SpatialIndex", "coordinate " + std::to_string(v) +
+                                      " m is beyond +-1e8 m (item " + std::to_string(item) + ")");
+    }
+  }
   const int slot = static_cast<int>(boxes_.size());
   boxes_.push_back(box);
   items_.push_back(item);
@@ -43,6 +50,10 @@ void SpatialIndex::insert(int item, const Bbox& box) {
   const int cx1 = static_cast<int>(std::floor(box.xmax_m / cell_m_));
   const int cy0 = static_cast<int>(std::floor(box.ymin_m / cell_m_));
   const int cy1 = static_cast<int>(std::floor(box.ymax_m / cell_m_));
+  if (static_cast<long>(cx1 - cx0 + 1) * (cy1 - cy0 + 1) > kMaxCellsPerItem) {
+    large_.push_back(slot);
+    return;
+  }
   for (int cx = cx0; cx <= cx1; ++cx) {
     for (int cy = cy0; cy <= cy1; ++cy) cells_[key(cx, cy)].push_back(slot);
   }
@@ -50,16 +61,31 @@ void SpatialIndex::insert(int item, const Bbox& box) {
 
 std::vector<int> SpatialIndex::query(Vec2 c, double radius_m) const {
   std::vector<int> slots;
-  const int cx0 = static_cast<int>(std::floor((c.x - radius_m) / cell_m_));
-  const int cx1 = static_cast<int>(std::floor((c.x + radius_m) / cell_m_));
-  const int cy0 = static_cast<int>(std::floor((c.y - radius_m) / cell_m_));
-  const int cy1 = static_cast<int>(std::floor((c.y + radius_m) / cell_m_));
-  for (int cx = cx0; cx <= cx1; ++cx) {
-    for (int cy = cy0; cy <= cy1; ++cy) {
-      const auto it = cells_.find(key(cx, cy));
-      if (it == cells_.end()) continue;
-      for (int s : it->second) {
-        if (boxes_[s].distance_to(c) <= radius_m) slots.push_back(s);
+  if (!(std::fabs(c.x) <= 1e8 && std::fabs(c.y) <= 1e8 && radius_m >= 0.0 && radius_m <= 1e8)) {
+    throw Error("SpatialIndex", "query centre beyond +-1e8 m or radius outside [0, 1e8] m");
+  }
+  for (int s : large_) {
+    if (boxes_[s].distance_to(c) <= radius_m) slots.push_back(s);
+  }
+  const double span = 2.0 * radius_m / cell_m_ + 2.0;
+  if (span * span > static_cast<double>(boxes_.size())) {
+    // A query wider than the index has items: checking every box is cheaper.
+    slots.clear();
+    for (size_t s = 0; s < boxes_.size(); ++s) {
+      if (boxes_[s].distance_to(c) <= radius_m) slots.push_back(static_cast<int>(s));
+    }
+  } else {
+    const int cx0 = static_cast<int>(std::floor((c.x - radius_m) / cell_m_));
+    const int cx1 = static_cast<int>(std::floor((c.x + radius_m) / cell_m_));
+    const int cy0 = static_cast<int>(std::floor((c.y - radius_m) / cell_m_));
+    const int cy1 = static_cast<int>(std::floor((c.y + radius_m) / cell_m_));
+    for (int cx = cx0; cx <= cx1; ++cx) {
+      for (int cy = cy0; cy <= cy1; ++cy) {
+        const auto it = cells_.find(key(cx, cy));
+        if (it == cells_.end()) continue;
+        for (int s : it->second) {
+          if (boxes_[s].distance_to(c) <= radius_m) slots.push_back(s);
+        }
       }
     }
   }

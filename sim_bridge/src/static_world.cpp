@@ -51,7 +51,21 @@ void add_markings(const RoadNet& net, const NetEdge& e, const StaticWorldConfig&
 
 }  // namespace
 
+void StaticWorldConfig::validate() const {
+  if (!(dash_on_m > 0.0 && dash_on_m <= 100.0))
+    throw Error("StaticWorldConfig.dash_on_m", "must be in (0, 100] m");
+  if (!(dash_off_m >= 0.0 && dash_off_m <= 100.0))
+    throw Error("StaticWorldConfig.dash_off_m", "must be in [0, 100] m");
+  if (!(marking_width_m > 0.0 && marking_width_m <= 2.0)) {
+    throw Error("StaticWorldConfig.marking_width_m", "must be in (0, 2] m");
+  }
+  if (!(index_cell_m >= 1.0 && index_cell_m <= 1000.0)) {
+    throw Error("StaticWorldConfig.index_cell_m", "must be in [1, 1000] m");
+  }
+}
+
 StaticWorld build_static_world(RoadNet net, PolyData polys, const StaticWorldConfig& config) {
+  config.validate();
   StaticWorld w;
   w.config = config;
   w.net = std::move(net);

@@ -122,3 +122,24 @@ TEST(StaticWorldSurface, FromSumocfgResolvesRelativePaths) {
 TEST(StaticWorldSurface, SumocfgWithoutNetIsAnError) {
   EXPECT_THROW(static_world_from_sumocfg(kData + "tiny.poly.xml"), Error);
 }
+
+TEST(StaticWorldSurface, SpatialIndexCopesWithAbsurdShapes) {
+  SpatialIndex idx(20.0);
+  for (int i = 0; i < 50; ++i) idx.insert(i, {i * 30.0, 0.0, i * 30.0 + 5.0, 5.0});
+  idx.insert(99, {-5e5, -1.0, 5e5, 1.0});  // a 1000 km lane: side list, not 50k cells
+  const auto near_far_end = idx.query({4.9e5, 0.0}, 10.0);
+  ASSERT_EQ(near_far_end.size(), 1u);
+  EXPECT_EQ(near_far_end[0], 99);
+  EXPECT_EQ(idx.query({62.0, 2.0}, 1.0), (std::vector<int>{2, 99}));
+  EXPECT_THROW(idx.insert(100, {0.0, 0.0, 1e9, 1.0}), Error);
+  EXPECT_THROW(idx.query({0.0, 0.0}, -1.0), Error);
+}
+
+TEST(StaticWorldSurface, BadConfigIsAnError) {
+  StaticWorldConfig c;
+  c.dash_on_m = 0.0;  // would never advance along a dashed line
+  EXPECT_THROW(load_static_world(kData + "tiny.net.xml", {}, c), Error);
+  c = {};
+  c.index_cell_m = 0.0;
+  EXPECT_THROW(load_static_world(kData + "tiny.net.xml", {}, c), Error);
+}

@@ -20,8 +20,13 @@ class SpatialIndex {
  public:
   explicit SpatialIndex(double cell_m = 20.0);
 
-  // Adds an item (any integer id the caller chooses) with its bounding box.
+  // Adds an item (any integer id the caller chooses) with its bounding box. Throws
+  // coopsim::Error for coordinates beyond +-1e8 m (no real net is that large; the
+  // cell arithmetic would overflow). Boxes spanning more than kMaxCellsPerItem cells
+  // are kept in a side list that every query checks, so one absurd lane shape cannot
+  // make the index allocate millions of cells.
   void insert(int item, const Bbox& box);
+  static constexpr long kMaxCellsPerItem = 4096;
   // Items whose bounding box comes within radius_m of centre, ascending, unique.
   std::vector<int> query(Vec2 centre, double radius_m) const;
   std::size_t size() const { return boxes_.size(); }
@@ -33,6 +38,7 @@ class SpatialIndex {
   std::vector<Bbox> boxes_;  // by insertion order
   std::vector<int> items_;
   std::unordered_map<std::int64_t, std::vector<int>> cells_;  // -> insertion slots
+  std::vector<int> large_;                                    // slots of oversized boxes
 };
 
 }  // namespace coopsim::sim_bridge

@@ -39,6 +39,7 @@ struct StaticWorldConfig {
   double marking_width_m = 0.15;             // paint width (outlines of markings)
   double index_cell_m = 20.0;
   PolyConfig poly;
+  void validate() const;  // throws coopsim::Error naming the field
 };
 
 struct StaticWorld {
