@@ -32,7 +32,10 @@ SpatialIndex::SpatialIndex(double cell_m) : cell_m_(cell_m) {
 }
 
 std::int64_t SpatialIndex::key(int cx, int cy) const {
-  return (static_cast<std::int64_t>(cx) << 32) ^ static_cast<std::uint32_t>(cy);
+  // Two 32-bit cell coordinates in one key (unsigned: shifting a negative is UB).
+  const std::uint64_t k = (static_cast<std::uint64_t>(static_cast<std::uint32_t>(cx)) << 32) |
+                          static_cast<std::uint32_t>(cy);
+  return static_cast<std::int64_t>(k);
 }
 
 void SpatialIndex::insert(int item, const Bbox& box) {
