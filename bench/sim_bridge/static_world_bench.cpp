@@ -1,8 +1,9 @@
 // Static-world costs that recur every step: the three BEV masks per CAV, "what is
-// within 80 m" queries (grid index vs brute force, side by side), and the one-off load.
+// within 80 m" queries (grid index vs linear scan, side by side), and the one-off load.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <map>
 
 #include "coopsim/sim_bridge/seg_masks.hpp"
 #include "coopsim/sim_bridge/static_world.hpp"
@@ -53,32 +54,60 @@ void BM_SegMasks(benchmark::State& state) {
 }
 BENCHMARK(BM_SegMasks)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
+// Everything within 80 m of a moving point: the grid index against a linear scan of
+// precomputed boxes, on urban_grid (arg 0 = 0) and on synthetic cities of N lanes-like
+// 30 x 4 m boxes spread at urban density (arg 0 = N).
+struct Boxes {
+  std::vector<Bbox> boxes;
+  SpatialIndex index{20.0};
+  Bbox bounds;
+};
+
+const Boxes& boxes(int n) {
+  static std::map<int, Boxes> cache;
+  auto it = cache.find(n);
+  if (it != cache.end()) return it->second;
+  Boxes& b = cache[n];
+  if (n == 0) {
+    const StaticWorld& w = world(0);
+    for (const auto& r : w.road) b.boxes.push_back(Bbox::of(r.outline));
+    for (const auto& m : w.markings) b.boxes.push_back(Bbox::of(m.line));
+    for (const auto& x : w.buildings) b.boxes.push_back(Bbox::of(x.outline));
+  } else {
+    const double side_m = std::sqrt(n * 400.0);  // ~one item per 20 x 20 m
+    for (int i = 0; i < n; ++i) {
+      const double x = std::fmod(i * 7.31, side_m), y = std::fmod(i * 13.77, side_m);
+      b.boxes.push_back(i % 2 ? Bbox{x, y, x + 30.0, y + 4.0} : Bbox{x, y, x + 4.0, y + 30.0});
+    }
+  }
+  for (size_t i = 0; i < b.boxes.size(); ++i) b.index.insert(static_cast<int>(i), b.boxes[i]);
+  std::vector<Vec2> corners;
+  for (const auto& x : b.boxes)
+    corners.push_back({x.xmin_m, x.ymin_m}), corners.push_back({x.xmax_m, x.ymax_m});
+  b.bounds = Bbox::of(corners);
+  return b;
+}
+
 void BM_Near80m(benchmark::State& state) {
-  const StaticWorld& w = world(0);
-  const bool brute = state.range(0) == 1;
-  const Bbox b = w.bounds();
+  const Boxes& b = boxes(static_cast<int>(state.range(0)));
+  const bool brute = state.range(1) == 1;
   int k = 0;
   size_t found = 0;
   for (auto _ : state) {
-    const Vec2 c{b.xmin_m + std::fmod(k * 37.0, b.xmax_m - b.xmin_m),
-                 b.ymin_m + std::fmod(k * 53.0, b.ymax_m - b.ymin_m)};
+    const Vec2 c{b.bounds.xmin_m + std::fmod(k * 37.0, b.bounds.xmax_m - b.bounds.xmin_m),
+                 b.bounds.ymin_m + std::fmod(k * 53.0, b.bounds.ymax_m - b.bounds.ymin_m)};
     ++k;
     if (brute) {
-      for (size_t i = 0; i < w.road.size(); ++i)
-        found += Bbox::of(w.road[i].outline).distance_to(c) <= 80.0;
-      for (size_t i = 0; i < w.buildings.size(); ++i)
-        found += Bbox::of(w.buildings[i].outline).distance_to(c) <= 80.0;
-      for (size_t i = 0; i < w.markings.size(); ++i)
-        found += Bbox::of(w.markings[i].line).distance_to(c) <= 80.0;
+      for (const auto& x : b.boxes) found += x.distance_to(c) <= 80.0;
     } else {
-      const auto n = w.near(c, 80.0);
-      found += n.road.size() + n.buildings.size() + n.markings.size();
+      found += b.index.query(c, 80.0).size();
     }
   }
   benchmark::DoNotOptimize(found);
-  state.SetLabel(brute ? "brute force" : "grid index");
+  state.counters["items"] = static_cast<double>(b.boxes.size());
+  state.SetLabel(brute ? "linear scan" : "grid index");
 }
-BENCHMARK(BM_Near80m)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Near80m)->ArgsProduct({{0, 10000, 100000}, {0, 1}})->Unit(benchmark::kMicrosecond);
 
 void BM_LoadUrbanGrid(benchmark::State& state) {
   for (auto _ : state) {

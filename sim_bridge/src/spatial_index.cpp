@@ -63,20 +63,20 @@ void SpatialIndex::insert(int item, const Bbox& box) {
 }
 
 std::vector<int> SpatialIndex::query(Vec2 c, double radius_m) const {
-  std::vector<int> slots;
   if (!(std::fabs(c.x) <= 1e8 && std::fabs(c.y) <= 1e8 && radius_m >= 0.0 && radius_m <= 1e8)) {
     throw Error("SpatialIndex", "query centre beyond +-1e8 m or radius outside [0, 1e8] m");
   }
-  for (int s : large_) {
-    if (boxes_[s].distance_to(c) <= radius_m) slots.push_back(s);
-  }
+  // 0 = not looked at, 1 = hit, 2 = looked at and too far: an item listed in many
+  // cells is tested once, and the hits come out in insertion order without a sort.
+  std::vector<std::uint8_t> state(boxes_.size(), 0);
+  auto test = [&](int s) {
+    if (state[s] == 0) state[s] = boxes_[s].distance_to(c) <= radius_m ? 1 : 2;
+  };
+  for (int s : large_) test(s);
   const double span = 2.0 * radius_m / cell_m_ + 2.0;
   if (span * span > static_cast<double>(boxes_.size())) {
     // A query wider than the index has items: checking every box is cheaper.
-    slots.clear();
-    for (size_t s = 0; s < boxes_.size(); ++s) {
-      if (boxes_[s].distance_to(c) <= radius_m) slots.push_back(static_cast<int>(s));
-    }
+    for (size_t s = 0; s < boxes_.size(); ++s) test(static_cast<int>(s));
   } else {
     const int cx0 = static_cast<int>(std::floor((c.x - radius_m) / cell_m_));
     const int cx1 = static_cast<int>(std::floor((c.x + radius_m) / cell_m_));
@@ -86,18 +86,18 @@ std::vector<int> SpatialIndex::query(Vec2 c, double radius_m) const {
       for (int cy = cy0; cy <= cy1; ++cy) {
         const auto it = cells_.find(key(cx, cy));
         if (it == cells_.end()) continue;
-        for (int s : it->second) {
-          if (boxes_[s].distance_to(c) <= radius_m) slots.push_back(s);
-        }
+        for (int s : it->second) test(s);
       }
     }
   }
-  std::sort(slots.begin(), slots.end());
-  slots.erase(std::unique(slots.begin(), slots.end()), slots.end());
   std::vector<int> out;
-  out.reserve(slots.size());
-  for (int s : slots) out.push_back(items_[s]);
-  std::sort(out.begin(), out.end());
+  bool sorted = true;
+  for (size_t s = 0; s < state.size(); ++s) {
+    if (state[s] != 1) continue;
+    if (!out.empty() && items_[s] < out.back()) sorted = false;
+    out.push_back(items_[s]);
+  }
+  if (!sorted) std::sort(out.begin(), out.end());
   return out;
 }
 
