@@ -68,6 +68,21 @@ TEST(ScenarioManifests, EveryCommittedScenarioLoads) {
   EXPECT_GE(found, 4);
 }
 
+TEST(ScenarioManifests, DegradedUrbanGridCarriesTheConnectivityKnobs) {
+  const ScenarioManifest m = load_scenario(kScenarios + "urban_grid/degraded.yaml");
+  EXPECT_EQ(m.name, "urban_grid_degraded");
+  EXPECT_TRUE(fs::exists(m.sumocfg_path));
+  const YAML::Node c = m.connectivity;
+  EXPECT_EQ(c["loss"]["model"].as<std::string>(), "gilbert_elliott");
+  EXPECT_DOUBLE_EQ(c["loss"]["loss_bad"].as<double>(), 0.6);
+  EXPECT_EQ(c["latency_steps"].as<int>(), 2);
+  EXPECT_EQ(c["budget_bytes_per_step"].as<int>(), 200000);
+  ASSERT_EQ(c["outages"].size(), 2u);
+  EXPECT_EQ(c["outages"][0]["cav"].as<std::string>(), "cav2");
+  EXPECT_EQ(c["outages"][1]["area"].size(), 4u);
+  EXPECT_EQ(c["outages"][1]["end_step"].as<int>(), 450);
+}
+
 TEST(ScenarioManifests, UrbanGridBuildingsMatchTheGenerator) {
   const StaticWorld w = load("urban_grid");
   ScenarioGenConfig c;  // urban_grid/regenerate.sh uses the defaults with seed 42
