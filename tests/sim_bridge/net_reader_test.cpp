@@ -1,6 +1,8 @@
 // .net.xml parsing against the hand-written tests/data/tiny.net.xml (known values).
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <iterator>
 #include <string>
 
 #include "coopsim/common/error.hpp"
@@ -144,4 +146,17 @@ TEST(NetReader, BadShapeAndNumbersAreErrors) {
   EXPECT_NE(error_of("<net><edge id=\"a\"><lane id=\"a_0\" shape=\"0,0 1,0\"/></edge></net>")
                 .find("missing attribute 'index'"),
             std::string::npos);
+}
+
+TEST(NetReader, TruncatedGzipIsAnErrorNotACrash) {
+  std::ifstream in(kData + "tiny.net.xml.gz", std::ios::binary);
+  const std::string gz((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string path = std::string(COOPSIM_BINARY_DIR) + "/truncated.net.xml.gz";
+  std::ofstream(path, std::ios::binary) << gz.substr(0, gz.size() / 2);
+  try {
+    read_net(path);
+    FAIL() << "truncated gzip accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("truncated.net.xml.gz"), std::string::npos) << e.what();
+  }
 }

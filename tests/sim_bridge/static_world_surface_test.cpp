@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 
 #include "coopsim/common/bev_box.hpp"
 #include "coopsim/common/error.hpp"
@@ -142,4 +143,17 @@ TEST(StaticWorldSurface, BadConfigIsAnError) {
   c = {};
   c.index_cell_m = 0.0;
   EXPECT_THROW(load_static_world(kData + "tiny.net.xml", {}, c), Error);
+}
+
+TEST(StaticWorldSurface, SumocfgWithMissingAdditionalFileNamesIt) {
+  const std::string cfg = std::string(COOPSIM_BINARY_DIR) + "/missing_add.sumocfg";
+  std::ofstream(cfg)
+      << "<configuration><input><net-file value=\"" << kData
+      << "tiny.net.xml\"/><additional-files value=\"nope.poly.xml\"/></input></configuration>";
+  try {
+    static_world_from_sumocfg(cfg);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("nope.poly.xml"), std::string::npos) << e.what();
+  }
 }
