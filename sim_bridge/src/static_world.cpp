@@ -81,12 +81,23 @@ StaticWorld build_static_world(RoadNet net, PolyData polys, const StaticWorldCon
     for (int li : e.lanes) {
       const NetLane& l = w.net.lanes[li];
       if (!l.drivable()) continue;
-      w.road.push_back({SurfaceKind::kLane, l.id, buffer_polyline(l.shape, 0.5 * l.width_m)});
+      std::vector<Vec2> outline = buffer_polyline(l.shape, 0.5 * l.width_m);
+      if (!polygon_self_intersects(outline)) {
+        w.road.push_back({SurfaceKind::kLane, l.id, std::move(outline)});
+        continue;
+      }
+      for (auto& piece : buffer_polyline_pieces(l.shape, 0.5 * l.width_m)) {
+        w.road.push_back({SurfaceKind::kLane, l.id, std::move(piece)});
+      }
     }
     if (e.function.empty()) add_markings(w.net, e, config, w.markings);
   }
   for (const NetJunction& j : w.net.junctions) {
     if (j.type == "internal" || j.shape.size() < 3) continue;
+    if (polygon_self_intersects(j.shape)) {
+      w.warnings.push_back(w.net.path + ": junction '" + j.id +
+                           "' shape intersects itself (kept, filled even-odd)");
+    }
     w.road.push_back({SurfaceKind::kJunction, j.id, j.shape});
   }
   for (size_t i = 0; i < w.road.size(); ++i) {

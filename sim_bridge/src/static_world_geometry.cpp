@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "coopsim/common/bev_box.hpp"
 #include "coopsim/sim_bridge/static_world.hpp"
 
 namespace coopsim::sim_bridge {
@@ -60,6 +61,33 @@ std::vector<Vec2> buffer_polyline(const std::vector<Vec2>& line, double half_wid
   // Counter-clockwise: right side forward, left side backward.
   std::vector<Vec2> out = right;
   out.insert(out.end(), left.rbegin(), left.rend());
+  return out;
+}
+
+std::vector<std::vector<Vec2>> buffer_polyline_pieces(const std::vector<Vec2>& raw, double hw) {
+  const std::vector<Vec2> p = dedup(raw);
+  std::vector<std::vector<Vec2>> out;
+  for (size_t i = 0; i + 1 < p.size(); ++i) {
+    const Vec2 n = left_normal(p[i], p[i + 1]);
+    const Vec2 a = p[i], b = p[i + 1];
+    // Counter-clockwise rectangle: right side forward, left side back.
+    out.push_back({{a.x - n.x * hw, a.y - n.y * hw},
+                   {b.x - n.x * hw, b.y - n.y * hw},
+                   {b.x + n.x * hw, b.y + n.y * hw},
+                   {a.x + n.x * hw, a.y + n.y * hw}});
+    if (i == 0) continue;
+    // Bevel wedges at the joint on both sides; the inner one lies inside the overlap.
+    const Vec2 m = left_normal(p[i - 1], p[i]);
+    for (double side : {1.0, -1.0}) {
+      std::vector<Vec2> t{a,
+                          {a.x + side * m.x * hw, a.y + side * m.y * hw},
+                          {a.x + side * n.x * hw, a.y + side * n.y * hw}};
+      const double area = polygon_area(t);
+      if (std::fabs(area) < 1e-9) continue;
+      if (area < 0) std::swap(t[1], t[2]);
+      out.push_back(t);
+    }
+  }
   return out;
 }
 

@@ -136,3 +136,20 @@ TEST(ScenarioManifests, TownIsAnOsmDerivedNet) {
   EXPECT_GE(multi_lane, 2);  // the lanes=4 arm and the two-lane roundabout
   EXPECT_GE(non_convex, 5);  // L, U, T outlines
 }
+
+// The lidar scene triangulates these outlines and the masks fill them even-odd: both
+// need simple polygons (a folded lane would leave a hole in the road).
+TEST(ScenarioManifests, RoadOutlinesAreSimplePolygons) {
+  for (const char* name : {"urban_grid", "intersection", "highway_merge", "town"}) {
+    const StaticWorld w = load(name);
+    int bad = 0;
+    for (const auto& r : w.road) {
+      if (polygon_self_intersects(r.outline)) {
+        ++bad;
+        ADD_FAILURE() << name << ": " << (r.kind == SurfaceKind::kLane ? "lane " : "junction ")
+                      << r.id;
+      }
+    }
+    EXPECT_EQ(bad, 0) << name;
+  }
+}

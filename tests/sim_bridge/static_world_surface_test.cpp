@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <set>
 
 #include "coopsim/common/bev_box.hpp"
 #include "coopsim/common/error.hpp"
@@ -24,8 +25,19 @@ StaticWorld tiny() {
 
 TEST(StaticWorldSurface, PointInRoadAtKnownCoordinates) {
   const StaticWorld w = tiny();
-  // 4 drivable lanes (incl. the internal one) + J1; J0 has a 2-point shape.
-  EXPECT_EQ(w.road.size(), 5u);
+  // 4 drivable lanes (incl. the internal one) + J1; J0 has a 2-point shape. The
+  // internal U-turn (radius ~1.6 m = half its width) would fold: it comes in pieces.
+  std::set<std::string> ids;
+  int uturn_pieces = 0;
+  for (const auto& r : w.road) {
+    ids.insert(r.id);
+    uturn_pieces += r.id == ":J1_0_0";
+    EXPECT_FALSE(polygon_self_intersects(r.outline)) << r.id;
+  }
+  EXPECT_EQ(ids, (std::set<std::string>{"E0_0", "E0_1", "-E0_0", ":J1_0_0", "J1"}));
+  EXPECT_GT(uturn_pieces, 1);
+  EXPECT_EQ(w.road.size(), 4u + uturn_pieces);
+  EXPECT_TRUE(w.on_road({101.0, 0.0}));  // inside the U-turn's fold
   EXPECT_TRUE(w.on_road({50, -4.8}));
   EXPECT_TRUE(w.on_road({50, -6.3}));
   EXPECT_FALSE(w.on_road({50, -6.5}));
@@ -88,7 +100,7 @@ TEST(StaticWorldSurface, SpatialIndexFindsWhatIsNear) {
   // Within 80 m of the road centre: all four buildings, all surfaces and markings.
   n = w.near({50, 0}, 80.0);
   EXPECT_EQ(n.buildings.size(), 4u);
-  EXPECT_EQ(n.road.size(), 5u);
+  EXPECT_EQ(n.road.size(), w.road.size());
   EXPECT_EQ(n.markings.size(), 5u);
   // Far away: nothing.
   n = w.near({1000, 1000}, 80.0);
@@ -155,5 +167,28 @@ TEST(StaticWorldSurface, SumocfgWithMissingAdditionalFileNamesIt) {
     FAIL();
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("nope.poly.xml"), std::string::npos) << e.what();
+  }
+}
+
+TEST(StaticWorldSurface, TightTurnsBecomeSimplePieces) {
+  // A 1 m hook with a 1.6 m half width: the mitred outline folds on the inside.
+  const std::vector<Vec2> hook{{0, 0}, {1, 0}, {1, 1}};
+  EXPECT_TRUE(polygon_self_intersects(buffer_polyline(hook, 1.6)));
+  const auto pieces = buffer_polyline_pieces(hook, 1.6);
+  ASSERT_EQ(pieces.size(), 4u);  // two rectangles + a bevel wedge on each side
+  auto covered = [&](Vec2 p) {
+    for (const auto& q : pieces) {
+      EXPECT_FALSE(polygon_self_intersects(q));
+      EXPECT_GT(polygon_area(q), 0.0);  // counter-clockwise
+      if (point_in_polygon(q, p)) return true;
+    }
+    return false;
+  };
+  for (const Vec2 p :
+       {Vec2{0.5, 0.5}, Vec2{0.9, 0.1}, Vec2{0.2, -1.5}, Vec2{2.5, 0.5}, Vec2{1.0, 2.5}}) {
+    EXPECT_TRUE(covered(p)) << p.x << "," << p.y;
+  }
+  for (const Vec2 p : {Vec2{3.0, 0.5}, Vec2{0.5, -1.7}, Vec2{-1.7, 0.5}, Vec2{1.0, 1.7}}) {
+    EXPECT_FALSE(covered(p)) << p.x << "," << p.y;
   }
 }

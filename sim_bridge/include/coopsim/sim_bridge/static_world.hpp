@@ -16,6 +16,8 @@ namespace coopsim::sim_bridge {
 enum class SurfaceKind { kLane, kJunction };
 
 // A piece of drivable surface: a lane buffered by its width, or a junction shape.
+// Lane outlines are simple polygons (a lane whose outline would fold is split into
+// convex pieces sharing its id), so they can be triangulated and filled directly.
 struct SurfacePolygon {
   SurfaceKind kind = SurfaceKind::kLane;
   std::string id;             // lane or junction id
@@ -78,6 +80,11 @@ StaticWorld static_world_from_sumocfg(const std::string& sumocfg_path,
 
 // Buffers a polyline by half_width_m each side (mitred joins): a lane's outline.
 std::vector<Vec2> buffer_polyline(const std::vector<Vec2>& line, double half_width_m);
+// The same area as simple convex pieces (a rectangle per segment, bevel wedges at the
+// joints): used where the mitred outline would fold (a turn tighter than the half
+// width, e.g. SUMO's internal lanes at a grid corner).
+std::vector<std::vector<Vec2>> buffer_polyline_pieces(const std::vector<Vec2>& line,
+                                                      double half_width_m);
 // The polyline shifted sideways (positive = left of the direction of travel).
 std::vector<Vec2> offset_polyline(const std::vector<Vec2>& line, double offset_m);
 // Pieces of a polyline: on_m painted, off_m gap, starting with paint.
