@@ -185,7 +185,7 @@ TEST(StaticWorldSurface, TightTurnsBecomeSimplePieces) {
     return false;
   };
   for (const Vec2 p :
-       {Vec2{0.5, 0.5}, Vec2{0.9, 0.1}, Vec2{0.2, -1.5}, Vec2{2.5, 0.5}, Vec2{1.0, 2.5}}) {
+       {Vec2{0.5, 0.5}, Vec2{0.9, 0.1}, Vec2{0.2, -1.5}, Vec2{2.5, 0.5}, Vec2{1.5, 0.9}}) {
     EXPECT_TRUE(covered(p)) << p.x << "," << p.y;
   }
   for (const Vec2 p : {Vec2{3.0, 0.5}, Vec2{0.5, -1.7}, Vec2{-1.7, 0.5}, Vec2{1.0, 1.7}}) {
