@@ -7,6 +7,7 @@
 #include "commands.hpp"
 #include "coopsim/common/error.hpp"
 #include "coopsim/common/image.hpp"
+#include "coopsim/sim_bridge/scenario_manifest.hpp"
 #include "coopsim/sim_bridge/seg_masks.hpp"
 #include "coopsim/sim_bridge/seg_vehicles_file.hpp"
 #include "coopsim/sim_bridge/static_world.hpp"
@@ -48,7 +49,7 @@ std::vector<double> parse_numbers(const std::string& text, const std::string& wh
 }
 
 struct RenderArgs {
-  std::string net, out, pose, vehicles;
+  std::string net, scenario, out, pose, vehicles;
   std::vector<std::string> polys;
   sim_bridge::SegConfig seg;
   double m_per_px = 0.25;
@@ -71,7 +72,15 @@ void run_render(const RenderArgs& a) {
     throw UsageError("", e.what());
   }
   if (!(a.m_per_px > 0.0)) throw UsageError("--m-per-px", "must be > 0");
-  sim_bridge::StaticWorld world = sim_bridge::load_static_world(a.net, a.polys);
+  if (a.net.empty() == a.scenario.empty()) {
+    throw UsageError("world render", "give either --net (with --poly) or --scenario");
+  }
+  if (!a.scenario.empty() && !a.polys.empty())
+    throw UsageError("world render", "--poly goes with --net");
+  sim_bridge::StaticWorld world = a.scenario.empty()
+                                      ? sim_bridge::load_static_world(a.net, a.polys)
+                                      : sim_bridge::static_world_from_sumocfg(
+                                            sim_bridge::load_scenario(a.scenario).sumocfg_path);
   for (const auto& w : world.warnings) std::cerr << "coopsim: warning: " << w << "\n";
   std::error_code ec;
   fs::create_directories(a.out, ec);
@@ -110,7 +119,10 @@ void add_world_command(CLI::App& app) {
   auto* render =
       world->add_subcommand("render", "Render the net as a PNG and, with --pose, the BEV masks");
   auto a = std::make_shared<RenderArgs>();
-  render->add_option("--net", a->net, ".net.xml or .net.xml.gz")->required();
+  render->add_option("--net", a->net, ".net.xml or .net.xml.gz");
+  render->add_option(
+      "--scenario", a->scenario,
+      "instead of --net/--poly: a scenario.yaml or .sumocfg (its net and additional files)");
   render->add_option("--poly", a->polys, "polygon file(s) with buildings");
   render->add_option("--out", a->out, "output folder")->required();
   render->add_option("--pose", a->pose, "ego pose X,Y,YAW_DEG (world frame, yaw CCW from east)");
