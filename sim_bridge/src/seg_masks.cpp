@@ -18,6 +18,16 @@ void SegConfig::validate() const {
     throw Error("SegConfig.lane_width_m", "must be in (0, 10]");
 }
 
+SegConfig read_seg_config(YamlReader r) {
+  SegConfig c;
+  r.get("extent_m", c.extent_m, 1e-3, 10000.0);
+  r.get("size_px", c.size_px, 1, 8192);
+  r.get("lane_width_m", c.lane_width_m, 1e-3, 10.0);
+  r.get("lane_dashed", c.lane_dashed);
+  r.finish();
+  return c;
+}
+
 int BevMask::count() const {
   return static_cast<int>(std::count(cells.begin(), cells.end(), 1));
 }

@@ -134,6 +134,12 @@ std::vector<std::vector<Vec2>> StaticWorld::marking_polygons(const std::vector<i
   return out;
 }
 
+std::vector<std::vector<Vec2>> StaticWorld::marking_polygons() const {
+  std::vector<int> all(markings.size());
+  for (size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
+  return marking_polygons(all);
+}
+
 Bbox StaticWorld::bounds() const {
   std::vector<Vec2> pts;
   for (const auto& r : road) pts.insert(pts.end(), r.outline.begin(), r.outline.end());

@@ -138,3 +138,23 @@ TEST(SegMasks, ConfigurableGridAndBadConfig) {
   cfg.size_px = 0;
   EXPECT_THROW(render_seg_masks(w, ego, {}, cfg), Error);
 }
+
+TEST(SegMasks, ConfigFromYamlWithLimits) {
+  SegConfig c = read_seg_config(
+      YamlReader::load_string("{extent_m: 64, size_px: 128, lane_dashed: false}", "t.yaml"));
+  EXPECT_DOUBLE_EQ(c.extent_m, 64.0);
+  EXPECT_EQ(c.size_px, 128);
+  EXPECT_DOUBLE_EQ(c.lane_width_m, 0.2);
+  EXPECT_FALSE(c.lane_dashed);
+  EXPECT_THROW(read_seg_config(YamlReader::load_string("{size_px: 0}", "t.yaml")), Error);
+  EXPECT_THROW(read_seg_config(YamlReader::load_string("{size: 10}", "t.yaml")), Error);  // typo
+  // Continuous lane lines paint more cells than dashes.
+  const StaticWorld w = tiny();
+  Pose ego;
+  ego.x_m = 50.0;
+  SegConfig solid;
+  solid.lane_dashed = false;
+  EXPECT_GT(render_seg_masks(w, ego, {}, solid).lane.count(),
+            render_seg_masks(w, ego, {}).lane.count());
+  EXPECT_EQ(w.marking_polygons().size(), 4u + 12u);  // four solid lines + 12 dashes
+}

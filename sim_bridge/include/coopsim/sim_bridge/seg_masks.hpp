@@ -9,6 +9,7 @@
 #include "coopsim/common/bev_grid.hpp"
 #include "coopsim/common/geometry.hpp"
 #include "coopsim/common/image.hpp"
+#include "coopsim/common/yaml_config.hpp"
 #include "coopsim/sim_bridge/static_world.hpp"
 
 namespace coopsim::sim_bridge {
@@ -20,6 +21,10 @@ struct SegConfig {
   bool lane_dashed = true;    // paint dashes as dashes (false: continuous lines)
   void validate() const;      // throws coopsim::Error("SegConfig", ...)
 };
+
+// Reads a `{extent_m, size_px, lane_width_m, lane_dashed}` block (all optional, limits
+// as in validate(); unknown keys rejected), e.g. the server's segmentation config.
+SegConfig read_seg_config(YamlReader reader);
 
 struct BevMask {
   BevGrid grid;

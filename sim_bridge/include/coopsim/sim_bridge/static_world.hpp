@@ -62,6 +62,7 @@ struct StaticWorld {
   bool on_road(Vec2 p) const;
   // Painted outline polygons of the markings near a point (for lidar labels).
   std::vector<std::vector<Vec2>> marking_polygons(const std::vector<int>& marking_ids) const;
+  std::vector<std::vector<Vec2>> marking_polygons() const;  // every marking
   Bbox bounds() const;
 
   SpatialIndex road_index{20.0}, marking_index{20.0}, building_index{20.0};
