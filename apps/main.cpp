@@ -19,6 +19,8 @@ int main(int argc, char** argv) {
 
   coopsim::cli::add_version_command(app);
   coopsim::cli::add_eval_command(app);
+  coopsim::cli::add_world_command(app);
+  coopsim::cli::add_scenario_command(app);
 
   try {
     app.parse(argc, argv);  // subcommand callbacks run inside parse
