@@ -1,0 +1,47 @@
+#pragma once
+// A DDS domain participant (RAII), the process's door to one coopsim DDS domain.
+//
+// Error model: creating DDS entities is fatal when it fails (coopsim::Error with the
+// DDS return code text); received samples are never trusted (see validation.hpp).
+//
+// Networking: the default config works on one host for up to 64 agents: the loopback
+// interface declared multicast="true" (Linux `lo` has no MULTICAST flag, and without the
+// declaration Cyclone falls back to unicast discovery limited to 10 participants).
+// Across hosts, name an interface (e.g. "eth0") and/or a peer list.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace coopsim::comm {
+
+struct ParticipantConfig {
+  uint32_t domain_id = 0;             // 0..232
+  std::string interface_name = "lo";  // empty: Cyclone picks the default interface
+  bool multicast = true;              // SPDP discovery over multicast on the interface
+  std::vector<std::string> peers;     // unicast discovery peers (addresses or host names)
+  uint32_t max_participants = 64;     // per host when discovering via unicast peers
+  bool large_samples = true;          // 64 KB datagrams + 8 MB socket buffers (features)
+};
+
+// The Cyclone XML configuration for `config` (exposed for tests and `--print-config`).
+std::string cyclone_config_xml(const ParticipantConfig& config);
+
+// Validates ranges; throws coopsim::Error naming `where` and the field.
+void check_participant_config(const ParticipantConfig& config, const std::string& where);
+
+class Participant {
+ public:
+  explicit Participant(const ParticipantConfig& config = {});
+  ~Participant();
+  Participant(const Participant&) = delete;
+  Participant& operator=(const Participant&) = delete;
+
+  int32_t handle() const { return participant_; }  // dds_entity_t
+  uint32_t domain_id() const { return domain_id_; }
+
+ private:
+  int32_t participant_ = 0;
+  uint32_t domain_id_ = 0;
+};
+
+}  // namespace coopsim::comm
