@@ -5,6 +5,7 @@
 #include <chrono>
 
 #include "coopsim/comm/endpoint.hpp"
+#include "coopsim/common/error.hpp"
 #include "test_messages.hpp"
 
 using namespace coopsim::comm;
@@ -46,4 +47,134 @@ TEST(CommRoundTrip, FeaturesSmallAndLarge) {
     const FeatureMsg got = round_trip(a, b, sent);
     expect_features_eq(got, sent);
   }
+}
+
+TEST(CommRoundTrip, World) {
+  Participant a(domain(102)), b(domain(102));
+  WorldMsg sent;
+  sent.step = 77;
+  sent.sim_time_s = 7.7;
+  sent.vehicles.push_back({"veh_0", "passenger", {1, 2, 3, 0.5, 0.01}, 13.9, 4.5, 1.8, 1.5, true});
+  sent.vehicles.push_back({"bus_12", "bus", {-100.25, 40, 0, -3.0, 0}, 8.0, 12, 2.5, 3.2, false});
+  const WorldMsg got = round_trip(a, b, sent);
+  EXPECT_EQ(got.step, 77);
+  EXPECT_EQ(got.sim_time_s, 7.7);
+  ASSERT_EQ(got.vehicles.size(), 2u);
+  for (size_t i = 0; i < 2; ++i) {
+    const auto &g = got.vehicles[i], &s = sent.vehicles[i];
+    EXPECT_EQ(g.id, s.id);
+    EXPECT_EQ(g.type, s.type);
+    expect_pose_eq(g.pose, s.pose);
+    EXPECT_EQ(g.speed_mps, s.speed_mps);
+    EXPECT_EQ(g.length_m, s.length_m);
+    EXPECT_EQ(g.width_m, s.width_m);
+    EXPECT_EQ(g.height_m, s.height_m);
+    EXPECT_EQ(g.is_cav, s.is_cav);
+  }
+}
+
+TEST(CommRoundTrip, PerceptionControlReady) {
+  Participant a(domain(103)), b(domain(103));
+  PerceptionMsg p;
+  p.agent = "cav_1";
+  p.step = 9;
+  p.boxes = {{1, 2, 0.8f, 4.5f, 1.8f, 1.5f, 0.3f, 0.9f},
+             {-5, 6, 0.7f, 3.9f, 1.6f, 1.56f, -1, 0.26f}};
+  p.segmentation = {{0, 2, 3, {1, 2, 3}}, {2, 256, 256, {65536}}};
+  p.partners_used = {"cav_2", "cav_5"};
+  p.bytes_in = 123456789012ull;
+  p.bytes_out = 42;
+  p.timings = {{"lidar", 3.5}, {"encoder", 20.25}};
+  const PerceptionMsg g = round_trip(a, b, p);
+  EXPECT_EQ(g.agent, p.agent);
+  EXPECT_EQ(g.step, p.step);
+  ASSERT_EQ(g.boxes.size(), 2u);
+  for (size_t i = 0; i < 2; ++i) expect_box_eq(g.boxes[i], p.boxes[i]);
+  ASSERT_EQ(g.segmentation.size(), 2u);
+  for (size_t i = 0; i < 2; ++i) {
+    EXPECT_EQ(g.segmentation[i].class_id, p.segmentation[i].class_id);
+    EXPECT_EQ(g.segmentation[i].rows, p.segmentation[i].rows);
+    EXPECT_EQ(g.segmentation[i].cols, p.segmentation[i].cols);
+    EXPECT_EQ(g.segmentation[i].runs, p.segmentation[i].runs);
+  }
+  EXPECT_EQ(g.partners_used, p.partners_used);
+  EXPECT_EQ(g.bytes_in, p.bytes_in);
+  EXPECT_EQ(g.bytes_out, p.bytes_out);
+  ASSERT_EQ(g.timings.size(), 2u);
+  EXPECT_EQ(g.timings[1].stage, "encoder");
+  EXPECT_EQ(g.timings[1].ms, 20.25);
+
+  const ControlMsg c = round_trip(a, b, ControlMsg{"cav_1", 10, 12.5});
+  EXPECT_EQ(c.agent, "cav_1");
+  EXPECT_EQ(c.step, 10);
+  EXPECT_EQ(c.speed_mps, 12.5);
+  const ReadyMsg r = round_trip(a, b, ReadyMsg{"cav_3", 11});
+  EXPECT_EQ(r.agent, "cav_3");
+  EXPECT_EQ(r.step, 11);
+}
+
+TEST(CommRoundTrip, PointsAndBoxes) {
+  Participant a(domain(104)), b(domain(104));
+  PointsMsg pts;
+  pts.agent = "cav_4";
+  pts.step = 5;
+  pts.pose = {3, 4, 1.9, 0.1, 0};
+  for (int i = 0; i < 20000; ++i) {  // 240 KB of coordinates
+    pts.x_m.push_back(0.01f * i);
+    pts.y_m.push_back(-0.02f * i);
+    pts.z_m.push_back(1.0f + i % 7);
+  }
+  const PointsMsg g = round_trip(a, b, pts);
+  EXPECT_EQ(g.agent, pts.agent);
+  EXPECT_EQ(g.step, pts.step);
+  expect_pose_eq(g.pose, pts.pose);
+  EXPECT_EQ(g.x_m, pts.x_m);
+  EXPECT_EQ(g.y_m, pts.y_m);
+  EXPECT_EQ(g.z_m, pts.z_m);
+
+  BoxesMsg bx{"cav_4", 6, {1, 1, 0, 0.2, 0}, {{1, 2, 3, 4, 5, 6, 0.5f, 0.75f}}};
+  const BoxesMsg gb = round_trip(a, b, bx);
+  EXPECT_EQ(gb.agent, bx.agent);
+  EXPECT_EQ(gb.step, 6);
+  expect_pose_eq(gb.pose, bx.pose);
+  ASSERT_EQ(gb.boxes.size(), 1u);
+  expect_box_eq(gb.boxes[0], bx.boxes[0]);
+}
+
+TEST(CommRoundTrip, TopicNamesAreTheInterface) {
+  EXPECT_STREQ(topic_spec(Topic::world).name, "coopsim_world");
+  EXPECT_STREQ(topic_spec(Topic::features).name, "coopsim_features");
+  EXPECT_STREQ(topic_spec(Topic::perception).name, "coopsim_perception");
+  EXPECT_STREQ(topic_spec(Topic::control).name, "coopsim_control");
+  EXPECT_STREQ(topic_spec(Topic::ready).name, "coopsim_ready");
+  EXPECT_STREQ(topic_spec(Topic::points).name, "coopsim_points");
+  EXPECT_STREQ(topic_spec(Topic::boxes).name, "coopsim_boxes");
+  for (const auto& t : kTopics) EXPECT_EQ(t.qos.reliability, Reliability::reliable) << t.name;
+}
+
+TEST(CommParticipant, BadConfigIsAnError) {
+  ParticipantConfig c;
+  c.domain_id = 233;
+  EXPECT_THROW({ Participant p(c); }, coopsim::Error);
+  c.domain_id = 105;
+  c.peers = {"bad\"peer"};
+  EXPECT_THROW({ Participant p(c); }, coopsim::Error);
+  // A second participant of the same domain with a different config is refused.
+  Participant ok(domain(106));
+  ParticipantConfig other = domain(106);
+  other.multicast = false;
+  EXPECT_THROW({ Participant p(other); }, coopsim::Error);
+}
+
+TEST(CommParticipant, ConfigXmlDeclaresLoopbackMulticastAndPeers) {
+  ParticipantConfig c;
+  const std::string xml = cyclone_config_xml(c);
+  EXPECT_NE(xml.find("<NetworkInterface name=\"lo\" multicast=\"true\"/>"), std::string::npos);
+  EXPECT_NE(xml.find("<MaxAutoParticipantIndex>63</MaxAutoParticipantIndex>"), std::string::npos);
+  c.interface_name = "eth0";
+  c.multicast = false;
+  c.peers = {"10.0.0.2", "host-b"};
+  const std::string x2 = cyclone_config_xml(c);
+  EXPECT_NE(x2.find("<AllowMulticast>false</AllowMulticast>"), std::string::npos);
+  EXPECT_NE(x2.find("<Peer address=\"10.0.0.2\"/><Peer address=\"host-b\"/>"), std::string::npos);
 }
