@@ -144,6 +144,14 @@ Result validate(const FeatureMsg& m, const ValidationContext& ctx, const Validat
   return std::nullopt;
 }
 
+std::set<std::string> cav_ids(const WorldMsg& world) {
+  std::set<std::string> ids;
+  for (const auto& v : world.vehicles) {
+    if (v.is_cav) ids.insert(v.id);
+  }
+  return ids;
+}
+
 const std::string& sender_of(const WorldMsg&) {
   static const std::string kBridge;
   return kBridge;

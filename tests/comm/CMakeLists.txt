@@ -1,1 +1,6 @@
-coopsim_add_test_suite(NAME comm LIBS coopsim_comm TIMEOUT 60)
+coopsim_add_test_suite(NAME comm LIBS coopsim_comm spdlog::spdlog TIMEOUT 60)
+# A second process for the cross-process round trip (comm_process_test.cpp).
+add_executable(comm_echo comm_echo.cpp)
+target_compile_options(comm_echo PRIVATE ${COOPSIM_WARNINGS})
+target_link_libraries(comm_echo PRIVATE coopsim_comm)
+add_dependencies(tests_comm comm_echo)

@@ -54,6 +54,9 @@ struct ValidationContext {
   const std::set<std::string>* known_senders = nullptr;
 };
 
+// The ids of the CAVs in a world sample: the known senders of that step.
+std::set<std::string> cav_ids(const WorldMsg& world);
+
 // Payload bytes of a message as serialized (XCDR1: 4-byte encapsulation header, each
 // primitive aligned to its size), i.e. the bytes on the wire minus RTPS headers.
 size_t wire_bytes(const FeatureMsg& m);

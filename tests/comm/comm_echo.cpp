@@ -1,0 +1,44 @@
+// Test helper process: echoes every coopsim_features sample it receives back on the
+// same topic with sender "echo" (other fields untouched), so a test can check a round
+// trip between two processes over the real loopback network, not in-process delivery.
+//   comm_echo <domain_id> <count> <timeout_s>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+
+#include "coopsim/comm/endpoint.hpp"
+
+using namespace coopsim::comm;
+
+int main(int argc, char** argv) {
+  if (argc != 4) {
+    std::fprintf(stderr, "usage: comm_echo <domain_id> <count> <timeout_s>\n");
+    return 2;
+  }
+  try {
+    ParticipantConfig cfg;
+    cfg.domain_id = static_cast<uint32_t>(std::atoi(argv[1]));
+    const int count = std::atoi(argv[2]);
+    const auto deadline = Clock::now() + std::chrono::seconds(std::atoi(argv[3]));
+    Participant p(cfg);
+    Reader<FeatureMsg> reader(p);
+    Writer<FeatureMsg> writer(p);
+    std::vector<FeatureMsg> got;
+    int echoed = 0;
+    while (echoed < count && Clock::now() < deadline) {
+      reader.wait(std::chrono::milliseconds(50));
+      got.clear();
+      reader.take_all(got);
+      for (auto& m : got) {
+        if (m.sender == "echo") continue;  // our own samples come back too
+        m.sender = "echo";
+        writer.write(m);
+        ++echoed;
+      }
+    }
+    return echoed == count ? 0 : 1;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "comm_echo: %s\n", e.what());
+    return 1;
+  }
+}
