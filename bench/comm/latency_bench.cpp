@@ -79,9 +79,10 @@ pid_t spawn(const std::vector<std::string>& args, bool quiet) {
   return pid;
 }
 
-int run_pong(uint32_t domain, int seconds) {
+int run_pong(uint32_t domain, int seconds, bool ignore_own) {
   ParticipantConfig cfg;
   cfg.domain_id = domain;
+  cfg.ignore_own_samples = ignore_own;
   Participant p(cfg);
   Reader<FeatureMsg> reader(p);
   Writer<FeatureMsg> writer(p);
@@ -101,15 +102,20 @@ int run_pong(uint32_t domain, int seconds) {
   return 1;
 }
 
-Stats run_ping(uint32_t domain, size_t bytes, double seconds, const std::string& self) {
-  const pid_t pong =
-      spawn({self, "--pong", std::to_string(domain), std::to_string(int(seconds) + 20)}, false);
+Stats run_ping(uint32_t domain, size_t bytes, double seconds, const std::string& self,
+               bool ignore_own) {
+  const pid_t pong = spawn({self, "--pong", std::to_string(domain),
+                            std::to_string(int(seconds) + 20), ignore_own ? "1" : "0"},
+                           false);
   ParticipantConfig cfg;
   cfg.domain_id = domain;
+  cfg.ignore_own_samples = ignore_own;
+  // Without ignore_own_samples our own reader and writer match as well.
+  const uint32_t matches = ignore_own ? 1 : 2;
   Participant p(cfg);
   Reader<FeatureMsg> reader(p);
   Writer<FeatureMsg> writer(p);
-  if (!writer.wait_for_readers(2, 10s) || !reader.wait_for_writers(2, 10s)) {
+  if (!writer.wait_for_readers(matches, 10s) || !reader.wait_for_writers(matches, 10s)) {
     std::fprintf(stderr, "pong process did not match\n");
     std::exit(1);
   }
@@ -198,8 +204,8 @@ void print(const char* name, const Stats& s) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc >= 4 && std::string(argv[1]) == "--pong") {
-    return run_pong(uint32_t(std::atoi(argv[2])), std::atoi(argv[3]));
+  if (argc == 5 && std::string(argv[1]) == "--pong") {
+    return run_pong(uint32_t(std::atoi(argv[2])), std::atoi(argv[3]), argv[4][0] == '1');
   }
   size_t bytes = 106172;
   double seconds = 3;
@@ -223,13 +229,19 @@ int main(int argc, char** argv) {
       "one-way latency, coopsim_features of %zu wire bytes (%zu cells x 16 ch fp16), "
       "loopback, 2 processes, %.0f s each\n",
       wire, probe.cell_indices.size(), seconds);
-  const Stats ours = run_ping(domain, bytes, seconds, "/proc/self/exe");
-  const Stats ref = run_ddsperf(domain + 1, wire, seconds);
-  print("comm Writer/Reader", ours);
+  const Stats shared = run_ping(domain, bytes, seconds, "/proc/self/exe", false);
+  const Stats own = run_ping(domain + 1, bytes, seconds, "/proc/self/exe", true);
+  const Stats ref = run_ddsperf(domain + 2, wire, seconds);
+  print("comm, own samples heard", shared);
+  print("comm, ignore_own_samples", own);
   print("ddsperf ping/pong (KS)", ref);
   if (ref.mean_us > 0 && ref.median_us > 0) {
-    std::printf("  ratio comm/ddsperf: mean %.2f  median %.2f\n", ours.mean_us / ref.mean_us,
-                ours.median_us / ref.median_us);
+    // ddsperf ignores its own participant's samples: the like-for-like row is the second.
+    std::printf("  ratio comm(ignore_own_samples)/ddsperf: mean %.2f  median %.2f  p90 %.2f\n",
+                own.mean_us / ref.mean_us, own.median_us / ref.median_us, own.p90_us / ref.p90_us);
+    std::printf("  ratio comm(own samples heard)/ddsperf:  mean %.2f  median %.2f  p90 %.2f\n",
+                shared.mean_us / ref.mean_us, shared.median_us / ref.median_us,
+                shared.p90_us / ref.p90_us);
   }
   return 0;
 }

@@ -40,7 +40,7 @@ bool wait_matched(Get get, uint32_t n, std::chrono::milliseconds timeout) {
 template <class Msg>
 Writer<Msg>::Writer(Participant& p) {
   topic_ = create_topic<Msg>(p);
-  const auto qos = detail::make_qos(topic_spec(TopicOf<Msg>::value).qos);
+  const auto qos = detail::make_qos(topic_spec(TopicOf<Msg>::value).qos, p.ignore_own_samples());
   writer_ = detail::dds_entity(dds_create_writer(p.handle(), topic_, qos.get(), nullptr),
                                "create_writer", topic_name<Msg>());
 }
@@ -75,7 +75,7 @@ bool Writer<Msg>::wait_for_readers(uint32_t n, std::chrono::milliseconds timeout
 template <class Msg>
 Reader<Msg>::Reader(Participant& p) {
   topic_ = create_topic<Msg>(p);
-  const auto qos = detail::make_qos(topic_spec(TopicOf<Msg>::value).qos);
+  const auto qos = detail::make_qos(topic_spec(TopicOf<Msg>::value).qos, p.ignore_own_samples());
   reader_ = detail::dds_entity(dds_create_reader(p.handle(), topic_, qos.get(), nullptr),
                                "create_reader", topic_name<Msg>());
   waitset_ = detail::dds_entity(dds_create_waitset(p.handle()), "create_waitset");

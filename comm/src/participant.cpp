@@ -97,7 +97,8 @@ std::string cyclone_config_xml(const ParticipantConfig& c) {
   return x.str();
 }
 
-Participant::Participant(const ParticipantConfig& config) : domain_id_(config.domain_id) {
+Participant::Participant(const ParticipantConfig& config)
+    : domain_id_(config.domain_id), ignore_own_samples_(config.ignore_own_samples) {
   check_participant_config(config, "comm participant");
   acquire_domain(config.domain_id, cyclone_config_xml(config));
   const dds_entity_t p = dds_create_participant(config.domain_id, nullptr, nullptr);

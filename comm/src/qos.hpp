@@ -13,7 +13,7 @@ struct QosDeleter {
 };
 using QosPtr = std::unique_ptr<dds_qos_t, QosDeleter>;
 
-inline QosPtr make_qos(const QosProfile& p) {
+inline QosPtr make_qos(const QosProfile& p, bool ignore_own_samples) {
   QosPtr q(dds_create_qos());
   const dds_duration_t block_ns = static_cast<dds_duration_t>(p.max_blocking_s * 1e9);
   if (p.reliability == Reliability::reliable) {
@@ -29,6 +29,9 @@ inline QosPtr make_qos(const QosProfile& p) {
   } else {
     dds_qset_history(q.get(), DDS_HISTORY_KEEP_LAST, p.depth);
   }
+  // A participant's readers skip its own writers' samples when asked: an agent never
+  // needs its own features, and each local delivery copies a 100 KB sample.
+  if (ignore_own_samples) dds_qset_ignorelocal(q.get(), DDS_IGNORELOCAL_PARTICIPANT);
   return q;
 }
 

@@ -1,10 +1,14 @@
 // Test helper process: echoes every coopsim_features sample it receives back on the
-// same topic with sender "echo" (other fields untouched), so a test can check a round
-// trip between two processes over the real loopback network, not in-process delivery.
+// same topic with sender "echo_<pid>" (other fields untouched), so a test can check a
+// round trip between processes over the real loopback network, not in-process delivery.
+// Samples from other echo processes are not echoed.
 //   comm_echo <domain_id> <count> <timeout_s>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <string>
+
+#include <unistd.h>
 
 #include "coopsim/comm/endpoint.hpp"
 
@@ -24,14 +28,15 @@ int main(int argc, char** argv) {
     Reader<FeatureMsg> reader(p);
     Writer<FeatureMsg> writer(p);
     std::vector<FeatureMsg> got;
+    const std::string me = "echo_" + std::to_string(getpid());
     int echoed = 0;
     while (echoed < count && Clock::now() < deadline) {
       reader.wait(std::chrono::milliseconds(50));
       got.clear();
       reader.take_all(got);
       for (auto& m : got) {
-        if (m.sender == "echo") continue;  // our own samples come back too
-        m.sender = "echo";
+        if (m.sender.rfind("echo_", 0) == 0) continue;  // echoes, ours included
+        m.sender = me;
         writer.write(m);
         ++echoed;
       }

@@ -1,10 +1,12 @@
-// Two processes over real loopback DDS (the default multicast-on-lo config): a feature
-// message, including a 106 KB one, comes back from a separate echo process intact.
+// Several processes over real loopback DDS (the default multicast-on-lo config): feature
+// messages, including a 106 KB one, come back intact from separate echo processes, and
+// more than the 10 processes unicast-only loopback discovery allows find each other.
 #include <gtest/gtest.h>
 #include <spawn.h>
 #include <sys/wait.h>
 
 #include <chrono>
+#include <map>
 #include <string>
 
 #include "coopsim/comm/endpoint.hpp"
@@ -16,47 +18,98 @@ using namespace std::chrono_literals;
 
 extern char** environ;
 
-TEST(CommProcess, FeaturesRoundTripThroughAnotherProcess) {
-  const std::string exe = std::string(COOPSIM_BINARY_DIR) + "/bin/comm_echo";
-  const std::string domain = "110", count = "3", timeout_s = "8";
-  char* argv[] = {const_cast<char*>(exe.c_str()), const_cast<char*>(domain.c_str()),
-                  const_cast<char*>(count.c_str()), const_cast<char*>(timeout_s.c_str()), nullptr};
-  pid_t pid = 0;
-  ASSERT_EQ(posix_spawn(&pid, exe.c_str(), nullptr, nullptr, argv, environ), 0) << exe;
+namespace {
 
+pid_t spawn_echo(uint32_t domain, int count, int timeout_s) {
+  const std::string exe = std::string(COOPSIM_BINARY_DIR) + "/bin/comm_echo";
+  const std::string d = std::to_string(domain), c = std::to_string(count),
+                    t = std::to_string(timeout_s);
+  char* argv[] = {const_cast<char*>(exe.c_str()), const_cast<char*>(d.c_str()),
+                  const_cast<char*>(c.c_str()), const_cast<char*>(t.c_str()), nullptr};
+  pid_t pid = 0;
+  EXPECT_EQ(posix_spawn(&pid, exe.c_str(), nullptr, nullptr, argv, environ), 0) << exe;
+  return pid;
+}
+
+bool exited_ok(pid_t pid) {
+  int status = 0;
+  return waitpid(pid, &status, 0) == pid && WIFEXITED(status) && WEXITSTATUS(status) == 0;
+}
+
+bool is_echo(const FeatureMsg& m) {
+  return m.sender.rfind("echo_", 0) == 0;
+}
+
+}  // namespace
+
+TEST(CommProcess, FeaturesRoundTripThroughAnotherProcess) {
+  const pid_t pid = spawn_echo(110, 3, 8);
   ParticipantConfig cfg;
   cfg.domain_id = 110;
+  cfg.ignore_own_samples = true;
   Participant p(cfg);
   Reader<FeatureMsg> reader(p);
   Writer<FeatureMsg> writer(p);
-  // Our own reader matches too: wait for the echo's reader and writer as well.
-  ASSERT_TRUE(writer.wait_for_readers(2, 8s));
-  ASSERT_TRUE(reader.wait_for_writers(2, 8s));
+  ASSERT_TRUE(writer.wait_for_readers(1, 8s));
+  ASSERT_TRUE(reader.wait_for_writers(1, 8s));
 
   // 2944 cells x (16 channels x fp16 + index): the ~106 KB message of the benchmark.
   const std::vector<FeatureMsg> sent = {
       make_features("cav_1", 1, 10), make_features("cav_1", 2, 2944), make_features("cav_2", 3, 0)};
   std::vector<FeatureMsg> echoes;
-  for (const auto& m : sent) {
-    writer.write(m);
+  for (size_t i = 0; i < sent.size(); ++i) {
+    writer.write(sent[i]);
     const auto deadline = Clock::now() + 5s;
     std::vector<FeatureMsg> got;
-    while (echoes.size() < size_t(&m - &sent[0]) + 1 && Clock::now() < deadline) {
+    while (echoes.size() <= i && Clock::now() < deadline) {
       reader.wait(50ms);
       got.clear();
       reader.take_all(got);
       for (auto& g : got) {
-        if (g.sender == "echo") echoes.push_back(std::move(g));
+        if (is_echo(g)) echoes.push_back(std::move(g));
       }
     }
   }
   ASSERT_EQ(echoes.size(), sent.size());
+  const std::string echo_name = "echo_" + std::to_string(pid);
   for (size_t i = 0; i < sent.size(); ++i) {
     FeatureMsg expect = sent[i];
-    expect.sender = "echo";
+    expect.sender = echo_name;
     expect_features_eq(echoes[i], expect);
   }
-  int status = 0;
-  ASSERT_EQ(waitpid(pid, &status, 0), pid);
-  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+  EXPECT_TRUE(exited_ok(pid));
+}
+
+TEST(CommProcess, TwelveProcessesDiscoverEachOtherOnLoopback) {
+  constexpr int kEchoes = 11;  // + this process = 12 participants, over the unicast 10
+  std::vector<pid_t> pids;
+  for (int i = 0; i < kEchoes; ++i) pids.push_back(spawn_echo(111, 1, 9));
+  ParticipantConfig cfg;
+  cfg.domain_id = 111;
+  cfg.ignore_own_samples = true;
+  Participant p(cfg);
+  Reader<FeatureMsg> reader(p);
+  Writer<FeatureMsg> writer(p);
+  ASSERT_TRUE(writer.wait_for_readers(kEchoes, 8s)) << writer.matched_readers();
+  ASSERT_TRUE(reader.wait_for_writers(kEchoes, 8s));
+  writer.write(make_features("cav_1", 1, 100));
+  std::map<std::string, FeatureMsg> echoes;  // one per echo process
+  std::vector<FeatureMsg> got;
+  const auto deadline = Clock::now() + 5s;
+  while (echoes.size() < size_t(kEchoes) && Clock::now() < deadline) {
+    reader.wait(50ms);
+    got.clear();
+    reader.take_all(got);
+    for (auto& g : got) {
+      if (is_echo(g)) echoes[g.sender] = std::move(g);
+    }
+  }
+  EXPECT_EQ(echoes.size(), size_t(kEchoes));
+  for (pid_t pid : pids) {
+    ASSERT_TRUE(echoes.count("echo_" + std::to_string(pid))) << pid;
+    FeatureMsg expect = make_features("cav_1", 1, 100);
+    expect.sender = "echo_" + std::to_string(pid);
+    expect_features_eq(echoes["echo_" + std::to_string(pid)], expect);
+    EXPECT_TRUE(exited_ok(pid));
+  }
 }

@@ -178,3 +178,33 @@ TEST(CommParticipant, ConfigXmlDeclaresLoopbackMulticastAndPeers) {
   EXPECT_NE(x2.find("<AllowMulticast>false</AllowMulticast>"), std::string::npos);
   EXPECT_NE(x2.find("<Peer address=\"10.0.0.2\"/><Peer address=\"host-b\"/>"), std::string::npos);
 }
+
+TEST(CommParticipant, IgnoreOwnSamplesSkipsOnlyThisParticipantsWriters) {
+  ParticipantConfig quiet = domain(107);
+  quiet.ignore_own_samples = true;
+  Participant a(quiet), b(domain(107));
+  Reader<ReadyMsg> own_reader(a), other_reader(b);
+  Writer<ReadyMsg> writer(a);
+  ASSERT_TRUE(writer.wait_for_readers(1, 5s));
+  ASSERT_TRUE(other_reader.wait_for_writers(1, 5s));
+  writer.write(ReadyMsg{"cav_1", 3});
+  std::vector<ReadyMsg> got;
+  ASSERT_TRUE(other_reader.wait(5s));
+  other_reader.take_all(got);
+  ASSERT_EQ(got.size(), 1u);
+  // The other participant's copy has arrived; the own reader got nothing, and never
+  // matched the own writer.
+  EXPECT_FALSE(own_reader.wait(200ms));
+  EXPECT_EQ(own_reader.take_all(got), 0u);
+  EXPECT_EQ(writer.matched_readers(), 1u);
+  // Without the option a participant hears its own writers.
+  Reader<ReadyMsg> b_reader(b);
+  Writer<ReadyMsg> b_writer(b);
+  ASSERT_TRUE(b_writer.wait_for_readers(3, 5s));  // b's two readers and a's one
+  b_writer.write(ReadyMsg{"cav_2", 4});
+  got.clear();
+  ASSERT_TRUE(b_reader.wait(5s));
+  b_reader.take_all(got);
+  ASSERT_EQ(got.size(), 1u);
+  EXPECT_EQ(got[0].agent, "cav_2");
+}

@@ -21,6 +21,11 @@ struct ParticipantConfig {
   std::vector<std::string> peers;     // unicast discovery peers (addresses or host names)
   uint32_t max_participants = 64;     // per host when discovering via unicast peers
   bool large_samples = true;          // 64 KB datagrams + 8 MB socket buffers (features)
+  // Readers of this participant skip samples from its own writers. Leave false when
+  // several agents share one participant (they must hear each other); set true for a
+  // participant per agent: it saves delivering (copying, deserializing) every own
+  // 100 KB feature sample locally (bench_comm_latency shows both modes).
+  bool ignore_own_samples = false;
 };
 
 // The Cyclone XML configuration for `config` (exposed for tests and `--print-config`).
@@ -38,10 +43,12 @@ class Participant {
 
   int32_t handle() const { return participant_; }  // dds_entity_t
   uint32_t domain_id() const { return domain_id_; }
+  bool ignore_own_samples() const { return ignore_own_samples_; }
 
  private:
   int32_t participant_ = 0;
   uint32_t domain_id_ = 0;
+  bool ignore_own_samples_ = false;
 };
 
 }  // namespace coopsim::comm
