@@ -24,6 +24,13 @@ inline QosPtr make_qos(const QosProfile& p, bool ignore_own_samples) {
   dds_qset_durability(q.get(), p.durability == Durability::transient_local
                                    ? DDS_DURABILITY_TRANSIENT_LOCAL
                                    : DDS_DURABILITY_VOLATILE);
+  if (p.durability == Durability::transient_local) {
+    // What a late joiner gets is the durability-service history (Cyclone's default is
+    // keep-last 1), so it follows the topic's own history.
+    dds_qset_durability_service(
+        q.get(), 0, p.history == History::keep_all ? DDS_HISTORY_KEEP_ALL : DDS_HISTORY_KEEP_LAST,
+        p.depth, DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED);
+  }
   if (p.history == History::keep_all) {
     dds_qset_history(q.get(), DDS_HISTORY_KEEP_ALL, 0);
   } else {

@@ -208,3 +208,25 @@ TEST(CommParticipant, IgnoreOwnSamplesSkipsOnlyThisParticipantsWriters) {
   ASSERT_EQ(got.size(), 1u);
   EXPECT_EQ(got[0].agent, "cav_2");
 }
+
+TEST(CommRoundTrip, LateJoinerGetsTheLatestWorlds) {
+  // coopsim_world is TRANSIENT_LOCAL keep-last 8: a reader created after the writes
+  // still receives the last 8 steps, oldest first.
+  Participant a(domain(108)), b(domain(108));
+  Writer<WorldMsg> writer(a);
+  for (int64_t s = 1; s <= 10; ++s) {
+    WorldMsg w;
+    w.step = s;
+    w.sim_time_s = 0.1 * s;
+    writer.write(w);
+  }
+  Reader<WorldMsg> late(b);
+  std::vector<WorldMsg> got;
+  const auto deadline = Clock::now() + 5s;
+  while (got.size() < 8 && Clock::now() < deadline) {
+    late.wait(100ms);
+    late.take_all(got);
+  }
+  ASSERT_EQ(got.size(), 8u);
+  for (size_t i = 0; i < got.size(); ++i) EXPECT_EQ(got[i].step, int64_t(i) + 3);
+}
