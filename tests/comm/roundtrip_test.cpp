@@ -230,3 +230,42 @@ TEST(CommRoundTrip, LateJoinerGetsTheLatestWorlds) {
   ASSERT_EQ(got.size(), 8u);
   for (size_t i = 0; i < got.size(); ++i) EXPECT_EQ(got[i].step, int64_t(i) + 3);
 }
+
+TEST(CommParticipant, LoadsTheDdsBlock) {
+  auto r = coopsim::YamlReader::load_string(
+      "dds: {domain_id: 7, interface: eth0, multicast: false, peers: [10.0.0.2, host-b],"
+      " max_participants: 20, ignore_own_samples: true}\n",
+      "run.yaml");
+  auto block = r.child("dds");
+  const ParticipantConfig c = load_participant_config(block);
+  EXPECT_EQ(c.domain_id, 7u);
+  EXPECT_EQ(c.interface_name, "eth0");
+  EXPECT_FALSE(c.multicast);
+  EXPECT_EQ(c.peers, std::vector<std::string>({"10.0.0.2", "host-b"}));
+  EXPECT_EQ(c.max_participants, 20u);
+  EXPECT_TRUE(c.large_samples);
+  EXPECT_TRUE(c.ignore_own_samples);
+  auto error_of = [](const std::string& text) {
+    try {
+      auto rr = coopsim::YamlReader::load_string(text, "run.yaml");
+      load_participant_config(rr);
+    } catch (const coopsim::Error& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(error_of("domain_id: 300\n").find("run.yaml: domain_id"), std::string::npos);
+  EXPECT_NE(error_of("peers: 10.0.0.2\n").find("run.yaml: peers"), std::string::npos);
+  EXPECT_NE(error_of("domian_id: 3\n").find("domian_id: unknown key"), std::string::npos);
+}
+
+TEST(CommParticipant, BadPeerInTheDdsBlockNamesTheBlock) {
+  auto r = coopsim::YamlReader::load_string("dds: {peers: ['a<b']}\n", "run.yaml");
+  auto block = r.child("dds");
+  try {
+    load_participant_config(block);
+    ADD_FAILURE() << "no error";
+  } catch (const coopsim::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("run.yaml: dds: peers"), std::string::npos) << e.what();
+  }
+}

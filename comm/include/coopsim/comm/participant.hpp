@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "coopsim/common/yaml_config.hpp"
+
 namespace coopsim::comm {
 
 struct ParticipantConfig {
@@ -27,6 +29,12 @@ struct ParticipantConfig {
   // 100 KB feature sample locally (bench_comm_latency shows both modes).
   bool ignore_own_samples = false;
 };
+
+// Reads a `dds` block (keys as the fields above; `interface` for interface_name):
+//   dds: {domain_id: 7, interface: eth0, multicast: false, peers: [10.0.0.2],
+//         max_participants: 64, large_samples: true, ignore_own_samples: false}
+// Unknown keys and out-of-range values are errors naming the file and key.
+ParticipantConfig load_participant_config(YamlReader& reader);
 
 // The Cyclone XML configuration for `config` (exposed for tests and `--print-config`).
 std::string cyclone_config_xml(const ParticipantConfig& config);
