@@ -4,6 +4,7 @@
 #include <cmath>
 #include <set>
 
+#include "coopsim/comm/validation.hpp"
 #include "link_random.hpp"
 
 namespace coopsim::comm {
@@ -41,6 +42,24 @@ const char* to_string(LinkOutcome o) {
       return "expired";
   }
   return "unknown";
+}
+
+Offer make_offer(const FeatureMsg& msg, uint64_t payload_id) {
+  Offer o;
+  o.sender = msg.sender;
+  o.capture_step = msg.step;
+  o.sender_pose = msg.sender_pose;
+  o.bytes = wire_bytes(msg);
+  o.payload_id = payload_id;
+  return o;
+}
+
+std::vector<Receiver> receivers_of(const WorldMsg& world) {
+  std::vector<Receiver> out;
+  for (const auto& v : world.vehicles) {
+    if (v.is_cav) out.push_back(Receiver{v.id, v.pose});
+  }
+  return out;
 }
 
 ConnectivityModel::ConnectivityModel(ConnectivityConfig config, uint64_t seed)

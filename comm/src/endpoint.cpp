@@ -3,6 +3,7 @@
 #include <thread>
 
 #include "convert.hpp"
+#include "coopsim/comm/validation.hpp"
 #include "dds_check.hpp"
 #include "qos.hpp"
 
@@ -53,6 +54,13 @@ Writer<Msg>::~Writer() {
 
 template <class Msg>
 void Writer<Msg>::write(const Msg& msg) {
+  // Receivers drop samples over the topic limit, so sending one is the sender's bug.
+  const size_t bytes = wire_bytes(msg), limit = topic_spec(TopicOf<Msg>::value).max_sample_bytes;
+  if (bytes > limit) {
+    throw Error(std::string("comm write ") + topic_name<Msg>(),
+                "sample of " + std::to_string(bytes) + " bytes over the topic limit of " +
+                    std::to_string(limit));
+  }
   typename detail::DdsType<Msg>::C sample{};
   detail::Scratch scratch;
   detail::to_c(msg, sample, scratch);

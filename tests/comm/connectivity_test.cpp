@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "coopsim/comm/connectivity.hpp"
+#include "coopsim/comm/validation.hpp"
 
 using namespace coopsim::comm;
 
@@ -232,4 +233,27 @@ TEST(Connectivity, DeterministicForASeedIndependentOfCallOrder) {
   EXPECT_EQ(base, run(42, true, 1));   // receiver order does not matter
   EXPECT_EQ(base, run(42, false, 2));  // skipping steps on a link does not shift its state
   EXPECT_NE(base, run(43, false, 1));
+}
+
+TEST(Connectivity, OffersAndReceiversFromMessages) {
+  FeatureMsg f;
+  f.sender = "cav_1";
+  f.step = 12;
+  f.sender_pose.x_m = 3;
+  f.channels = 1;
+  f.scales = {1};
+  const Offer o = make_offer(f, 9);
+  EXPECT_EQ(o.sender, "cav_1");
+  EXPECT_EQ(o.capture_step, 12);
+  EXPECT_EQ(o.sender_pose.x_m, 3);
+  EXPECT_EQ(o.bytes, wire_bytes(f));
+  EXPECT_EQ(o.payload_id, 9u);
+  WorldMsg w;
+  w.vehicles = {{"cav_1", "car", {1, 2, 0, 0, 0}, 0, 4, 2, 1.5, true},
+                {"bus", "bus", {}, 0, 12, 2.5, 3, false},
+                {"cav_2", "car", {5, 6, 0, 0, 0}, 0, 4, 2, 1.5, true}};
+  const auto rs = receivers_of(w);
+  ASSERT_EQ(rs.size(), 2u);
+  EXPECT_EQ(rs[1].id, "cav_2");
+  EXPECT_EQ(rs[1].pose.y_m, 6);
 }

@@ -269,3 +269,10 @@ TEST(CommParticipant, BadPeerInTheDdsBlockNamesTheBlock) {
     EXPECT_NE(std::string(e.what()).find("run.yaml: dds: peers"), std::string::npos) << e.what();
   }
 }
+
+TEST(CommRoundTrip, OversizedWriteIsAnError) {
+  Participant a(domain(109));
+  Writer<ControlMsg> w(a);
+  ControlMsg m{std::string(5000, 'x'), 1, 1.0};  // over coopsim_control's 4 KiB
+  EXPECT_THROW(w.write(m), coopsim::Error);
+}

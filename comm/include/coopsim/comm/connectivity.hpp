@@ -65,6 +65,12 @@ struct LinkDecision {
   double fit_ratio = 1.0;
 };
 
+// The offer for a received (validated) feature message: its capture step and pose, and
+// its wire size for the byte budget.
+Offer make_offer(const FeatureMsg& msg, uint64_t payload_id);
+// The CAVs of a world sample as receivers, at their poses of that step.
+std::vector<Receiver> receivers_of(const WorldMsg& world);
+
 class ConnectivityModel {
  public:
   ConnectivityModel(ConnectivityConfig config, uint64_t seed);

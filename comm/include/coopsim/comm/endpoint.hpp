@@ -4,7 +4,8 @@
 // Writer<Msg> / Reader<Msg> exist for the messages in messages.hpp; each takes its topic
 // name and QoS from topics.hpp. A failing DDS call throws coopsim::Error with Cyclone's
 // return-code text. A reader hands out samples as received: validate them
-// (validation.hpp, or use an Inbox) before trusting any field.
+// (validation.hpp, or use an Inbox) before trusting any field. Entities are not
+// thread-safe: use each Writer / Reader from one thread at a time.
 #include <chrono>
 #include <cstdint>
 #include <vector>
@@ -58,7 +59,8 @@ class Writer {
   Writer& operator=(const Writer&) = delete;
 
   // Publishes one sample (no copy of the payload vectors: the DDS sample points at
-  // them while it is serialized).
+  // them while it is serialized). A sample over the topic's max_sample_bytes is a
+  // coopsim::Error (receivers would drop it).
   void write(const Msg& msg);
   // Waits until at least `n` readers matched; false at the timeout.
   bool wait_for_readers(uint32_t n, std::chrono::milliseconds timeout);
