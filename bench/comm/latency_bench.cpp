@@ -27,6 +27,9 @@ using namespace std::chrono_literals;
 
 namespace {
 
+// Keeps the benchmark apart from anything else on the machine using the same domain ids.
+constexpr const char* kBenchTag = "coopsim-comm-bench";
+
 struct Stats {
   double mean_us = 0, median_us = 0, p90_us = 0, p99_us = 0;
   size_t count = 0;
@@ -82,6 +85,7 @@ pid_t spawn(const std::vector<std::string>& args, bool quiet) {
 int run_pong(uint32_t domain, int seconds, bool ignore_own) {
   ParticipantConfig cfg;
   cfg.domain_id = domain;
+  cfg.domain_tag = kBenchTag;
   cfg.ignore_own_samples = ignore_own;
   Participant p(cfg);
   Reader<FeatureMsg> reader(p);
@@ -109,6 +113,7 @@ Stats run_ping(uint32_t domain, size_t bytes, double seconds, const std::string&
                            false);
   ParticipantConfig cfg;
   cfg.domain_id = domain;
+  cfg.domain_tag = kBenchTag;
   cfg.ignore_own_samples = ignore_own;
   // Without ignore_own_samples our own reader and writer match as well.
   const uint32_t matches = ignore_own ? 1 : 2;
@@ -152,7 +157,8 @@ Stats run_ping(uint32_t domain, size_t bytes, double seconds, const std::string&
 // Runs ddsperf ping + pong and averages its per-second lines (skipping the first,
 // which includes discovery). ddsperf also reports round trip / 2.
 Stats run_ddsperf(uint32_t domain, size_t bytes, double seconds) {
-  ParticipantConfig cfg;
+  ParticipantConfig cfg;  // the wrapper's config, tag included, for ddsperf too
+  cfg.domain_tag = kBenchTag;
   setenv("CYCLONEDDS_URI", cyclone_config_xml(cfg).c_str(), 1);
   const std::string dom = std::to_string(domain), dur = std::to_string(int(seconds) + 1);
   const pid_t pong = spawn(

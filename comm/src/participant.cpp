@@ -60,6 +60,9 @@ void check_participant_config(const ParticipantConfig& c, const std::string& whe
       throw Error(where + ": peers", "invalid peer address '" + p + "'");
     }
   }
+  if (c.domain_tag.find_first_of("<>\"&'") != std::string::npos) {
+    throw Error(where + ": domain_tag", "invalid tag '" + c.domain_tag + "'");
+  }
   if (c.interface_name.find_first_of("<>\"&'") != std::string::npos) {
     throw Error(where + ": interface", "invalid interface name '" + c.interface_name + "'");
   }
@@ -79,6 +82,7 @@ std::string cyclone_config_xml(const ParticipantConfig& c) {
     x << "<MaxMessageSize>65500B</MaxMessageSize><FragmentSize>65000B</FragmentSize>";
   }
   x << "</General><Discovery>";
+  if (!c.domain_tag.empty()) x << "<Tag>" << c.domain_tag << "</Tag>";
   // Unicast discovery probes one port pair per participant index, so the index range
   // bounds how many participants a host may run.
   x << "<ParticipantIndex>auto</ParticipantIndex><MaxAutoParticipantIndex>"

@@ -22,6 +22,7 @@ ParticipantConfig load_participant_config(YamlReader& r) {
   r.get("max_participants", c.max_participants, 1u, 120u);
   r.get("large_samples", c.large_samples);
   r.get("ignore_own_samples", c.ignore_own_samples);
+  r.get("domain_tag", c.domain_tag);
   r.finish();
   // Names the block ("file: dds") for the checks of peers and interface characters.
   std::string block = r.key_path("#");

@@ -2,7 +2,7 @@
 // same topic with sender "echo_<pid>" (other fields untouched), so a test can check a
 // round trip between processes over the real loopback network, not in-process delivery.
 // Samples from other echo processes are not echoed.
-//   comm_echo <domain_id> <count> <timeout_s>
+//   comm_echo <domain_id> <count> <timeout_s> [domain_tag]
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -15,13 +15,14 @@
 using namespace coopsim::comm;
 
 int main(int argc, char** argv) {
-  if (argc != 4) {
-    std::fprintf(stderr, "usage: comm_echo <domain_id> <count> <timeout_s>\n");
+  if (argc != 4 && argc != 5) {
+    std::fprintf(stderr, "usage: comm_echo <domain_id> <count> <timeout_s> [domain_tag]\n");
     return 2;
   }
   try {
     ParticipantConfig cfg;
     cfg.domain_id = static_cast<uint32_t>(std::atoi(argv[1]));
+    if (argc == 5) cfg.domain_tag = argv[4];
     const int count = std::atoi(argv[2]);
     const auto deadline = Clock::now() + std::chrono::seconds(std::atoi(argv[3]));
     Participant p(cfg);

@@ -32,8 +32,7 @@ TEST(CommRogueWriter, MalformedFeaturesAreDroppedPerReasonValidOnesArrive) {
   spdlog::set_default_logger(std::make_shared<spdlog::logger>(
       "test", std::make_shared<spdlog::sinks::ostream_sink_st>(log)));
 
-  ParticipantConfig cfg;
-  cfg.domain_id = 120;
+  ParticipantConfig cfg = domain(120);
   Participant a(cfg), b(cfg);
   ValidationLimits limits;
   limits.max_age_steps = 3;
@@ -113,8 +112,7 @@ TEST(CommRogueWriter, MalformedFeaturesAreDroppedPerReasonValidOnesArrive) {
 }
 
 TEST(CommRogueWriter, RandomMalformedLengthsNeverStallTheReceiver) {
-  ParticipantConfig cfg;
-  cfg.domain_id = 121;
+  ParticipantConfig cfg = domain(121);
   Participant a(cfg), b(cfg);
   auto quiet = spdlog::default_logger()->level();
   spdlog::set_level(spdlog::level::off);

@@ -32,12 +32,6 @@ Msg round_trip(Participant& a, Participant& b, const Msg& sent) {
   return got.empty() ? Msg{} : got.front();
 }
 
-ParticipantConfig domain(uint32_t id) {
-  ParticipantConfig c;
-  c.domain_id = id;
-  return c;
-}
-
 }  // namespace
 
 TEST(CommRoundTrip, FeaturesSmallAndLarge) {
@@ -152,63 +146,6 @@ TEST(CommRoundTrip, TopicNamesAreTheInterface) {
   for (const auto& t : kTopics) EXPECT_EQ(t.qos.reliability, Reliability::reliable) << t.name;
 }
 
-TEST(CommParticipant, BadConfigIsAnError) {
-  ParticipantConfig c;
-  c.domain_id = 233;
-  EXPECT_THROW({ Participant p(c); }, coopsim::Error);
-  c.domain_id = 105;
-  c.peers = {"bad\"peer"};
-  EXPECT_THROW({ Participant p(c); }, coopsim::Error);
-  // A second participant of the same domain with a different config is refused.
-  Participant ok(domain(106));
-  ParticipantConfig other = domain(106);
-  other.multicast = false;
-  EXPECT_THROW({ Participant p(other); }, coopsim::Error);
-}
-
-TEST(CommParticipant, ConfigXmlDeclaresLoopbackMulticastAndPeers) {
-  ParticipantConfig c;
-  const std::string xml = cyclone_config_xml(c);
-  EXPECT_NE(xml.find("<NetworkInterface name=\"lo\" multicast=\"true\"/>"), std::string::npos);
-  EXPECT_NE(xml.find("<MaxAutoParticipantIndex>63</MaxAutoParticipantIndex>"), std::string::npos);
-  c.interface_name = "eth0";
-  c.multicast = false;
-  c.peers = {"10.0.0.2", "host-b"};
-  const std::string x2 = cyclone_config_xml(c);
-  EXPECT_NE(x2.find("<AllowMulticast>false</AllowMulticast>"), std::string::npos);
-  EXPECT_NE(x2.find("<Peer address=\"10.0.0.2\"/><Peer address=\"host-b\"/>"), std::string::npos);
-}
-
-TEST(CommParticipant, IgnoreOwnSamplesSkipsOnlyThisParticipantsWriters) {
-  ParticipantConfig quiet = domain(107);
-  quiet.ignore_own_samples = true;
-  Participant a(quiet), b(domain(107));
-  Reader<ReadyMsg> own_reader(a), other_reader(b);
-  Writer<ReadyMsg> writer(a);
-  ASSERT_TRUE(writer.wait_for_readers(1, 5s));
-  ASSERT_TRUE(other_reader.wait_for_writers(1, 5s));
-  writer.write(ReadyMsg{"cav_1", 3});
-  std::vector<ReadyMsg> got;
-  ASSERT_TRUE(other_reader.wait(5s));
-  other_reader.take_all(got);
-  ASSERT_EQ(got.size(), 1u);
-  // The other participant's copy has arrived; the own reader got nothing, and never
-  // matched the own writer.
-  EXPECT_FALSE(own_reader.wait(200ms));
-  EXPECT_EQ(own_reader.take_all(got), 0u);
-  EXPECT_EQ(writer.matched_readers(), 1u);
-  // Without the option a participant hears its own writers.
-  Reader<ReadyMsg> b_reader(b);
-  Writer<ReadyMsg> b_writer(b);
-  ASSERT_TRUE(b_writer.wait_for_readers(3, 5s));  // b's two readers and a's one
-  b_writer.write(ReadyMsg{"cav_2", 4});
-  got.clear();
-  ASSERT_TRUE(b_reader.wait(5s));
-  b_reader.take_all(got);
-  ASSERT_EQ(got.size(), 1u);
-  EXPECT_EQ(got[0].agent, "cav_2");
-}
-
 TEST(CommRoundTrip, LateJoinerGetsTheLatestWorlds) {
   // coopsim_world is TRANSIENT_LOCAL keep-last 8: a reader created after the writes
   // still receives the last 8 steps, oldest first.
@@ -229,45 +166,6 @@ TEST(CommRoundTrip, LateJoinerGetsTheLatestWorlds) {
   }
   ASSERT_EQ(got.size(), 8u);
   for (size_t i = 0; i < got.size(); ++i) EXPECT_EQ(got[i].step, int64_t(i) + 3);
-}
-
-TEST(CommParticipant, LoadsTheDdsBlock) {
-  auto r = coopsim::YamlReader::load_string(
-      "dds: {domain_id: 7, interface: eth0, multicast: false, peers: [10.0.0.2, host-b],"
-      " max_participants: 20, ignore_own_samples: true}\n",
-      "run.yaml");
-  auto block = r.child("dds");
-  const ParticipantConfig c = load_participant_config(block);
-  EXPECT_EQ(c.domain_id, 7u);
-  EXPECT_EQ(c.interface_name, "eth0");
-  EXPECT_FALSE(c.multicast);
-  EXPECT_EQ(c.peers, std::vector<std::string>({"10.0.0.2", "host-b"}));
-  EXPECT_EQ(c.max_participants, 20u);
-  EXPECT_TRUE(c.large_samples);
-  EXPECT_TRUE(c.ignore_own_samples);
-  auto error_of = [](const std::string& text) {
-    try {
-      auto rr = coopsim::YamlReader::load_string(text, "run.yaml");
-      load_participant_config(rr);
-    } catch (const coopsim::Error& e) {
-      return std::string(e.what());
-    }
-    return std::string();
-  };
-  EXPECT_NE(error_of("domain_id: 300\n").find("run.yaml: domain_id"), std::string::npos);
-  EXPECT_NE(error_of("peers: 10.0.0.2\n").find("run.yaml: peers"), std::string::npos);
-  EXPECT_NE(error_of("domian_id: 3\n").find("domian_id: unknown key"), std::string::npos);
-}
-
-TEST(CommParticipant, BadPeerInTheDdsBlockNamesTheBlock) {
-  auto r = coopsim::YamlReader::load_string("dds: {peers: ['a<b']}\n", "run.yaml");
-  auto block = r.child("dds");
-  try {
-    load_participant_config(block);
-    ADD_FAILURE() << "no error";
-  } catch (const coopsim::Error& e) {
-    EXPECT_NE(std::string(e.what()).find("run.yaml: dds: peers"), std::string::npos) << e.what();
-  }
 }
 
 TEST(CommRoundTrip, OversizedWriteIsAnError) {

@@ -6,8 +6,19 @@
 #include <string>
 
 #include "coopsim/comm/messages.hpp"
+#include "coopsim/comm/participant.hpp"
 
 namespace coopsim::comm::testing {
+
+// Each test uses its own DDS domain id so parallel ctest runs never cross-talk, and the
+// suite's domain tag keeps it apart from other suites on the same machine.
+constexpr const char* kTestTag = "coopsim-comm-tests";
+inline ParticipantConfig domain(uint32_t id) {
+  ParticipantConfig c;
+  c.domain_id = id;
+  c.domain_tag = kTestTag;
+  return c;
+}
 
 // A feature message of `cells` cells x `channels` fp16 values with deterministic,
 // distinct contents (~cells * (4 + 2 * channels) bytes).

@@ -28,11 +28,15 @@ struct ParticipantConfig {
   // participant per agent: it saves delivering (copying, deserializing) every own
   // 100 KB feature sample locally (bench_comm_latency shows both modes).
   bool ignore_own_samples = false;
+  // Participants only match others with the same tag (Cyclone Discovery/Tag): keeps
+  // runs (or test suites) that share a machine and a domain id apart. Empty: no tag.
+  std::string domain_tag;
 };
 
 // Reads a `dds` block (keys as the fields above; `interface` for interface_name):
 //   dds: {domain_id: 7, interface: eth0, multicast: false, peers: [10.0.0.2],
-//         max_participants: 64, large_samples: true, ignore_own_samples: false}
+//         max_participants: 64, large_samples: true, ignore_own_samples: false,
+//         domain_tag: run-42}
 // Unknown keys and out-of-range values are errors naming the file and key.
 ParticipantConfig load_participant_config(YamlReader& reader);
 
