@@ -20,7 +20,9 @@ class CdrSize {
   CdrSize& seq(size_t elem_size, size_t count) { return prim(4).prim(elem_size, count); }
   CdrSize& pose() { return prim(8, 5); }
   CdrSize& box() { return prim(4, 8); }
-  size_t bytes() const { return n_; }
+  // The payload is padded to a multiple of 4 (the encapsulation options say by how
+  // much), as Cyclone's serializer does.
+  size_t bytes() const { return 4 + (n_ - 4 + 3) / 4 * 4; }
 
  private:
   void align(size_t a) {

@@ -58,7 +58,8 @@ struct ValidationContext {
 std::set<std::string> cav_ids(const WorldMsg& world);
 
 // Payload bytes of a message as serialized (XCDR1: 4-byte encapsulation header, each
-// primitive aligned to its size), i.e. the bytes on the wire minus RTPS headers.
+// primitive aligned to its size, padded to a multiple of 4), i.e. the bytes on the wire
+// minus RTPS headers; wire_size_test checks it against Cyclone's serializer.
 size_t wire_bytes(const FeatureMsg& m);
 size_t wire_bytes(const WorldMsg& m);
 size_t wire_bytes(const PerceptionMsg& m);
