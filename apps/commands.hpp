@@ -10,5 +10,6 @@
 namespace coopsim::cli {
 
 void add_version_command(CLI::App& app);
+void add_bridge_command(CLI::App& app);
 
 }  // namespace coopsim::cli

@@ -5,8 +5,8 @@
 #include <cstdio>
 #include <exception>
 
-#include "coopsim/common/error.hpp"
 #include "commands.hpp"
+#include "coopsim/common/error.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"coopsim: closed-loop cooperative perception (CORE) on SUMO traffic"};
@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   app.parse_complete_callback([&] { spdlog::set_level(spdlog::level::from_str(log_level)); });
 
   coopsim::cli::add_version_command(app);
+  coopsim::cli::add_bridge_command(app);
 
   try {
     app.parse(argc, argv);  // subcommand callbacks run inside parse

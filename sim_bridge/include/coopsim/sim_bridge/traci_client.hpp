@@ -1,0 +1,79 @@
+#pragma once
+// Our own TraCI client (TCP, API version 20 / SUMO 1.15).
+//
+// One instance owns one connection. Every call sends one message and reads one
+// reply message; replies are parsed in place (see traci_reply.hpp), so views
+// returned by a call are valid until the next call. Every failure is a TraciError
+// (fatal for the run): SUMO's error status, broken framing, or the connection lost.
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "coopsim/sim_bridge/traci_reply.hpp"
+#include "coopsim/sim_bridge/traci_storage.hpp"
+
+namespace coopsim::sim_bridge {
+
+struct TraciConnectOptions {
+  double timeout_s = 30.0;         // give up connecting after this long
+  double retry_interval_s = 0.05;  // SUMO opens its port a moment after it starts
+};
+
+class TraciClient {
+ public:
+  // Connects with retry and TCP_NODELAY, then checks the API version (a different
+  // version is refused with a TraciError naming both). `while_waiting` runs between
+  // attempts and may throw (the launcher checks that SUMO is still alive there).
+  TraciClient(const std::string& host, int port, const TraciConnectOptions& options = {},
+              const std::function<void()>& while_waiting = {});
+  ~TraciClient();
+  TraciClient(const TraciClient&) = delete;
+  TraciClient& operator=(const TraciClient&) = delete;
+
+  const traci::VersionInfo& version() const { return version_; }
+  traci::VersionInfo get_version();
+  void set_order(int order);
+
+  // One simulation step; returns this step's subscription results.
+  const traci::SubscriptionResults& simulation_step(double target_time_s = 0.0);
+
+  // Subscribes each object to `vars` for the whole run, all in one message. The
+  // current values come back (SUMO answers a subscribe with them) in the result.
+  const traci::SubscriptionResults& subscribe_vehicles(const std::vector<std::string>& ids,
+                                                       const std::vector<std::uint8_t>& vars);
+  const traci::SubscriptionResults& subscribe_simulation(const std::vector<std::uint8_t>& vars);
+
+  // Vehicle control.
+  void set_speed(const std::string& id, double speed_mps);  // < 0 gives control back
+  void set_speed_mode(const std::string& id, int mode_bits);
+  void slow_down(const std::string& id, double speed_mps, double duration_s);
+
+  // Per-vehicle gets, for what no subscription covers (and for tests).
+  traci::VarValue get_vehicle(const std::string& id, std::uint8_t var);
+  traci::VarValue get_simulation(std::uint8_t var);
+
+  // Sends close and shuts the socket; safe to call twice. The destructor closes
+  // without waiting for a reply when the connection is already lost.
+  void close();
+  bool is_open() const { return fd_ >= 0; }
+
+  // Wall time spent inside TraCI calls (send + wait + parse), for the summary.
+  double traci_time_s() const { return traci_time_s_; }
+
+ private:
+  // Sends writer_'s message and reads the reply message into reply_.
+  traci::TraciReader exchange(const char* command);
+  void send_all(const std::uint8_t* data, std::size_t size, const char* command);
+  void recv_all(std::uint8_t* data, std::size_t size, const char* command);
+
+  int fd_ = -1;
+  traci::TraciWriter writer_;
+  std::vector<std::uint8_t> reply_;
+  traci::SubscriptionResults results_;
+  traci::VersionInfo version_;
+  double traci_time_s_ = 0.0;
+};
+
+}  // namespace coopsim::sim_bridge

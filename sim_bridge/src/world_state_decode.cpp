@@ -1,0 +1,138 @@
+#include "world_state_decode.hpp"
+
+#include "coopsim/sim_bridge/sumo_frames.hpp"
+#include "coopsim/sim_bridge/traci_constants.hpp"
+
+namespace coopsim::sim_bridge {
+
+using namespace traci;
+
+const std::vector<std::uint8_t>& vehicle_vars() {
+  static const std::vector<std::uint8_t> vars = {kVarPosition3D, kVarAngle,  kVarSpeed,
+                                                 kVarType,       kVarLength, kVarWidth,
+                                                 kVarHeight,     kVarLaneId, kVarSlope};
+  return vars;
+}
+
+namespace {
+
+void decode_vehicle(const SubscriptionResult& obj, const SubscriptionResults& res,
+                    WorldState& world, const std::unordered_set<std::string>& cavs) {
+  VehicleState v;
+  v.id = std::string(obj.object_id);
+  Vec3 front;
+  double angle_deg = 0.0, slope_deg = 0.0;
+  for (std::size_t i = obj.first_var; i < obj.first_var + obj.var_count; ++i) {
+    const VarValue& var = res.vars[i];
+    switch (var.var_id) {
+      case kVarPosition3D:
+        front = var.as_position3d();
+        break;
+      case kVarAngle:
+        angle_deg = var.as_double();
+        break;
+      case kVarSlope:
+        slope_deg = var.as_double();
+        break;
+      case kVarSpeed:
+        v.speed_mps = var.as_double();
+        break;
+      case kVarType:
+        v.type_id = std::string(var.as_string());
+        break;
+      case kVarLength:
+        v.box.length_m = var.as_double();
+        break;
+      case kVarWidth:
+        v.box.width_m = var.as_double();
+        break;
+      case kVarHeight:
+        v.box.height_m = var.as_double();
+        break;
+      case kVarLaneId:
+        v.lane_id = std::string(var.as_string());
+        break;
+      default:
+        break;  // a variable someone else subscribed: not part of the world
+    }
+  }
+  v.box.pose = sumo_front_to_centre(front, angle_deg, slope_deg, v.box.length_m);
+  v.is_cav = cavs.count(v.id) != 0;
+  world.vehicles.push_back(std::move(v));
+}
+
+void copy_ids(const VarValue& var, std::vector<std::string>& out) {
+  out.clear();
+  var.for_each_string([&](std::string_view s) { out.emplace_back(s); });
+}
+
+}  // namespace
+
+void decode_step(const SubscriptionResults& res, WorldState& world,
+                 const std::unordered_set<std::string>& cavs) {
+  world.departed.clear();
+  world.arrived.clear();
+  world.colliding.clear();
+  for (const auto& obj : res.objects) {
+    if (obj.response_id == kResponseSubscribeVehicleVariable) {
+      decode_vehicle(obj, res, world, cavs);
+      continue;
+    }
+    if (obj.response_id != kResponseSubscribeSimVariable) continue;
+    for (std::size_t i = obj.first_var; i < obj.first_var + obj.var_count; ++i) {
+      const VarValue& var = res.vars[i];
+      switch (var.var_id) {
+        case kVarTime:
+          world.sim_time_s = var.as_double();
+          break;
+        case kVarDepartedVehicleIds:
+          copy_ids(var, world.departed);
+          break;
+        case kVarArrivedVehicleIds:
+          copy_ids(var, world.arrived);
+          break;
+        case kVarCollidingVehicleIds:
+          copy_ids(var, world.colliding);
+          break;
+        default:
+          break;
+      }
+    }
+  }
+}
+
+void decode_vehicles(const SubscriptionResults& res, WorldState& world,
+                     const std::unordered_set<std::string>& cavs) {
+  for (const auto& obj : res.objects) {
+    if (obj.response_id == kResponseSubscribeVehicleVariable) decode_vehicle(obj, res, world, cavs);
+  }
+}
+
+void decode_collisions(const VarValue& value, std::vector<Collision>& out) {
+  if (value.type != kTypeCompound) value.value.fail("collision list is not a compound");
+  TraciReader r = value.value;
+  r.i32();  // component count: not reliable, the list below carries its own size
+  const auto typed_string = [&r]() {
+    VarValue v = read_typed_value(r, kVarCollisions);
+    return std::string(v.as_string());
+  };
+  const auto typed_double = [&r]() { return read_typed_value(r, kVarCollisions).as_double(); };
+  if (r.u8() != kTypeInteger) r.fail("collision list: expected the count as an integer");
+  const std::int32_t n = r.i32();
+  if (n < 0) r.fail("collision list: negative count");
+  for (std::int32_t i = 0; i < n; ++i) {
+    Collision c;
+    c.collider = typed_string();
+    c.victim = typed_string();
+    typed_string();  // collider type
+    typed_string();  // victim type
+    c.collider_speed_mps = typed_double();
+    c.victim_speed_mps = typed_double();
+    c.type = typed_string();
+    c.lane_id = typed_string();
+    typed_double();  // position on the lane
+    out.push_back(std::move(c));
+  }
+}
+
+}  // namespace coopsim::sim_bridge
