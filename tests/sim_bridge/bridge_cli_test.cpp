@@ -1,0 +1,220 @@
+// `coopsim bridge` end to end: summary and trace contents, exit codes, SIGINT (clean
+// stop with a summary), SIGKILL of coopsim (SUMO dies with it through PDEATHSIG) and
+// SIGKILL of SUMO (exit 1 quoting the log, summary kept). Needs the `coopsim`
+// binary next to this test; skipped with the reason when it is not built.
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "bridge_test_util.hpp"
+
+namespace coopsim::sim_bridge {
+namespace {
+
+namespace fs = std::filesystem;
+const std::string kCoopsim = std::string(COOPSIM_BINARY_DIR) + "/bin/coopsim";
+
+struct Child {
+  pid_t pid = -1;
+  std::string output_path;
+};
+
+Child spawn(const std::vector<std::string>& args, const std::string& out_file) {
+  std::vector<std::string> argv = {kCoopsim};
+  argv.insert(argv.end(), args.begin(), args.end());
+  std::vector<char*> c;
+  for (auto& a : argv) c.push_back(a.data());
+  c.push_back(nullptr);
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    std::FILE* f = std::freopen(out_file.c_str(), "w", stdout);
+    (void)f;
+    ::dup2(1, 2);
+    ::execv(c[0], c.data());
+    ::_exit(127);
+  }
+  return {pid, out_file};
+}
+
+int wait_exit_code(pid_t pid) {
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// The parent pid and state letter from /proc/<pid>/stat ("pid (comm) S ppid ...").
+bool read_stat(pid_t pid, char& state, pid_t& ppid) {
+  std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
+  std::string line;
+  if (!std::getline(stat, line)) return false;
+  const auto close_paren = line.rfind(')');
+  if (close_paren == std::string::npos) return false;
+  std::istringstream rest(line.substr(close_paren + 1));
+  return static_cast<bool>(rest >> state >> ppid);
+}
+
+// The SUMO child of `pid`, waiting until it is there (scans /proc for its ppid).
+pid_t sumo_child_of(pid_t pid) {
+  for (int i = 0; i < 250; ++i) {
+    for (const auto& entry : fs::directory_iterator("/proc")) {
+      const std::string name = entry.path().filename().string();
+      if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+      char state = 0;
+      pid_t ppid = 0;
+      const pid_t child = static_cast<pid_t>(std::stol(name));
+      if (read_stat(child, state, ppid) && ppid == pid) return child;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return -1;
+}
+
+bool dead(pid_t pid) {
+  char state = 0;
+  pid_t ppid = 0;
+  if (!read_stat(pid, state, ppid)) return true;  // gone (reaped)
+  return state == 'Z' || state == 'X';            // exited, waiting for a reaper
+}
+
+bool becomes_dead(pid_t pid, double timeout_s) {
+  for (int i = 0; i < timeout_s * 50; ++i) {
+    if (dead(pid)) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return false;
+}
+
+class BridgeCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (!fs::exists(kCoopsim))
+      GTEST_SKIP() << kCoopsim << " not built (cmake --build --target coopsim)";
+    dir_ = fs::path(::testing::TempDir()) /
+           ("bridge_cli_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  std::string out(const std::string& name) const { return (dir_ / name).string(); }
+  fs::path dir_;
+};
+
+TEST_F(BridgeCli, SummaryAndTrace) {
+  const Child c = spawn({"bridge", testing::scenario_path("pose.yaml"), "--steps", "50", "--out",
+                         out("run"), "--trace", out("trace.csv")},
+                        out("stdout.txt"));
+  ASSERT_EQ(wait_exit_code(c.pid), 0) << slurp(c.output_path);
+  const auto s = nlohmann::json::parse(slurp(out("run/summary.json")));
+  EXPECT_EQ(s["steps"], 50);
+  EXPECT_NEAR(s["sim_time_s"].get<double>(), 5.0, 1e-9);
+  EXPECT_EQ(s["vehicles_seen"], 3);  // departures at 0, 2, 4 s
+  EXPECT_EQ(s["max_concurrent"], 3);
+  EXPECT_EQ(s["cavs"], 1);  // manifest CAVs v1, v3; only v1 departed
+  EXPECT_EQ(s["collisions"], 0);
+  EXPECT_EQ(s["interrupted"], false);
+  EXPECT_GT(s["steps_per_s"].get<double>(), 0.0);
+  // Rows: v0 in 50 steps, v1 in 30 (from 2.1 s), v2 in 10 (from 4.1 s), plus the header.
+  std::ifstream trace(out("trace.csv"));
+  int lines = 0, cav_rows = 0;
+  for (std::string line; std::getline(trace, line); ++lines) {
+    if (line.size() > 2 && line.substr(line.size() - 2) == ",1") ++cav_rows;
+  }
+  EXPECT_EQ(lines, 1 + 50 + 30 + 10);
+  EXPECT_EQ(cav_rows, 30);
+  EXPECT_NE(slurp(c.output_path).find("bridge summary: steps 50"), std::string::npos);
+}
+
+TEST_F(BridgeCli, JsonTraceAndCavOverride) {
+  const Child c = spawn({"bridge", testing::scenario_path("pose.sumocfg"), "--steps", "30",
+                         "--cavs", "1", "--out", out("run"), "--trace", out("t.jsonl")},
+                        out("stdout.txt"));
+  ASSERT_EQ(wait_exit_code(c.pid), 0) << slurp(c.output_path);
+  EXPECT_EQ(nlohmann::json::parse(slurp(out("run/summary.json")))["cavs"], 1);
+  std::ifstream trace(out("t.jsonl"));
+  std::string first;
+  std::getline(trace, first);
+  const auto row = nlohmann::json::parse(first);
+  EXPECT_EQ(row["id"], "v0");
+  EXPECT_EQ(row["is_cav"], true);
+  EXPECT_EQ(row["lane"], "straight_0");
+}
+
+TEST_F(BridgeCli, ExitCodes) {
+  Child c = spawn({"bridge", "/nonexistent/x.sumocfg"}, out("a.txt"));
+  EXPECT_EQ(wait_exit_code(c.pid), 1);
+  EXPECT_NE(slurp(c.output_path).find("/nonexistent/x.sumocfg"), std::string::npos);
+  c = spawn({"bridge", testing::scenario_path("pose.sumocfg"), "--steps", "abc"}, out("b.txt"));
+  EXPECT_EQ(wait_exit_code(c.pid), 2);
+  c = spawn({"bridge", testing::scenario_path("pose.sumocfg"), "--sumo", "/nonexistent/sumo"},
+            out("c.txt"));
+  EXPECT_EQ(wait_exit_code(c.pid), 1);
+  EXPECT_NE(slurp(c.output_path).find("/nonexistent/sumo"), std::string::npos);
+  c = spawn({"bridge", testing::scenario_path("pose.sumocfg"), "--steps", "5", "--trace",
+             out("trace.txt")},
+            out("d.txt"));
+  EXPECT_EQ(wait_exit_code(c.pid), 1);
+  EXPECT_NE(slurp(c.output_path).find(".csv or .jsonl"), std::string::npos);
+}
+
+TEST_F(BridgeCli, SigintStopsCleanlyWithSummary) {
+  const Child c = spawn({"bridge", testing::scenario_path("pose.sumocfg"), "--steps", "100000000",
+                         "--out", out("run")},
+                        out("stdout.txt"));
+  const pid_t sumo = sumo_child_of(c.pid);
+  ASSERT_GT(sumo, 0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(700));
+  ::kill(c.pid, SIGINT);
+  EXPECT_EQ(wait_exit_code(c.pid), 0) << slurp(c.output_path);
+  const auto s = nlohmann::json::parse(slurp(out("run/summary.json")));
+  EXPECT_EQ(s["interrupted"], true);
+  EXPECT_GT(s["steps"].get<int>(), 0);
+  EXPECT_TRUE(becomes_dead(sumo, 3.0));
+}
+
+TEST_F(BridgeCli, SumoDiesWithKilledCoopsim) {
+  const Child c = spawn({"bridge", testing::scenario_path("pose.sumocfg"), "--steps", "100000000"},
+                        out("stdout.txt"));
+  const pid_t sumo = sumo_child_of(c.pid);
+  ASSERT_GT(sumo, 0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  ::kill(c.pid, SIGKILL);
+  EXPECT_EQ(wait_exit_code(c.pid), 128 + SIGKILL);
+  EXPECT_TRUE(becomes_dead(sumo, 3.0)) << "PR_SET_PDEATHSIG must take SUMO down";
+}
+
+TEST_F(BridgeCli, KilledSumoExitsOneAndKeepsResults) {
+  const Child c = spawn({"bridge", testing::scenario_path("pose.sumocfg"), "--steps", "100000000",
+                         "--out", out("run"), "--trace", out("t.csv")},
+                        out("stdout.txt"));
+  const pid_t sumo = sumo_child_of(c.pid);
+  ASSERT_GT(sumo, 0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  ::kill(sumo, SIGKILL);
+  EXPECT_EQ(wait_exit_code(c.pid), 1);
+  const std::string output = slurp(c.output_path);
+  EXPECT_NE(output.find("killed by signal 9"), std::string::npos) << output;
+  EXPECT_NE(output.find("sumo.log"), std::string::npos) << output;
+  const auto s = nlohmann::json::parse(slurp(out("run/summary.json")));
+  EXPECT_GT(s["steps"].get<int>(), 0);
+  EXPECT_NE(s["error"].get<std::string>().find("killed by signal 9"), std::string::npos);
+  EXPECT_GT(fs::file_size(out("t.csv")), 100u);
+}
+
+}  // namespace
+}  // namespace coopsim::sim_bridge
