@@ -1,7 +1,9 @@
 #!/bin/bash
 # Steps per second of `coopsim bridge` (subscriptions, all vehicles) against `sumo`
 # alone and against SUMO's Python traci with subscriptions: same scenario, same steps,
-# one run each, wall time of the whole process (start-up included for all three).
+# one run each, wall time of the whole process (start-up included for all three),
+# plus CPU seconds (user + sys of the process and the SUMO it reaps), which a busy
+# shared machine distorts far less than wall time.
 #
 # The scenario is generated deterministically into the build dir: a 7x7 netgenerate
 # grid of 2-lane 200 m streets and randomTrips.py with a fixed seed inserting a
@@ -30,29 +32,31 @@ if [ ! -f grid.sumocfg ]; then
 </configuration>
 CFG
 fi
-now() { date +%s.%N; }
+# "wall cpu" of a command (GNU time: elapsed, user + sys including reaped children);
+# the command's own output goes to the log named first.
+timed() {
+  local log=$1
+  shift
+  /usr/bin/time -f "%e %U %S" -o timing.txt "$@" >"$log" 2>&1
+  awk '{print $1, $2 + $3}' timing.txt
+}
 
-t0=$(now)
-sumo -c grid.sumocfg --seed $SEED --step-length 0.1 --end "$END_S" \
+sumo_t=$(timed sumo_alone.log sumo -c grid.sumocfg --seed $SEED --step-length 0.1 --end "$END_S" \
   --collision.action warn --collision.check-junctions true --no-step-log true \
-  --verbose false --duration-log.disable true >sumo_alone.log 2>&1
-t1=$(now)
-"$COOPSIM" bridge grid.sumocfg --steps "$STEPS" --seed $SEED --step-length 0.1 --out bridge_out \
-  >bridge_stdout.log 2>&1
-t2=$(now)
-py_s=$(python3 "$HERE/traci_subscriptions.py" grid.sumocfg "$STEPS" $SEED 2>py_traci.log)
+  --verbose false --duration-log.disable true --no-warnings true)
+bridge_t=$(timed bridge_stdout.log "$COOPSIM" bridge grid.sumocfg --steps "$STEPS" --seed $SEED --step-length 0.1 \
+  --out bridge_out)
+py_t=$(timed py_traci.log python3 "$HERE/traci_subscriptions.py" grid.sumocfg "$STEPS" $SEED)
 
-python3 - "$t0" "$t1" "$t2" "$py_s" "$STEPS" bridge_out/summary.json <<'PY'
+python3 - "$STEPS" bridge_out/summary.json "$sumo_t" "$bridge_t" "$py_t" <<'PY'
 import json, sys
-t0, t1, t2, py_s, steps = map(float, sys.argv[1:6])
-s = json.load(open(sys.argv[6]))
-sumo_s, bridge_s = t1 - t0, t2 - t1
-rate = lambda t: steps / t
+steps = float(sys.argv[1])
+s = json.load(open(sys.argv[2]))
+(sw, sc), (bw, bc), (pw, pc) = (map(float, a.split()) for a in sys.argv[3:6])
 print(f"scenario: {int(steps)} steps of 0.1 s, vehicles seen {s['vehicles_seen']}, "
       f"max concurrent {s['max_concurrent']}")
-print(f"sumo alone        {sumo_s:7.2f} s  {rate(sumo_s):8.1f} steps/s  1.00x")
-print(f"coopsim bridge    {bridge_s:7.2f} s  {rate(bridge_s):8.1f} steps/s  "
-      f"{sumo_s / bridge_s:.2f}x of sumo alone (TraCI time {s['traci_time_s']:.2f} s)")
-print(f"python traci+subs {py_s:7.2f} s  {rate(py_s):8.1f} steps/s  {sumo_s / py_s:.2f}x of sumo alone")
-print(f"coopsim bridge / python traci: {py_s / bridge_s:.2f}x")
+print(f"{'':18}{'wall s':>8}{'steps/s':>10}{'ratio':>8}{'CPU s':>8}{'CPU ratio':>11}")
+for name, w, c in (("sumo alone", sw, sc), ("coopsim bridge", bw, bc), ("python traci+subs", pw, pc)):
+    print(f"{name:18}{w:8.2f}{steps / w:10.1f}{sw / w:7.2f}x{c:8.2f}{sc / c:10.2f}x")
+print(f"coopsim bridge vs python traci: {pw / bw:.2f}x faster (wall), {pc / bc:.2f}x (CPU)")
 PY

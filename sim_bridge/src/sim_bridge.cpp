@@ -37,7 +37,10 @@ std::string temp_log_path() {
 }  // namespace
 
 SimBridge::SimBridge(const ScenarioManifest& manifest, const SimBridgeOptions& options)
-    : manifest_(manifest), options_(options), selector_(manifest.cavs) {
+    : manifest_(manifest),
+      options_(options),
+      selector_(manifest.cavs),
+      statics_(std::make_unique<StaticCache>()) {
   if (options.cav_count) {
     if (*options.cav_count < 0) throw UsageError("--cavs", "must be >= 0");
     CavSelection sel;
@@ -109,7 +112,7 @@ const WorldState& SimBridge::step() {
     const SubscriptionResults& res = client_->simulation_step();
     world_.vehicles.clear();
     world_.collisions.clear();
-    decode_step(res, world_, cavs_);
+    decode_step(res, world_, cavs_, *statics_);
     ++world_.step;
     if (!world_.departed.empty()) {
       std::vector<std::string> new_cavs;
@@ -119,12 +122,19 @@ const WorldState& SimBridge::step() {
           new_cavs.push_back(id);
         }
       }
-      decode_vehicles(client_->subscribe_vehicles(world_.departed, vehicle_vars()), world_, cavs_);
+      const bool once = options_.static_attributes_once;
+      decode_vehicles(client_->subscribe_vehicles(
+                          world_.departed, once ? dynamic_vehicle_vars() : all_vehicle_vars(),
+                          once ? static_vehicle_vars() : std::vector<std::uint8_t>{}),
+                      world_, cavs_, *statics_);
       if (options_.closed_loop) {
         for (const auto& id : new_cavs) client_->set_speed_mode(id, options_.cav_speed_mode);
       }
     }
-    for (const auto& id : world_.arrived) cavs_.erase(id);
+    for (const auto& id : world_.arrived) {
+      cavs_.erase(id);
+      statics_->erase(id);
+    }
     if (!world_.colliding.empty()) read_collisions();
   } catch (const TraciError& e) {
     if (process_ && e.connection_lost()) {

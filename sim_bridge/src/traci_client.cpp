@@ -162,13 +162,20 @@ const SubscriptionResults& TraciClient::simulation_step(double target_time_s) {
   return results_;
 }
 
-const SubscriptionResults& TraciClient::subscribe_vehicles(const std::vector<std::string>& ids,
-                                                           const std::vector<std::uint8_t>& vars) {
+const SubscriptionResults& TraciClient::subscribe_vehicles(
+    const std::vector<std::string>& ids, const std::vector<std::uint8_t>& vars,
+    const std::vector<std::uint8_t>& get_vars) {
   ScopedTimer t(traci_time_s_);
   results_.clear();
   if (ids.empty()) return results_;
   writer_.begin_message();
   for (const auto& id : ids) {
+    for (std::uint8_t v : get_vars) {
+      writer_.begin_command(kCmdGetVehicleVariable);
+      writer_.u8(v);
+      writer_.string(id);
+      writer_.end_command();
+    }
     writer_.begin_command(kCmdSubscribeVehicleVariable);
     writer_.f64(kSubscribeBeginAlways);
     writer_.f64(kSubscribeEndAlways);
@@ -179,6 +186,15 @@ const SubscriptionResults& TraciClient::subscribe_vehicles(const std::vector<std
   }
   TraciReader r = exchange("vehicle.subscribe");
   for (std::size_t i = 0; i < ids.size(); ++i) {
+    for (std::uint8_t v : get_vars) {
+      SubscriptionResult obj;
+      obj.response_id = kResponseGetVehicleVariable;
+      obj.first_var = results_.vars.size();
+      obj.var_count = 1;
+      results_.vars.push_back(parse_get_reply(r, kCmdGetVehicleVariable,
+                                              kResponseGetVehicleVariable, v, &obj.object_id));
+      results_.objects.push_back(obj);
+    }
     read_status(r, kCmdSubscribeVehicleVariable);
     read_subscription_response(r, results_);
   }

@@ -174,14 +174,15 @@ void parse_step_reply(const std::uint8_t* message, std::size_t size, Subscriptio
 }
 
 VarValue parse_get_reply(TraciReader& r, std::uint8_t command_id, std::uint8_t response_id,
-                         std::uint8_t var_id) {
+                         std::uint8_t var_id, std::string_view* object_id) {
   read_status(r, command_id);
   TraciReader c = r.take(r.command_length());
   const std::uint8_t id = c.u8();
   if (id != response_id) c.fail("response " + hex(id) + ", expected " + hex(response_id));
   const std::uint8_t var = c.u8();
   if (var != var_id) c.fail("variable " + hex(var) + ", expected " + hex(var_id));
-  c.string();  // object id
+  const std::string_view id_in_reply = c.string();
+  if (object_id != nullptr) *object_id = id_in_reply;
   VarValue v;
   v.var_id = var_id;
   v.type = c.u8();

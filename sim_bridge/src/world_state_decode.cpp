@@ -2,26 +2,42 @@
 
 #include "coopsim/sim_bridge/sumo_frames.hpp"
 #include "coopsim/sim_bridge/traci_constants.hpp"
+#include "coopsim/sim_bridge/traci_error.hpp"
 
 namespace coopsim::sim_bridge {
 
 using namespace traci;
 
-const std::vector<std::uint8_t>& vehicle_vars() {
-  static const std::vector<std::uint8_t> vars = {kVarPosition3D, kVarAngle,  kVarSpeed,
-                                                 kVarType,       kVarLength, kVarWidth,
-                                                 kVarHeight,     kVarLaneId, kVarSlope};
+const std::vector<std::uint8_t>& dynamic_vehicle_vars() {
+  static const std::vector<std::uint8_t> vars = {kVarPosition3D, kVarAngle, kVarSpeed, kVarLaneId,
+                                                 kVarSlope};
+  return vars;
+}
+
+const std::vector<std::uint8_t>& static_vehicle_vars() {
+  static const std::vector<std::uint8_t> vars = {kVarType, kVarLength, kVarWidth, kVarHeight};
+  return vars;
+}
+
+const std::vector<std::uint8_t>& all_vehicle_vars() {
+  static const std::vector<std::uint8_t> vars = [] {
+    std::vector<std::uint8_t> v = dynamic_vehicle_vars();
+    v.insert(v.end(), static_vehicle_vars().begin(), static_vehicle_vars().end());
+    return v;
+  }();
   return vars;
 }
 
 namespace {
 
 void decode_vehicle(const SubscriptionResult& obj, const SubscriptionResults& res,
-                    WorldState& world, const std::unordered_set<std::string>& cavs) {
+                    WorldState& world, const std::unordered_set<std::string>& cavs,
+                    const StaticCache& statics) {
   VehicleState v;
   v.id = std::string(obj.object_id);
   Vec3 front;
   double angle_deg = 0.0, slope_deg = 0.0;
+  bool has_type = false;
   for (std::size_t i = obj.first_var; i < obj.first_var + obj.var_count; ++i) {
     const VarValue& var = res.vars[i];
     switch (var.var_id) {
@@ -39,6 +55,7 @@ void decode_vehicle(const SubscriptionResult& obj, const SubscriptionResults& re
         break;
       case kVarType:
         v.type_id = std::string(var.as_string());
+        has_type = true;
         break;
       case kVarLength:
         v.box.length_m = var.as_double();
@@ -56,6 +73,16 @@ void decode_vehicle(const SubscriptionResult& obj, const SubscriptionResults& re
         break;  // a variable someone else subscribed: not part of the world
     }
   }
+  if (!has_type) {
+    const auto it = statics.find(v.id);
+    if (it == statics.end()) {
+      throw TraciError("vehicle.subscribe", "no type/size known for vehicle '" + v.id + "'");
+    }
+    v.type_id = it->second.type_id;
+    v.box.length_m = it->second.length_m;
+    v.box.width_m = it->second.width_m;
+    v.box.height_m = it->second.height_m;
+  }
   v.box.pose = sumo_front_to_centre(front, angle_deg, slope_deg, v.box.length_m);
   v.is_cav = cavs.count(v.id) != 0;
   world.vehicles.push_back(std::move(v));
@@ -69,13 +96,13 @@ void copy_ids(const VarValue& var, std::vector<std::string>& out) {
 }  // namespace
 
 void decode_step(const SubscriptionResults& res, WorldState& world,
-                 const std::unordered_set<std::string>& cavs) {
+                 const std::unordered_set<std::string>& cavs, const StaticCache& statics) {
   world.departed.clear();
   world.arrived.clear();
   world.colliding.clear();
   for (const auto& obj : res.objects) {
     if (obj.response_id == kResponseSubscribeVehicleVariable) {
-      decode_vehicle(obj, res, world, cavs);
+      decode_vehicle(obj, res, world, cavs, statics);
       continue;
     }
     if (obj.response_id != kResponseSubscribeSimVariable) continue;
@@ -102,9 +129,30 @@ void decode_step(const SubscriptionResults& res, WorldState& world,
 }
 
 void decode_vehicles(const SubscriptionResults& res, WorldState& world,
-                     const std::unordered_set<std::string>& cavs) {
+                     const std::unordered_set<std::string>& cavs, StaticCache& statics) {
   for (const auto& obj : res.objects) {
-    if (obj.response_id == kResponseSubscribeVehicleVariable) decode_vehicle(obj, res, world, cavs);
+    if (obj.response_id == kResponseGetVehicleVariable) {
+      StaticAttributes& s = statics[std::string(obj.object_id)];
+      const VarValue& var = res.vars[obj.first_var];
+      switch (var.var_id) {
+        case kVarType:
+          s.type_id = std::string(var.as_string());
+          break;
+        case kVarLength:
+          s.length_m = var.as_double();
+          break;
+        case kVarWidth:
+          s.width_m = var.as_double();
+          break;
+        case kVarHeight:
+          s.height_m = var.as_double();
+          break;
+        default:
+          break;
+      }
+    } else if (obj.response_id == kResponseSubscribeVehicleVariable) {
+      decode_vehicle(obj, res, world, cavs, statics);
+    }
   }
 }
 

@@ -2,6 +2,7 @@
 // Private: turns TraCI subscription results into WorldState fields.
 #include <cstdint>
 #include <string>
+#include <unordered_map>
 #include <unordered_set>
 #include <vector>
 
@@ -10,16 +11,28 @@
 
 namespace coopsim::sim_bridge {
 
-// The variables every vehicle is subscribed to at its departure.
-const std::vector<std::uint8_t>& vehicle_vars();
+// What a vehicle keeps for its whole trip (its vType's): read once at departure.
+struct StaticAttributes {
+  std::string type_id;
+  double length_m = 0.0, width_m = 0.0, height_m = 0.0;
+};
+struct StaticCache : std::unordered_map<std::string, StaticAttributes> {};
+
+// Variables that change per step (pose, speed, lane) and the static ones.
+const std::vector<std::uint8_t>& dynamic_vehicle_vars();
+const std::vector<std::uint8_t>& static_vehicle_vars();
+// Both: the subscription when static attributes are subscribed every step.
+const std::vector<std::uint8_t>& all_vehicle_vars();
 
 // A simulationStep's results: the simulation subscription fills time, departed,
 // arrived and colliding; every vehicle subscription appends a VehicleState.
+// Static attributes not in a vehicle's subscription come from `statics`.
 void decode_step(const traci::SubscriptionResults& res, WorldState& world,
-                 const std::unordered_set<std::string>& cavs);
-// Vehicle subscription results only (the answer to subscribe_vehicles).
+                 const std::unordered_set<std::string>& cavs, const StaticCache& statics);
+// The answer to subscribe_vehicles: get replies fill `statics`, then the
+// subscriptions' current values append VehicleStates.
 void decode_vehicles(const traci::SubscriptionResults& res, WorldState& world,
-                     const std::unordered_set<std::string>& cavs);
+                     const std::unordered_set<std::string>& cavs, StaticCache& statics);
 // SUMO's collision list (simulation variable 0x23): compound of
 // [int n] then n x (collider, victim, collider type, victim type, collider speed,
 // victim speed, collision type, lane, position), each a typed value.

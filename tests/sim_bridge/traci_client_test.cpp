@@ -32,8 +32,13 @@ TEST(TraciClient, VersionIsApi20) {
   EXPECT_EQ(again.api_version, 20);
 }
 
-TEST(TraciClient, SubscriptionsEqualPerVehicleGets) {
-  SimBridge bridge(testing::manifest_with_cavs("pose.sumocfg", {"v2"}), SimBridgeOptions{});
+// Both ways of getting type and size: read once at departure, or subscribed.
+class SubscriptionsVsGets : public ::testing::TestWithParam<bool> {};
+
+TEST_P(SubscriptionsVsGets, SubscriptionsEqualPerVehicleGets) {
+  SimBridgeOptions opts;
+  opts.static_attributes_once = GetParam();
+  SimBridge bridge(testing::manifest_with_cavs("pose.sumocfg", {"v2"}), opts);
   TraciClient& c = bridge.client();
   int compared = 0;
   std::size_t max_vehicles = 0;
@@ -73,6 +78,8 @@ TEST(TraciClient, SubscriptionsEqualPerVehicleGets) {
   EXPECT_EQ(bridge.stats().vehicles_seen, 5);
   EXPECT_EQ(bridge.stats().cavs, 1);
 }
+
+INSTANTIATE_TEST_SUITE_P(StaticOnceOrSubscribed, SubscriptionsVsGets, ::testing::Bool());
 
 TEST(TraciClient, SetSpeedReachedWithinDecelLimit) {
   SimBridge bridge(testing::manifest_with_cavs("pose.sumocfg", {"v0"}), SimBridgeOptions{});

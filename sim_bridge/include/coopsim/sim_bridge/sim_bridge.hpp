@@ -25,6 +25,7 @@ namespace coopsim::sim_bridge {
 
 class TraciClient;
 class SumoProcess;
+struct StaticCache;  // private: world_state_decode.hpp
 
 // All knobs of the bridge, defaults here. Unset optionals take the manifest's value.
 struct SimBridgeOptions {
@@ -42,6 +43,12 @@ struct SimBridgeOptions {
   // coopsim's planner keeps the gap (and perception errors can cause collisions).
   int cav_speed_mode = 6;
   double connect_timeout_s = 30.0;
+  // Type, length, width and height are the vehicle's vType's and fixed for its trip
+  // (unless some client calls setType, which coopsim never does): read them once at
+  // departure (gets in the departure message) instead of subscribing them every
+  // step. SUMO's server pays per subscribed variable and vehicle each step (see
+  // bench/sim_bridge); false subscribes all nine variables every step.
+  bool static_attributes_once = true;
 };
 
 struct BridgeStats {
@@ -88,6 +95,7 @@ class SimBridge {
   std::unique_ptr<TraciClient> client_;
   CavSelector selector_;
   std::unordered_set<std::string> cavs_;
+  std::unique_ptr<StaticCache> statics_;
   WorldState world_;
   BridgeStats stats_;
   bool ended_ = false;

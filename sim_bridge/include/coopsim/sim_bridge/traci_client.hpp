@@ -39,10 +39,13 @@ class TraciClient {
   // One simulation step; returns this step's subscription results.
   const traci::SubscriptionResults& simulation_step(double target_time_s = 0.0);
 
-  // Subscribes each object to `vars` for the whole run, all in one message. The
-  // current values come back (SUMO answers a subscribe with them) in the result.
-  const traci::SubscriptionResults& subscribe_vehicles(const std::vector<std::string>& ids,
-                                                       const std::vector<std::uint8_t>& vars);
+  // Subscribes each vehicle to `vars` for the whole run and reads `get_vars` once,
+  // all in one message. The result holds, per vehicle, one object per get
+  // (response kResponseGetVehicleVariable, one variable) and then the subscription's
+  // current values (SUMO answers a subscribe with them).
+  const traci::SubscriptionResults& subscribe_vehicles(
+      const std::vector<std::string>& ids, const std::vector<std::uint8_t>& vars,
+      const std::vector<std::uint8_t>& get_vars = {});
   const traci::SubscriptionResults& subscribe_simulation(const std::vector<std::uint8_t>& vars);
 
   // Vehicle control.

@@ -72,8 +72,9 @@ void read_subscription_response(TraciReader& r, SubscriptionResults& out);
 void parse_step_reply(const std::uint8_t* message, std::size_t size, SubscriptionResults& out);
 
 // A get-variable reply: status of `command_id`, then `[response_id][var][id][typed]`.
+// `object_id`, when given, receives the id the reply names.
 VarValue parse_get_reply(TraciReader& r, std::uint8_t command_id, std::uint8_t response_id,
-                         std::uint8_t var_id);
+                         std::uint8_t var_id, std::string_view* object_id = nullptr);
 
 // getVersion reply: API version and SUMO's identifier string.
 struct VersionInfo {
