@@ -7,6 +7,8 @@
 // summary records the error, then the command exits 1).
 #include <nlohmann/json.hpp>
 
+#include <sys/resource.h>
+
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
@@ -61,6 +63,14 @@ struct BridgeArgs {
   int order = 0;
   bool closed_loop = false;
 };
+
+// CPU seconds (user + sys) of this process, or of its reaped children (SUMO).
+double cpu_s(int who) {
+  rusage u{};
+  getrusage(who, &u);
+  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+         1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
 
 void write_summary(const std::string& out_dir, const nlohmann::json& summary) {
   if (out_dir.empty()) return;
@@ -129,7 +139,10 @@ void run_bridge(const BridgeArgs& a) {
       {"sumo_log", bridge.log_path()},
   };
   if (!error.empty()) summary["error"] = error;
-  bridge.close();
+  bridge.close();  // reaps SUMO, so its CPU time is counted below
+  // Where the time goes: our client versus SUMO (which includes its server work).
+  summary["coopsim_cpu_s"] = cpu_s(RUSAGE_SELF);
+  summary["sumo_cpu_s"] = cpu_s(RUSAGE_CHILDREN);
   write_summary(a.out, summary);
   std::printf(
       "bridge summary: steps %d, sim time %.1f s, vehicles seen %lld, max concurrent %lld, "

@@ -58,5 +58,7 @@ print(f"scenario: {int(steps)} steps of 0.1 s, vehicles seen {s['vehicles_seen']
 print(f"{'':18}{'wall s':>8}{'steps/s':>10}{'ratio':>8}{'CPU s':>8}{'CPU ratio':>11}")
 for name, w, c in (("sumo alone", sw, sc), ("coopsim bridge", bw, bc), ("python traci+subs", pw, pc)):
     print(f"{name:18}{w:8.2f}{steps / w:10.1f}{sw / w:7.2f}x{c:8.2f}{sc / c:10.2f}x")
+print(f"inside the bridge run: coopsim {s['coopsim_cpu_s']:.2f} s CPU, SUMO {s['sumo_cpu_s']:.2f} s CPU "
+      f"(SUMO alone {sc:.2f} s): SUMO's TraCI server work is the gap")
 print(f"coopsim bridge vs python traci: {pw / bw:.2f}x faster (wall), {pc / bc:.2f}x (CPU)")
 PY
