@@ -58,6 +58,7 @@ SimBridge::~SimBridge() {
 void SimBridge::connect(const SimBridgeOptions& o) {
   TraciConnectOptions copts;
   copts.timeout_s = o.connect_timeout_s;
+  copts.order = o.client_order;
   if (o.traci_address.empty()) {
     SumoLaunchOptions launch;
     launch.sumo_binary = o.sumo_binary.empty() ? default_sumo_binary() : o.sumo_binary;
@@ -92,7 +93,6 @@ void SimBridge::connect(const SimBridgeOptions& o) {
     if (port <= 0 || port > 65535) throw UsageError(where_, "expected HOST:PORT");
     client_ = std::make_unique<TraciClient>(o.traci_address.substr(0, colon), port, copts);
   }
-  if (o.client_order > 0) client_->set_order(o.client_order);
   client_->subscribe_simulation(simulation_vars());
 }
 

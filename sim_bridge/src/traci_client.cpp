@@ -67,6 +67,7 @@ TraciClient::TraciClient(const std::string& host, int port, const TraciConnectOp
   // Each step is a small request/reply pair: Nagle would add up to 40 ms per step.
   const int one = 1;
   setsockopt(fd_, IPPROTO_TCP, TCP_NODELAY, &one, sizeof one);
+  if (options.order > 0) set_order(options.order);
   version_ = get_version();
   if (version_.api_version != kApiVersion) {
     const VersionInfo got = version_;

@@ -3,10 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <thread>
 
 #include "bridge_test_util.hpp"
 #include "coopsim/sim_bridge/sim_bridge.hpp"
 #include "coopsim/sim_bridge/sumo_frames.hpp"
+#include "coopsim/sim_bridge/sumo_process.hpp"
 #include "coopsim/sim_bridge/traci_client.hpp"
 #include "coopsim/sim_bridge/traci_constants.hpp"
 #include "coopsim/sim_bridge/traci_error.hpp"
@@ -167,6 +169,38 @@ TEST(TraciClient, ForcedRearEndCollisionIsReported) {
   EXPECT_GT(gap_before_m, 0.0);
   EXPECT_LE(gap_before_m, 1.5 + 1e-6);
   EXPECT_EQ(bridge.stats().collisions, 1);
+}
+
+TEST(TraciClient, TwoClientsWithSetOrder) {
+  // SUMO with --num-clients 2 advances only when both clients asked for the step;
+  // setOrder fixes who is served first. The second client steps in its own thread.
+  SumoLaunchOptions launch;
+  launch.sumo_binary = default_sumo_binary();
+  launch.sumocfg_path = testing::scenario_path("pose.sumocfg");
+  launch.num_clients = 2;
+  launch.log_path = ::testing::TempDir() + "two_clients_sumo.log";
+  SumoProcess sumo(launch);
+  std::vector<double> other_times;
+  std::thread other([&] {
+    TraciConnectOptions copts;
+    copts.order = 2;
+    TraciClient c("127.0.0.1", sumo.port(), copts);
+    for (int i = 0; i < 20; ++i) {
+      c.simulation_step();
+      other_times.push_back(c.get_simulation(kVarTime).as_double());
+    }
+    c.close();
+  });
+  SimBridgeOptions opts;
+  opts.traci_address = "127.0.0.1:" + std::to_string(sumo.port());
+  opts.client_order = 1;
+  SimBridge bridge(load_scenario(launch.sumocfg_path), opts);
+  for (int i = 0; i < 20; ++i) EXPECT_NEAR(bridge.step().sim_time_s, 0.1 * (i + 1), 1e-9);
+  bridge.close();
+  other.join();
+  ASSERT_EQ(other_times.size(), 20u);
+  EXPECT_NEAR(other_times.back(), 2.0, 1e-9);
+  EXPECT_TRUE(sumo.wait_exit(5.0));
 }
 
 }  // namespace

@@ -19,12 +19,15 @@ namespace coopsim::sim_bridge {
 struct TraciConnectOptions {
   double timeout_s = 30.0;         // give up connecting after this long
   double retry_interval_s = 0.05;  // SUMO opens its port a moment after it starts
+  // > 0: setOrder(order) as the first command, as SUMO wants in multi-client runs
+  // (--num-clients > 1: clients are served in ascending order each step).
+  int order = 0;
 };
 
 class TraciClient {
  public:
-  // Connects with retry and TCP_NODELAY, then checks the API version (a different
-  // version is refused with a TraciError naming both). `while_waiting` runs between
+  // Connects with retry and TCP_NODELAY, sends setOrder when asked, then checks the API version (a
+  // different version is refused with a TraciError naming both). `while_waiting` runs between
   // attempts and may throw (the launcher checks that SUMO is still alive there).
   TraciClient(const std::string& host, int port, const TraciConnectOptions& options = {},
               const std::function<void()>& while_waiting = {});
