@@ -100,6 +100,16 @@ bool becomes_dead(pid_t pid, double timeout_s) {
   return false;
 }
 
+// Waits until `path` has more than `bytes` bytes: the run is stepping.
+bool grows_past(const std::string& path, std::uintmax_t bytes, double timeout_s) {
+  for (int i = 0; i < timeout_s * 50; ++i) {
+    std::error_code ec;
+    if (fs::file_size(path, ec) > bytes && !ec) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return false;
+}
+
 class BridgeCli : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -174,11 +184,11 @@ TEST_F(BridgeCli, ExitCodes) {
 
 TEST_F(BridgeCli, SigintStopsCleanlyWithSummary) {
   const Child c = spawn({"bridge", testing::scenario_path("pose.sumocfg"), "--steps", "100000000",
-                         "--out", out("run")},
+                         "--out", out("run"), "--trace", out("t.csv")},
                         out("stdout.txt"));
   const pid_t sumo = sumo_child_of(c.pid);
   ASSERT_GT(sumo, 0);
-  std::this_thread::sleep_for(std::chrono::milliseconds(700));
+  ASSERT_TRUE(grows_past(out("t.csv"), 1000, 30.0)) << "the run never started stepping";
   ::kill(c.pid, SIGINT);
   EXPECT_EQ(wait_exit_code(c.pid), 0) << slurp(c.output_path);
   const auto s = nlohmann::json::parse(slurp(out("run/summary.json")));
@@ -204,7 +214,7 @@ TEST_F(BridgeCli, KilledSumoExitsOneAndKeepsResults) {
                         out("stdout.txt"));
   const pid_t sumo = sumo_child_of(c.pid);
   ASSERT_GT(sumo, 0);
-  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  ASSERT_TRUE(grows_past(out("t.csv"), 1000, 30.0)) << "the run never started stepping";
   ::kill(sumo, SIGKILL);
   EXPECT_EQ(wait_exit_code(c.pid), 1);
   const std::string output = slurp(c.output_path);
