@@ -14,6 +14,10 @@ function(coopsim_add_component)
   file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp
        ${CMAKE_CURRENT_SOURCE_DIR}/src/*.c)
   list(APPEND srcs ${ARG_SOURCES})
+  if(NOT srcs)
+    message(STATUS "coopsim: component ${ARG_NAME} has no sources yet, skipped")
+    return()
+  endif()
   set(target coopsim_${ARG_NAME})
   add_library(${target} STATIC ${srcs})
   target_include_directories(${target} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
