@@ -1,0 +1,75 @@
+#pragma once
+// Plain geometry the lidar scene is built from. raycast knows nothing of SUMO: an
+// adapter fills these from the static world (lanes, junctions, markings, buildings)
+// and from the per-step vehicle list.
+//
+// All coordinates are in the world frame of common/geometry.hpp (x east, y north,
+// z up, metres). Polygons are simple (non-convex allowed, no holes, any winding);
+// a closing vertex equal to the first one is accepted and ignored.
+//
+// Error model: non-finite coordinates, negative heights or widths are fatal
+// (coopsim::Error naming the list and index). Degenerate polygons (fewer than three
+// distinct vertices or zero area) are skipped and counted in StaticSceneStats, since
+// real networks contain a few of them (e.g. empty dead-end junction shapes).
+#include <cstdint>
+#include <vector>
+
+#include "coopsim/common/geometry.hpp"
+#include "coopsim/common/point_cloud.hpp"
+
+namespace coopsim::raycast {
+
+// A flat surface patch at height z_m: a lane or junction area (kRoad), a sidewalk or
+// grass patch (kTerrain), or a painted area (kLaneMarking).
+struct GroundPolygon {
+  std::vector<Vec2> outline;
+  double z_m = 0.0;
+  SemanticLabel label = SemanticLabel::kRoad;
+};
+
+// A painted line given as its centre polyline: one thin quad per segment, lifted
+// StaticWorld::marking_lift_m above z_m, labelled kLaneMarking.
+struct MarkingStrip {
+  std::vector<Vec2> polyline;
+  double width_m = 0.12;
+  double z_m = 0.0;
+};
+
+// A building extruded from its footprint: walls from base_z_m to base_z_m + height_m
+// and a flat roof.
+struct Building {
+  std::vector<Vec2> footprint;
+  double height_m = 10.0;
+  double base_z_m = 0.0;
+};
+
+// The ground plane beyond the road: a square around everything else, labelled
+// kTerrain. It sits a little below the road so that coplanar faces never fight.
+struct TerrainPlane {
+  bool enabled = true;
+  double z_m = -0.02;
+  double margin_m = 200.0;  // beyond the bounding box of all other geometry
+};
+
+struct StaticWorld {
+  std::vector<GroundPolygon> ground;
+  std::vector<GroundPolygon> marking_polygons;  // label forced to kLaneMarking
+  std::vector<MarkingStrip> marking_strips;
+  std::vector<Building> buildings;
+  TerrainPlane terrain;
+  double marking_lift_m = 0.005;  // markings float this far above their road
+};
+
+// One vehicle for one step: its box (common VehicleBox, centre on the ground) and the
+// instance id its lidar points carry (>= 0).
+struct VehicleInstance {
+  VehicleBox box;
+  std::int32_t instance_id = 0;
+};
+
+struct StaticSceneStats {
+  std::size_t triangles = 0;
+  std::size_t skipped_polygons = 0;  // degenerate inputs (see the error model above)
+};
+
+}  // namespace coopsim::raycast

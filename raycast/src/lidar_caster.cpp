@@ -1,0 +1,277 @@
+#include "coopsim/raycast/lidar_caster.hpp"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <atomic>
+#include <cmath>
+#include <cstring>
+
+#include "coopsim/common/error.hpp"
+#include "lidar_scene_impl.hpp"
+#include "noise.hpp"
+#include "rotation.hpp"
+
+namespace coopsim::raycast {
+
+constexpr int kPacket = 16;
+
+// Everything derived from the config once: direction tables (padded to whole
+// packets so the hot loop needs no bounds checks), the scaled Gaussian table and the
+// drop threshold on the upper 32 hash bits.
+struct LidarCaster::Tables {
+  LidarConfig config;
+  std::vector<float> cos_el, sin_el, cos_az, sin_az, gauss;
+  std::uint64_t drop_threshold = 0;  // drop when (hash >> 32) < threshold
+  int packets_per_ring = 0;
+};
+
+namespace {
+
+// A sensor pose for one sweep: origin and rotation in the world, and the ego box in
+// the sensor frame (axis-aligned there, since the sensor shares the ego's rotation).
+struct SensorFrame {
+  float org[3];
+  float rot[9];
+  float box_min[3], box_max[3];
+  bool mask = false;
+};
+
+SensorFrame make_frame(const LidarConfig& c, const SensorRequest& s) {
+  SensorFrame f;
+  const VehicleBox& b = s.ego;
+  const auto r = pose_rotation(b.pose);
+  const double m[3] = {c.mount_x_m, c.mount_y_m, c.mount_z_m};
+  const double p[3] = {b.pose.x_m, b.pose.y_m, b.pose.z_m};
+  for (int i = 0; i < 3; ++i) {
+    f.org[i] =
+        static_cast<float>(p[i] + r[3 * i] * m[0] + r[3 * i + 1] * m[1] + r[3 * i + 2] * m[2]);
+  }
+  for (int i = 0; i < 9; ++i) f.rot[i] = static_cast<float>(r[i]);
+  const double half[3] = {0.5 * b.length_m, 0.5 * b.width_m, 0.0};
+  const double lo[3] = {-half[0], -half[1], 0.0}, hi[3] = {half[0], half[1], b.height_m};
+  for (int i = 0; i < 3; ++i) {
+    f.box_min[i] = static_cast<float>(lo[i] - m[i]);
+    f.box_max[i] = static_cast<float>(hi[i] - m[i]);
+  }
+  f.mask = b.length_m > 0.0 && b.width_m > 0.0 && b.height_m > 0.0;
+  return f;
+}
+
+// Distance at which a ray from the sensor origin along unit `d` (sensor frame) has
+// left the ego box, or 0 when it never enters it.
+inline float self_mask_tnear(const SensorFrame& f, const float d[3]) {
+  float t_in = 0.0f, t_out = 1e30f;
+  for (int i = 0; i < 3; ++i) {
+    if (d[i] == 0.0f) {
+      if (f.box_min[i] > 0.0f || f.box_max[i] < 0.0f) return 0.0f;
+      continue;
+    }
+    const float inv = 1.0f / d[i];
+    float t0 = f.box_min[i] * inv, t1 = f.box_max[i] * inv;
+    if (t0 > t1) std::swap(t0, t1);
+    t_in = std::max(t_in, t0);
+    t_out = std::min(t_out, t1);
+  }
+  return t_out >= t_in ? t_out + 1e-3f : 0.0f;  // a millimetre past the exit face
+}
+
+// Sets up the 16 rays of ring `ring`, columns [c0, c0 + 16).
+inline void fill_packet(const LidarCaster::Tables& t, const SensorFrame& f, int ring, int c0,
+                        RTCRayHit16& rh, int* valid) {
+  const float ce = t.cos_el[static_cast<std::size_t>(ring)];
+  const float se = t.sin_el[static_cast<std::size_t>(ring)];
+  const int steps = t.config.azimuth_steps;
+  const float tfar = static_cast<float>(t.config.range_max_m);
+  for (int k = 0; k < kPacket; ++k) {
+    const std::size_t c = static_cast<std::size_t>(c0 + k);
+    const float d[3] = {ce * t.cos_az[c], ce * t.sin_az[c], se};
+    valid[k] = c0 + k < steps ? -1 : 0;
+    rh.ray.org_x[k] = f.org[0];
+    rh.ray.org_y[k] = f.org[1];
+    rh.ray.org_z[k] = f.org[2];
+    rh.ray.dir_x[k] = f.rot[0] * d[0] + f.rot[1] * d[1] + f.rot[2] * d[2];
+    rh.ray.dir_y[k] = f.rot[3] * d[0] + f.rot[4] * d[1] + f.rot[5] * d[2];
+    rh.ray.dir_z[k] = f.rot[6] * d[0] + f.rot[7] * d[1] + f.rot[8] * d[2];
+    rh.ray.tnear[k] = f.mask ? self_mask_tnear(f, d) : 0.0f;
+    rh.ray.tfar[k] = tfar;
+    rh.ray.time[k] = 0.0f;
+    rh.ray.mask[k] = 0xFFFFFFFFu;
+    rh.ray.id[k] = 0;
+    rh.ray.flags[k] = 0;
+    rh.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
+    rh.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
+  }
+}
+
+void resize_cloud(PointCloud& c, std::size_t n) {
+  c.x.resize(n), c.y.resize(n), c.z.resize(n), c.intensity.resize(n);
+  c.label.resize(n), c.instance.resize(n), c.ring.resize(n);
+}
+
+// Moves [src, src + n) to dst in every field (dst <= src: memmove semantics).
+void move_block(PointCloud& c, std::size_t dst, std::size_t src, std::size_t n) {
+  if (dst == src || n == 0) return;
+  std::memmove(&c.x[dst], &c.x[src], n * sizeof(float));
+  std::memmove(&c.y[dst], &c.y[src], n * sizeof(float));
+  std::memmove(&c.z[dst], &c.z[src], n * sizeof(float));
+  std::memmove(&c.intensity[dst], &c.intensity[src], n * sizeof(float));
+  std::memmove(&c.label[dst], &c.label[src], n * sizeof(std::uint8_t));
+  std::memmove(&c.instance[dst], &c.instance[src], n * sizeof(std::int32_t));
+  std::memmove(&c.ring[dst], &c.ring[src], n * sizeof(std::uint16_t));
+}
+
+RTCIntersectContext coherent_context() {
+  RTCIntersectContext ctx;
+  rtcInitIntersectContext(&ctx);
+  ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+  return ctx;
+}
+
+}  // namespace
+
+std::uint64_t sweep_seed(std::uint64_t run_seed, std::int64_t sensor_id, std::int64_t step) {
+  return mix64(mix64(mix64(run_seed) + static_cast<std::uint64_t>(sensor_id)) +
+               static_cast<std::uint64_t>(step));
+}
+
+LidarCaster::LidarCaster(LidarConfig config) : tables_(std::make_unique<Tables>()) {
+  config.validate();
+  Tables& t = *tables_;
+  t.config = std::move(config);
+  const LidarConfig& c = t.config;
+  t.packets_per_ring = (c.azimuth_steps + kPacket - 1) / kPacket;
+  for (double e : c.elevations_deg) {
+    t.cos_el.push_back(static_cast<float>(std::cos(deg_to_rad(e))));
+    t.sin_el.push_back(static_cast<float>(std::sin(deg_to_rad(e))));
+  }
+  const std::size_t padded = static_cast<std::size_t>(t.packets_per_ring) * kPacket;
+  t.cos_az.assign(padded, 1.0f);
+  t.sin_az.assign(padded, 0.0f);
+  for (int i = 0; i < c.azimuth_steps; ++i) {
+    const double a = 2.0 * kPi * i / c.azimuth_steps;
+    t.cos_az[static_cast<std::size_t>(i)] = static_cast<float>(std::cos(a));
+    t.sin_az[static_cast<std::size_t>(i)] = static_cast<float>(std::sin(a));
+  }
+  t.gauss = gaussian_table(c.range_noise_sigma_m);
+  t.drop_threshold = static_cast<std::uint64_t>(std::llround(c.drop_probability * 4294967296.0));
+}
+
+LidarCaster::~LidarCaster() = default;
+LidarCaster::LidarCaster(LidarCaster&&) noexcept = default;
+LidarCaster& LidarCaster::operator=(LidarCaster&&) noexcept = default;
+
+const LidarConfig& LidarCaster::config() const {
+  return tables_->config;
+}
+
+void LidarCaster::cast(const LidarScene& scene, const std::vector<SensorRequest>& sensors,
+                       std::vector<PointCloud>& clouds) const {
+  const Tables& t = *tables_;
+  const LidarScene::Impl& s = scene.impl();
+  const int rings = t.config.channels(), steps = t.config.azimuth_steps;
+  const std::size_t per_sweep = t.config.rays_per_sweep();
+  clouds.resize(sensors.size());
+  std::vector<SensorFrame> frames(sensors.size());
+  for (std::size_t i = 0; i < sensors.size(); ++i) {
+    frames[i] = make_frame(t.config, sensors[i]);
+    resize_cloud(clouds[i], per_sweep);  // each ring writes into its own slot
+  }
+  std::vector<std::uint32_t> counts(sensors.size() * static_cast<std::size_t>(rings), 0);
+
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, counts.size()), [&](const auto& range) {
+    RTCIntersectContext ctx = coherent_context();
+    alignas(64) RTCRayHit16 rh;
+    alignas(64) int valid[kPacket];
+    for (std::size_t task = range.begin(); task != range.end(); ++task) {
+      const std::size_t sensor = task / static_cast<std::size_t>(rings);
+      const int ring = static_cast<int>(task % static_cast<std::size_t>(rings));
+      const SensorFrame& f = frames[sensor];
+      const std::uint64_t seed = sensors[sensor].seed;
+      PointCloud& out = clouds[sensor];
+      const std::size_t base = static_cast<std::size_t>(ring) * static_cast<std::size_t>(steps);
+      std::size_t n = base;
+      const float ce = t.cos_el[static_cast<std::size_t>(ring)];
+      const float se = t.sin_el[static_cast<std::size_t>(ring)];
+      for (int p = 0; p < t.packets_per_ring; ++p) {
+        const int c0 = p * kPacket;
+        fill_packet(t, f, ring, c0, rh, valid);
+        rtcIntersect16(valid, s.top_scene, &ctx, &rh);
+        for (int k = 0; k < kPacket; ++k) {
+          if (!valid[k] || rh.hit.geomID[k] == RTC_INVALID_GEOMETRY_ID) continue;
+          const std::size_t c = static_cast<std::size_t>(c0 + k);
+          const std::uint64_t h = ray_hash(seed, base + c);
+          if ((h >> 32) < t.drop_threshold) continue;
+          const float range_m = rh.ray.tfar[k] + t.gauss[h & ((1u << kGaussBits) - 1)];
+          const unsigned inst = rh.hit.instID[0][k];
+          std::uint8_t label;
+          std::int32_t instance;
+          if (inst == s.static_inst_id) {
+            label = s.static_labels[rh.hit.geomID[k]][rh.hit.primID[k]];
+            instance = kNoInstance;
+          } else {
+            label = static_cast<std::uint8_t>(SemanticLabel::kVehicle);
+            instance = s.instance_of_geom[inst];
+          }
+          const float horiz = range_m * ce;
+          out.x[n] = horiz * t.cos_az[c];
+          out.y[n] = horiz * t.sin_az[c];
+          out.z[n] = range_m * se;
+          out.intensity[n] =
+              std::exp(-static_cast<float>(t.config.intensity_decay_per_m) * range_m);
+          out.label[n] = label;
+          out.instance[n] = instance;
+          out.ring[n] = static_cast<std::uint16_t>(ring);
+          ++n;
+        }
+      }
+      counts[task] = static_cast<std::uint32_t>(n - base);
+    }
+  });
+
+  // Compact: ring blocks slide down over the unused tail of the previous ones.
+  tbb::parallel_for(std::size_t{0}, sensors.size(), [&](std::size_t sensor) {
+    PointCloud& out = clouds[sensor];
+    std::size_t dst = 0;
+    for (int r = 0; r < rings; ++r) {
+      const std::size_t n =
+          counts[sensor * static_cast<std::size_t>(rings) + static_cast<std::size_t>(r)];
+      move_block(out, dst, static_cast<std::size_t>(r) * static_cast<std::size_t>(steps), n);
+      dst += n;
+    }
+    resize_cloud(out, dst);
+  });
+  s.device.check("lidar cast");
+}
+
+std::uint64_t LidarCaster::cast_bare(const LidarScene& scene,
+                                     const std::vector<SensorRequest>& sensors) const {
+  const Tables& t = *tables_;
+  const LidarScene::Impl& s = scene.impl();
+  const int rings = t.config.channels();
+  std::vector<SensorFrame> frames(sensors.size());
+  for (std::size_t i = 0; i < sensors.size(); ++i) frames[i] = make_frame(t.config, sensors[i]);
+  std::atomic<std::uint64_t> hits{0};
+  tbb::parallel_for(
+      tbb::blocked_range<std::size_t>(0, sensors.size() * static_cast<std::size_t>(rings)),
+      [&](const auto& range) {
+        RTCIntersectContext ctx = coherent_context();
+        alignas(64) RTCRayHit16 rh;
+        alignas(64) int valid[kPacket];
+        std::uint64_t local = 0;
+        for (std::size_t task = range.begin(); task != range.end(); ++task) {
+          const SensorFrame& f = frames[task / static_cast<std::size_t>(rings)];
+          const int ring = static_cast<int>(task % static_cast<std::size_t>(rings));
+          for (int p = 0; p < t.packets_per_ring; ++p) {
+            fill_packet(t, f, ring, p * kPacket, rh, valid);
+            rtcIntersect16(valid, s.top_scene, &ctx, &rh);
+            for (int k = 0; k < kPacket; ++k) local += rh.hit.geomID[k] != RTC_INVALID_GEOMETRY_ID;
+          }
+        }
+        hits += local;
+      });
+  s.device.check("lidar cast (bare)");
+  return hits.load();
+}
+
+}  // namespace coopsim::raycast

@@ -1,0 +1,84 @@
+// PCD round trip through PCL and the BEV picture convention.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "coopsim/common/error.hpp"
+#include "coopsim/raycast/cloud_io.hpp"
+#include "raycast_fixtures.hpp"
+
+namespace coopsim::raycast {
+namespace {
+using namespace test;
+
+std::string tmp_path(const std::string& name) {
+  const std::filesystem::path dir =
+      std::filesystem::path(COOPSIM_BINARY_DIR) / "test_tmp" / "raycast";
+  std::filesystem::create_directories(dir);
+  return (dir / name).string();
+}
+
+TEST(CloudIo, PcdRoundTripIsExact) {
+  LidarScene scene(enclosed_world());
+  scene.set_vehicles({{car_at(8.0, 1.0), 77}});
+  const LidarCaster caster{LidarConfig{}};
+  const PointCloud a = cast_one(scene, caster, sensor_on(car_at(0.0, 0.0), 5));
+  ASSERT_GT(a.size(), 100000u);
+  const std::string path = tmp_path("roundtrip.pcd");
+  save_pcd(path, a);
+  const PointCloud b = load_pcd(path);
+  EXPECT_EQ(a.x, b.x);
+  EXPECT_EQ(a.y, b.y);
+  EXPECT_EQ(a.z, b.z);
+  EXPECT_EQ(a.intensity, b.intensity);
+  EXPECT_EQ(a.label, b.label);
+  EXPECT_EQ(a.instance, b.instance);
+  EXPECT_EQ(a.ring, b.ring);
+  // Binary: 4 x 4 (xyz, intensity) + 1 + 4 + 2 bytes per point after a short header.
+  EXPECT_LT(std::filesystem::file_size(path), a.size() * 23 + 1024);
+}
+
+TEST(CloudIo, PcdErrorsNameThePath) {
+  EXPECT_THROW(load_pcd(tmp_path("missing.pcd")), Error);
+  const std::string plain = tmp_path("xyz_only.pcd");
+  std::ofstream(plain)
+      << "VERSION .7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\n"
+         "WIDTH 1\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS 1\nDATA ascii\n1 2 3\n";
+  try {
+    load_pcd(plain);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("xyz_only.pcd"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("intensity"), std::string::npos);
+  }
+  EXPECT_THROW(save_pcd("/nonexistent-dir/x.pcd", PointCloud{}), Error);
+}
+
+TEST(CloudIo, BevPictureFollowsTheGridConvention) {
+  PointCloud c;
+  c.push_back(10.0f, 5.0f, -1.0f, 1.0f, SemanticLabel::kRoad, kNoInstance, 0);
+  c.push_back(10.1f, 5.1f, 0.5f, 1.0f, SemanticLabel::kVehicle, 3, 0);  // same cell, higher
+  c.push_back(-20.0f, -30.0f, -1.0f, 1.0f, SemanticLabel::kBuilding, kNoInstance, 0);
+  c.push_back(80.0f, 0.0f, 0.0f, 1.0f, SemanticLabel::kRoad, kNoInstance, 0);  // off the grid
+  const BevGrid grid;                                                          // 256 x 256, 0.4 m
+  const Image img = render_bev(c, grid);
+  ASSERT_EQ(img.width, 256);
+  ASSERT_EQ(img.height, 256);
+  // col = floor((x + 51.2) / 0.4), row = floor((y + 51.2) / 0.4), image y = 255 - row.
+  const auto px = [&](int x, int y) {
+    const std::uint8_t* p = img.at(x, y);
+    return std::array<std::uint8_t, 3>{p[0], p[1], p[2]};
+  };
+  EXPECT_EQ(px(153, 255 - 140), label_colour(SemanticLabel::kVehicle));
+  EXPECT_EQ(px(78, 255 - 53), label_colour(SemanticLabel::kBuilding));
+  EXPECT_EQ(px(128, 255 - 128), (std::array<std::uint8_t, 3>{255, 255, 255}));  // ego
+  EXPECT_EQ(px(10, 10), (std::array<std::uint8_t, 3>{0, 0, 0}));
+  const std::string path = tmp_path("bev.png");
+  save_bev_png(path, c, grid);
+  const Image back = read_png(path);
+  EXPECT_EQ(back.data, img.data);
+}
+
+}  // namespace
+}  // namespace coopsim::raycast
