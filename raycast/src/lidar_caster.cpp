@@ -1,7 +1,9 @@
 #include "coopsim/raycast/lidar_caster.hpp"
 
 #include <tbb/blocked_range.h>
+#include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
 
 #include <atomic>
 #include <cmath>
@@ -24,6 +26,7 @@ struct LidarCaster::Tables {
   std::vector<float> cos_el, sin_el, cos_az, sin_az, gauss;
   std::uint64_t drop_threshold = 0;  // drop when (hash >> 32) < threshold
   int packets_per_ring = 0;
+  std::size_t slot = 0;  // output slot per ring: whole packets, so padded lanes fit
 };
 
 namespace {
@@ -141,6 +144,7 @@ LidarCaster::LidarCaster(LidarConfig config) : tables_(std::make_unique<Tables>(
   t.config = std::move(config);
   const LidarConfig& c = t.config;
   t.packets_per_ring = (c.azimuth_steps + kPacket - 1) / kPacket;
+  t.slot = static_cast<std::size_t>(t.packets_per_ring) * kPacket;
   for (double e : c.elevations_deg) {
     t.cos_el.push_back(static_cast<float>(std::cos(deg_to_rad(e))));
     t.sin_el.push_back(static_cast<float>(std::sin(deg_to_rad(e))));
@@ -165,78 +169,130 @@ const LidarConfig& LidarCaster::config() const {
   return tables_->config;
 }
 
+namespace {
+
+// Casts rings [ring_begin, ring_end) of one sensor and writes the returns compacted
+// from index `first` (= ring_begin * slot) of `out`; returns the number of points
+// written. Cloned for AVX2/AVX-512 with a runtime dispatch (the rest of the tree is
+// built for baseline x86-64), so the per-lane passes vectorize where the CPU can.
+__attribute__((target_clones("default", "arch=x86-64-v3", "arch=x86-64-v4"))) std::size_t
+cast_rings(const LidarCaster::Tables& t, const LidarScene::Impl& s, const SensorFrame& f,
+           std::uint64_t seed, int ring_begin, int ring_end, PointCloud& out, std::size_t first) {
+  RTCIntersectContext ctx = coherent_context();
+  alignas(64) RTCRayHit16 rh;
+  alignas(64) int valid[kPacket];
+  const std::size_t steps = static_cast<std::size_t>(t.config.azimuth_steps);
+  const float decay = static_cast<float>(t.config.intensity_decay_per_m);
+  const std::uint32_t gauss_mask = (1u << kGaussBits) - 1;
+  // Raw pointers: the uint8 label store may alias anything, which would make the
+  // compiler reload every vector's data pointer after it.
+  float* const ox = out.x.data();
+  float* const oy = out.y.data();
+  float* const oz = out.z.data();
+  float* const oi = out.intensity.data();
+  std::uint8_t* const ol = out.label.data();
+  std::int32_t* const on = out.instance.data();
+  std::uint16_t* const orr = out.ring.data();
+  // Tables hoisted into locals for the same reason.
+  const float* const gauss = t.gauss.data();
+  const float* const cos_az = t.cos_az.data();
+  const float* const sin_az = t.sin_az.data();
+  const std::uint64_t drop_threshold = t.drop_threshold;
+  const unsigned static_inst = s.static_inst_id;
+  const std::uint8_t* const* const labels = s.label_ptr.data();
+  const std::int32_t* const instance_of_geom = s.instance_of_geom.data();
+  std::size_t n = first;
+  for (int ring = ring_begin; ring < ring_end; ++ring) {
+    const std::size_t ray0 = static_cast<std::size_t>(ring) * steps;
+    const float ce = t.cos_el[static_cast<std::size_t>(ring)];
+    const float se = t.sin_el[static_cast<std::size_t>(ring)];
+    for (int p = 0; p < t.packets_per_ring; ++p) {
+      const int c0 = p * kPacket;
+      fill_packet(t, f, ring, c0, rh, valid);
+      rtcIntersect16(valid, s.top_scene, &ctx, &rh);
+      // Pass 1, branch-free over the 16 lanes: keep flag, noisy range, label, id.
+      alignas(64) float range_m[kPacket];
+      alignas(64) std::uint32_t keep[kPacket];
+      alignas(64) std::uint8_t label[kPacket];
+      alignas(64) std::int32_t instance[kPacket];
+      for (int k = 0; k < kPacket; ++k) {
+        const std::uint64_t h = ray_hash(seed, ray0 + static_cast<std::size_t>(c0 + k));
+        const bool hit = rh.hit.geomID[k] != RTC_INVALID_GEOMETRY_ID;  // false for invalid lanes
+        keep[k] = hit & ((h >> 32) >= drop_threshold);
+        range_m[k] = rh.ray.tfar[k] + gauss[h & gauss_mask];
+        const unsigned inst = rh.hit.instID[0][k];
+        const bool is_static = inst == static_inst;
+        label[k] = !hit        ? 0
+                   : is_static ? labels[rh.hit.geomID[k]][rh.hit.primID[k]]
+                               : static_cast<std::uint8_t>(SemanticLabel::kVehicle);
+        instance[k] = !hit || is_static ? kNoInstance : instance_of_geom[inst];
+      }
+      // Pass 2, branch-free compaction: every lane is written at n and n advances only
+      // for kept lanes; n never passes the current lane's slot, so writes stay inside
+      // this chunk's slots.
+      for (int k = 0; k < kPacket; ++k) {
+        const std::size_t c = static_cast<std::size_t>(c0 + k);
+        const float r = range_m[k], horiz = r * ce;
+        ox[n] = horiz * cos_az[c];
+        oy[n] = horiz * sin_az[c];
+        oz[n] = r * se;
+        oi[n] = fast_exp_neg(-decay * r);
+        ol[n] = label[k];
+        on[n] = instance[k];
+        orr[n] = static_cast<std::uint16_t>(ring);
+        n += keep[k];
+      }
+    }
+  }
+  return n - first;
+}
+
+// Ring chunks per sensor: one (no compaction copy at all) when a single thread runs
+// or when there are enough sensors to keep every thread busy; more otherwise.
+int chunks_per_sensor(std::size_t sensors, int rings) {
+  const std::size_t threads = std::min<std::size_t>(
+      tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism),
+      static_cast<std::size_t>(tbb::this_task_arena::max_concurrency()));
+  if (threads <= 1 || sensors == 0) return 1;
+  const std::size_t want = (8 * threads + sensors - 1) / sensors;
+  return static_cast<int>(std::min<std::size_t>(want, static_cast<std::size_t>(rings)));
+}
+
+}  // namespace
+
 void LidarCaster::cast(const LidarScene& scene, const std::vector<SensorRequest>& sensors,
                        std::vector<PointCloud>& clouds) const {
   const Tables& t = *tables_;
   const LidarScene::Impl& s = scene.impl();
-  const int rings = t.config.channels(), steps = t.config.azimuth_steps;
-  const std::size_t per_sweep = t.config.rays_per_sweep();
+  const int rings = t.config.channels();
+  const std::size_t per_sweep = static_cast<std::size_t>(rings) * t.slot;
   clouds.resize(sensors.size());
   std::vector<SensorFrame> frames(sensors.size());
   for (std::size_t i = 0; i < sensors.size(); ++i) {
     frames[i] = make_frame(t.config, sensors[i]);
-    resize_cloud(clouds[i], per_sweep);  // each ring writes into its own slot
+    resize_cloud(clouds[i], per_sweep);  // room for every ray; shrunk at the end
   }
-  std::vector<std::uint32_t> counts(sensors.size() * static_cast<std::size_t>(rings), 0);
+  const int chunks = chunks_per_sensor(sensors.size(), rings);
+  const auto ring_of_chunk = [&](int c) { return c * rings / chunks; };
+  std::vector<std::uint32_t> counts(sensors.size() * static_cast<std::size_t>(chunks), 0);
 
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, counts.size()), [&](const auto& range) {
-    RTCIntersectContext ctx = coherent_context();
-    alignas(64) RTCRayHit16 rh;
-    alignas(64) int valid[kPacket];
-    for (std::size_t task = range.begin(); task != range.end(); ++task) {
-      const std::size_t sensor = task / static_cast<std::size_t>(rings);
-      const int ring = static_cast<int>(task % static_cast<std::size_t>(rings));
-      const SensorFrame& f = frames[sensor];
-      const std::uint64_t seed = sensors[sensor].seed;
-      PointCloud& out = clouds[sensor];
-      const std::size_t base = static_cast<std::size_t>(ring) * static_cast<std::size_t>(steps);
-      std::size_t n = base;
-      const float ce = t.cos_el[static_cast<std::size_t>(ring)];
-      const float se = t.sin_el[static_cast<std::size_t>(ring)];
-      for (int p = 0; p < t.packets_per_ring; ++p) {
-        const int c0 = p * kPacket;
-        fill_packet(t, f, ring, c0, rh, valid);
-        rtcIntersect16(valid, s.top_scene, &ctx, &rh);
-        for (int k = 0; k < kPacket; ++k) {
-          if (!valid[k] || rh.hit.geomID[k] == RTC_INVALID_GEOMETRY_ID) continue;
-          const std::size_t c = static_cast<std::size_t>(c0 + k);
-          const std::uint64_t h = ray_hash(seed, base + c);
-          if ((h >> 32) < t.drop_threshold) continue;
-          const float range_m = rh.ray.tfar[k] + t.gauss[h & ((1u << kGaussBits) - 1)];
-          const unsigned inst = rh.hit.instID[0][k];
-          std::uint8_t label;
-          std::int32_t instance;
-          if (inst == s.static_inst_id) {
-            label = s.static_labels[rh.hit.geomID[k]][rh.hit.primID[k]];
-            instance = kNoInstance;
-          } else {
-            label = static_cast<std::uint8_t>(SemanticLabel::kVehicle);
-            instance = s.instance_of_geom[inst];
-          }
-          const float horiz = range_m * ce;
-          out.x[n] = horiz * t.cos_az[c];
-          out.y[n] = horiz * t.sin_az[c];
-          out.z[n] = range_m * se;
-          out.intensity[n] =
-              std::exp(-static_cast<float>(t.config.intensity_decay_per_m) * range_m);
-          out.label[n] = label;
-          out.instance[n] = instance;
-          out.ring[n] = static_cast<std::uint16_t>(ring);
-          ++n;
-        }
-      }
-      counts[task] = static_cast<std::uint32_t>(n - base);
-    }
+  tbb::parallel_for(std::size_t{0}, counts.size(), [&](std::size_t task) {
+    const std::size_t sensor = task / static_cast<std::size_t>(chunks);
+    const int chunk = static_cast<int>(task % static_cast<std::size_t>(chunks));
+    const int r0 = ring_of_chunk(chunk), r1 = ring_of_chunk(chunk + 1);
+    counts[task] = static_cast<std::uint32_t>(cast_rings(t, s, frames[sensor], sensors[sensor].seed,
+                                                         r0, r1, clouds[sensor],
+                                                         static_cast<std::size_t>(r0) * t.slot));
   });
 
-  // Compact: ring blocks slide down over the unused tail of the previous ones.
+  // Compact: chunk blocks slide down over the unused tail of the previous ones.
   tbb::parallel_for(std::size_t{0}, sensors.size(), [&](std::size_t sensor) {
     PointCloud& out = clouds[sensor];
     std::size_t dst = 0;
-    for (int r = 0; r < rings; ++r) {
+    for (int c = 0; c < chunks; ++c) {
       const std::size_t n =
-          counts[sensor * static_cast<std::size_t>(rings) + static_cast<std::size_t>(r)];
-      move_block(out, dst, static_cast<std::size_t>(r) * static_cast<std::size_t>(steps), n);
+          counts[sensor * static_cast<std::size_t>(chunks) + static_cast<std::size_t>(c)];
+      move_block(out, dst, static_cast<std::size_t>(ring_of_chunk(c)) * t.slot, n);
       dst += n;
     }
     resize_cloud(out, dst);

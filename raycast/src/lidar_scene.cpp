@@ -81,6 +81,7 @@ LidarScene::LidarScene(const StaticWorld& world, const std::string& embree_confi
     s.static_labels[id] = m->label;
   }
   rtcCommitScene(s.static_scene);
+  for (const auto& l : s.static_labels) s.label_ptr.push_back(l.data());
   s.device.check("lidar scene: static part");
 
   s.box_scene = rtcNewScene(dev);

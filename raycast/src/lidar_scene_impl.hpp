@@ -22,6 +22,7 @@ struct LidarScene::Impl {
 
   // Per-triangle labels of the static scene, indexed [geomID][primID].
   std::vector<std::vector<std::uint8_t>> static_labels;
+  std::vector<const std::uint8_t*> label_ptr;  // static_labels[g].data(), for the hot loop
   // Vehicle instance pool; pool[i] holds this step's vehicle i when i < active.
   std::vector<RTCGeometry> pool;
   std::vector<unsigned> pool_geom_id;

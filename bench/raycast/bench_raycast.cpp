@@ -1,0 +1,166 @@
+// Lidar throughput on a procedurally generated town, printed as tables with ratios:
+//   1. one 64 x 2048 sweep, 1 thread: bare rtcIntersect16 loop vs the full pipeline
+//      (self-mask, noise, drop-off, labels, compacted output) over the same rays;
+//   2. per-step vehicle update (transforms + top-level commit);
+//   3. 1..64 CAVs in one pass with 1 and 2 TBB threads.
+// Usage: bench_raycast [--quick]
+#include <tbb/global_control.h>
+
+#include <time.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <functional>
+#include <vector>
+
+#include "coopsim/raycast/lidar_caster.hpp"
+#include "coopsim/raycast/lidar_scene.hpp"
+#include "town.hpp"
+
+using namespace coopsim;
+using namespace coopsim::raycast;
+
+namespace {
+
+double seconds(const std::function<void()>& f) {
+  const auto t0 = std::chrono::steady_clock::now();
+  f();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// CPU time of the calling thread: with TBB limited to one thread the work runs here,
+// so this is the per-core cost even while other jobs share the machine.
+double thread_cpu_s() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+double cpu_seconds(const std::function<void()>& f) {
+  const double t0 = thread_cpu_s();
+  f();
+  return thread_cpu_s() - t0;
+}
+
+double best_cpu_of(int reps, const std::function<void()>& f) {
+  double best = 1e30;
+  for (int i = 0; i < reps; ++i) best = std::min(best, cpu_seconds(f));
+  return best;
+}
+
+// Best of `reps` (the least disturbed run on a shared machine).
+double best_of(int reps, const std::function<void()>& f) {
+  double best = 1e30;
+  for (int i = 0; i < reps; ++i) best = std::min(best, seconds(f));
+  return best;
+}
+
+std::vector<SensorRequest> cav_sensors(const std::vector<VehicleInstance>& vehicles, int n,
+                                       std::int64_t step) {
+  std::vector<SensorRequest> s;
+  for (int i = 0; i < n; ++i) {
+    s.push_back({vehicles[static_cast<std::size_t>(i)].box, sweep_seed(42, i, step)});
+  }
+  return s;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
+  const bool sweep_only = argc > 1 && std::strcmp(argv[1], "--sweep") == 0;  // for profiling
+  const bench::TownSpec spec;
+  const int n_vehicles = 150;
+  StaticWorld world;
+  const double t_town = seconds([&] { world = bench::make_town(spec); });
+  std::unique_ptr<LidarScene> scene_ptr;
+  const double t_build = seconds([&] { scene_ptr = std::make_unique<LidarScene>(world); });
+  LidarScene& scene = *scene_ptr;
+  std::vector<VehicleInstance> vehicles = bench::town_vehicles(spec, n_vehicles, 0.0);
+  scene.set_vehicles(vehicles);
+  std::printf(
+      "town: %zu buildings, %zu static triangles, %d vehicles; generate %.1f ms, "
+      "static build %.1f ms\n",
+      world.buildings.size(), scene.stats().triangles, n_vehicles, t_town * 1e3, t_build * 1e3);
+
+  const LidarCaster caster{LidarConfig{}};  // hdl64: 64 x 2048
+  const double rays = static_cast<double>(caster.config().rays_per_sweep());
+  const int reps = quick ? 3 : (sweep_only ? 200 : 15);
+
+  // 1. One sweep, one thread.
+  {
+    tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
+    const std::vector<SensorRequest> s = cav_sensors(vehicles, 1, 0);
+    std::vector<PointCloud> clouds;
+    caster.cast(scene, s, clouds);  // warm-up: allocates the output once
+    std::uint64_t hits = 0;
+    // Interleaved, so that both see the same machine load.
+    double t_bare = 1e30, t_full = 1e30;
+    for (int i = 0; i < reps; ++i) {
+      t_bare = std::min(t_bare, best_cpu_of(1, [&] { hits = caster.cast_bare(scene, s); }));
+      t_full = std::min(t_full, best_cpu_of(1, [&] { caster.cast(scene, s, clouds); }));
+    }
+    const double bare = rays / t_bare / 1e6, full = rays / t_full / 1e6;
+    std::printf("\n1 sweep 64 x 2048, 1 thread (best of %d, CPU time)   Mrays/s   ms/sweep\n",
+                reps);
+    std::printf("  bare rtcIntersect16 loop               %8.2f   %8.2f   (%.1f%% hits)\n", bare,
+                t_bare * 1e3, 100.0 * static_cast<double>(hits) / rays);
+    std::printf("  full pipeline                          %8.2f   %8.2f   (%zu points)\n", full,
+                t_full * 1e3, clouds[0].size());
+    std::printf("  ratio full / bare                      %8.3f   (target >= 0.8)\n", full / bare);
+  }
+
+  if (sweep_only) return 0;
+
+  // 2. Vehicle update: every vehicle moves, transforms rewritten, top level committed.
+  {
+    const int steps = quick ? 50 : 300;
+    std::vector<std::vector<VehicleInstance>> frames;
+    for (int k = 0; k < steps; ++k)
+      frames.push_back(bench::town_vehicles(spec, n_vehicles, 1.4 * k));
+    std::vector<double> t(static_cast<std::size_t>(steps));
+    for (int k = 0; k < steps; ++k) {
+      t[static_cast<std::size_t>(k)] =
+          seconds([&] { scene.set_vehicles(frames[static_cast<std::size_t>(k)]); });
+    }
+    std::sort(t.begin(), t.end());
+    std::printf(
+        "\nvehicle update, %d instances (%d steps)  median %.3f ms, p95 %.3f ms, max %.3f ms\n",
+        n_vehicles, steps, t[t.size() / 2] * 1e3, t[t.size() * 95 / 100] * 1e3, t.back() * 1e3);
+    scene.set_vehicles(vehicles);
+  }
+
+  // 3. Scaling over CAVs and threads (full pipeline, one pass per step).
+  {
+    std::printf(
+        "\nCAVs  rays/step   1 thread Mrays/s   2 threads Mrays/s   2t/1t   per-CAV ms (1t)\n"
+        "      (1 thread: CPU time; 2 threads: wall time, so load from other jobs shows)\n");
+    const std::vector<int> cavs =
+        quick ? std::vector<int>{1, 8, 64} : std::vector<int>{1, 2, 4, 8, 16, 32, 64};
+    double mrays_1cav_1t = 0.0;
+    for (int n : cavs) {
+      const std::vector<SensorRequest> s = cav_sensors(vehicles, n, 1);
+      std::vector<PointCloud> clouds;
+      caster.cast(scene, s, clouds);
+      const int r = n >= 32 ? (quick ? 1 : 2) : (quick ? 2 : 5);
+      double t1 = 0, t2 = 0;
+      {
+        tbb::global_control c(tbb::global_control::max_allowed_parallelism, 1);
+        t1 = best_cpu_of(r, [&] { caster.cast(scene, s, clouds); });
+      }
+      {
+        tbb::global_control c(tbb::global_control::max_allowed_parallelism, 2);
+        t2 = best_of(r, [&] { caster.cast(scene, s, clouds); });
+      }
+      const double total = rays * n;
+      if (n == 1) mrays_1cav_1t = total / t1 / 1e6;
+      std::printf("%4d  %9.0f   %16.2f   %17.2f   %5.2f   %8.2f\n", n, total, total / t1 / 1e6,
+                  total / t2 / 1e6, t1 / t2, t1 * 1e3 / n);
+    }
+    std::printf("(1 CAV, 1 thread: %.2f Mrays/s; a 10 Hz 64 x 2048 lidar needs 1.31 Mrays/s)\n",
+                mrays_1cav_1t);
+  }
+  return 0;
+}
