@@ -5,6 +5,8 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include <immintrin.h>
+
 #include <atomic>
 #include <cmath>
 #include <cstring>
@@ -171,29 +173,114 @@ const LidarConfig& LidarCaster::config() const {
 
 namespace {
 
+// One packet's per-lane results between the two passes.
+struct PacketLanes {
+  alignas(64) float range_m[kPacket];
+  alignas(64) std::uint32_t keep[kPacket];
+  alignas(64) std::int32_t label[kPacket];
+  alignas(64) std::int32_t instance[kPacket];
+};
+
+struct OutPtrs {
+  float *x, *y, *z, *intensity;
+  std::uint8_t* label;
+  std::int32_t* instance;
+  std::uint16_t* ring;
+};
+
+// Pass 2, branch-free compaction: every lane is written at n and n advances only for
+// kept lanes. n never passes the packet's first slot, so the writes (up to 16 from n)
+// stay inside the packet's own slots.
+struct ScalarCompaction {
+  std::size_t operator()(const PacketLanes& L, float ce, float se, float decay, const float* caz,
+                         const float* saz, std::uint16_t ring, const OutPtrs& o,
+                         std::size_t n) const {
+    for (int k = 0; k < kPacket; ++k) {
+      const float r = L.range_m[k], horiz = r * ce;
+      o.x[n] = horiz * caz[k];
+      o.y[n] = horiz * saz[k];
+      o.z[n] = r * se;
+      o.intensity[n] = fast_exp_neg(-decay * r);
+      o.label[n] = static_cast<std::uint8_t>(L.label[k]);
+      o.instance[n] = L.instance[k];
+      o.ring[n] = ring;
+      n += L.keep[k];
+    }
+    return n;
+  }
+};
+
+// GCC 12 warns inside its own AVX-512 headers (_mm512_undefined_*, GCC bug 105593).
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#pragma GCC diagnostic ignored "-Wuninitialized"
+
+// The same with AVX-512: compute all 16 lanes at once, compress the kept ones in a
+// register, store 16 lanes (only the kept prefix counts).
+struct Avx512Compaction {
+  __attribute__((target("avx512f,avx512bw,avx512dq,avx512vl"))) static __m512 exp_neg(__m512 x) {
+    // Lane-wise fast_exp_neg (same steps, same constants).
+    x = _mm512_max_ps(x, _mm512_set1_ps(-87.0f));
+    const __m512 t = _mm512_mul_ps(x, _mm512_set1_ps(1.44269504088896341f));
+    const __m512 fi = _mm512_roundscale_ps(_mm512_add_ps(t, _mm512_set1_ps(0.5f)),
+                                           _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC);
+    const __m512 l = _mm512_mul_ps(_mm512_set1_ps(0.693147180559945309f), _mm512_sub_ps(t, fi));
+    const float c[6] = {1.0f / 720, 1.0f / 120, 1.0f / 24, 1.0f / 6, 0.5f, 1.0f};
+    __m512 p = _mm512_set1_ps(c[0]);
+    for (int k = 1; k < 6; ++k) p = _mm512_add_ps(_mm512_set1_ps(c[k]), _mm512_mul_ps(l, p));
+    p = _mm512_add_ps(_mm512_set1_ps(1.0f), _mm512_mul_ps(l, p));
+    const __m512i bits =
+        _mm512_slli_epi32(_mm512_add_epi32(_mm512_cvttps_epi32(fi), _mm512_set1_epi32(127)), 23);
+    return _mm512_mul_ps(p, _mm512_castsi512_ps(bits));
+  }
+
+  __attribute__((target("avx512f,avx512bw,avx512dq,avx512vl"))) std::size_t operator()(
+      const PacketLanes& L, float ce, float se, float decay, const float* caz, const float* saz,
+      std::uint16_t ring, const OutPtrs& o, std::size_t n) const {
+    const __m512i keep = _mm512_load_si512(L.keep);
+    const __mmask16 m = _mm512_test_epi32_mask(keep, keep);
+    const __m512 r = _mm512_load_ps(L.range_m);
+    const __m512 horiz = _mm512_mul_ps(r, _mm512_set1_ps(ce));
+    _mm512_storeu_ps(o.x + n,
+                     _mm512_maskz_compress_ps(m, _mm512_mul_ps(horiz, _mm512_loadu_ps(caz))));
+    _mm512_storeu_ps(o.y + n,
+                     _mm512_maskz_compress_ps(m, _mm512_mul_ps(horiz, _mm512_loadu_ps(saz))));
+    _mm512_storeu_ps(o.z + n, _mm512_maskz_compress_ps(m, _mm512_mul_ps(r, _mm512_set1_ps(se))));
+    _mm512_storeu_ps(o.intensity + n, _mm512_maskz_compress_ps(
+                                          m, exp_neg(_mm512_mul_ps(_mm512_set1_ps(-decay), r))));
+    _mm512_storeu_si512(o.instance + n,
+                        _mm512_maskz_compress_epi32(m, _mm512_load_si512(L.instance)));
+    _mm_storeu_si128(
+        reinterpret_cast<__m128i*>(o.label + n),
+        _mm512_cvtepi32_epi8(_mm512_maskz_compress_epi32(m, _mm512_load_si512(L.label))));
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(o.ring + n),
+                        _mm256_set1_epi16(static_cast<short>(ring)));
+    return n + static_cast<std::size_t>(__builtin_popcount(m));
+  }
+};
+
+#pragma GCC diagnostic pop
+
 // Casts rings [ring_begin, ring_end) of one sensor and writes the returns compacted
 // from index `first` (= ring_begin * slot) of `out`; returns the number of points
-// written. Cloned for AVX2/AVX-512 with a runtime dispatch (the rest of the tree is
-// built for baseline x86-64), so the per-lane passes vectorize where the CPU can.
-__attribute__((target_clones("default", "arch=x86-64-v3", "arch=x86-64-v4"))) std::size_t
-cast_rings(const LidarCaster::Tables& t, const LidarScene::Impl& s, const SensorFrame& f,
-           std::uint64_t seed, int ring_begin, int ring_end, PointCloud& out, std::size_t first) {
+// written. Instantiated for a scalar and an AVX-512 compaction pass (the tree is built
+// for baseline x86-64; the CPU picks at run time).
+template <class Compaction>
+inline __attribute__((always_inline)) std::size_t cast_rings_body(
+    const LidarCaster::Tables& t, const LidarScene::Impl& s, const SensorFrame& f,
+    std::uint64_t seed, int ring_begin, int ring_end, PointCloud& out, std::size_t first,
+    const Compaction& compact) {
   RTCIntersectContext ctx = coherent_context();
   alignas(64) RTCRayHit16 rh;
   alignas(64) int valid[kPacket];
+  PacketLanes lanes;
   const std::size_t steps = static_cast<std::size_t>(t.config.azimuth_steps);
   const float decay = static_cast<float>(t.config.intensity_decay_per_m);
   const std::uint32_t gauss_mask = (1u << kGaussBits) - 1;
-  // Raw pointers: the uint8 label store may alias anything, which would make the
-  // compiler reload every vector's data pointer after it.
-  float* const ox = out.x.data();
-  float* const oy = out.y.data();
-  float* const oz = out.z.data();
-  float* const oi = out.intensity.data();
-  std::uint8_t* const ol = out.label.data();
-  std::int32_t* const on = out.instance.data();
-  std::uint16_t* const orr = out.ring.data();
-  // Tables hoisted into locals for the same reason.
+  // Raw pointers and hoisted tables: the uint8 label store may alias anything, which
+  // would make the compiler reload every vector's data pointer after it.
+  const OutPtrs o{out.x.data(),     out.y.data(),        out.z.data(),   out.intensity.data(),
+                  out.label.data(), out.instance.data(), out.ring.data()};
   const float* const gauss = t.gauss.data();
   const float* const cos_az = t.cos_az.data();
   const float* const sin_az = t.sin_az.data();
@@ -211,40 +298,50 @@ cast_rings(const LidarCaster::Tables& t, const LidarScene::Impl& s, const Sensor
       fill_packet(t, f, ring, c0, rh, valid);
       rtcIntersect16(valid, s.top_scene, &ctx, &rh);
       // Pass 1, branch-free over the 16 lanes: keep flag, noisy range, label, id.
-      alignas(64) float range_m[kPacket];
-      alignas(64) std::uint32_t keep[kPacket];
-      alignas(64) std::uint8_t label[kPacket];
-      alignas(64) std::int32_t instance[kPacket];
       for (int k = 0; k < kPacket; ++k) {
         const std::uint64_t h = ray_hash(seed, ray0 + static_cast<std::size_t>(c0 + k));
         const bool hit = rh.hit.geomID[k] != RTC_INVALID_GEOMETRY_ID;  // false for invalid lanes
-        keep[k] = hit & ((h >> 32) >= drop_threshold);
-        range_m[k] = rh.ray.tfar[k] + gauss[h & gauss_mask];
+        lanes.keep[k] = hit & ((h >> 32) >= drop_threshold);
+        lanes.range_m[k] = rh.ray.tfar[k] + gauss[h & gauss_mask];
         const unsigned inst = rh.hit.instID[0][k];
         const bool is_static = inst == static_inst;
-        label[k] = !hit        ? 0
-                   : is_static ? labels[rh.hit.geomID[k]][rh.hit.primID[k]]
-                               : static_cast<std::uint8_t>(SemanticLabel::kVehicle);
-        instance[k] = !hit || is_static ? kNoInstance : instance_of_geom[inst];
+        lanes.label[k] = !hit        ? 0
+                         : is_static ? labels[rh.hit.geomID[k]][rh.hit.primID[k]]
+                                     : static_cast<std::int32_t>(SemanticLabel::kVehicle);
+        lanes.instance[k] = !hit || is_static ? kNoInstance : instance_of_geom[inst];
       }
-      // Pass 2, branch-free compaction: every lane is written at n and n advances only
-      // for kept lanes; n never passes the current lane's slot, so writes stay inside
-      // this chunk's slots.
-      for (int k = 0; k < kPacket; ++k) {
-        const std::size_t c = static_cast<std::size_t>(c0 + k);
-        const float r = range_m[k], horiz = r * ce;
-        ox[n] = horiz * cos_az[c];
-        oy[n] = horiz * sin_az[c];
-        oz[n] = r * se;
-        oi[n] = fast_exp_neg(-decay * r);
-        ol[n] = label[k];
-        on[n] = instance[k];
-        orr[n] = static_cast<std::uint16_t>(ring);
-        n += keep[k];
-      }
+      n = compact(lanes, ce, se, decay, cos_az + c0, sin_az + c0, static_cast<std::uint16_t>(ring),
+                  o, n);
     }
   }
   return n - first;
+}
+
+__attribute__((target_clones("default", "arch=x86-64-v3"))) std::size_t cast_rings_scalar(
+    const LidarCaster::Tables& t, const LidarScene::Impl& s, const SensorFrame& f,
+    std::uint64_t seed, int ring_begin, int ring_end, PointCloud& out, std::size_t first) {
+  return cast_rings_body(t, s, f, seed, ring_begin, ring_end, out, first, ScalarCompaction{});
+}
+
+__attribute__((target("avx512f,avx512bw,avx512dq,avx512vl,avx2,fma,bmi2"))) std::size_t
+cast_rings_avx512(const LidarCaster::Tables& t, const LidarScene::Impl& s, const SensorFrame& f,
+                  std::uint64_t seed, int ring_begin, int ring_end, PointCloud& out,
+                  std::size_t first) {
+  return cast_rings_body(t, s, f, seed, ring_begin, ring_end, out, first, Avx512Compaction{});
+}
+
+bool cpu_has_avx512() {
+  __builtin_cpu_init();
+  return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&
+         __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512vl");
+}
+
+std::size_t cast_rings(const LidarCaster::Tables& t, const LidarScene::Impl& s,
+                       const SensorFrame& f, std::uint64_t seed, int ring_begin, int ring_end,
+                       PointCloud& out, std::size_t first) {
+  static const bool avx512 = cpu_has_avx512();
+  return avx512 ? cast_rings_avx512(t, s, f, seed, ring_begin, ring_end, out, first)
+                : cast_rings_scalar(t, s, f, seed, ring_begin, ring_end, out, first);
 }
 
 // Ring chunks per sensor: one (no compaction copy at all) when a single thread runs
