@@ -24,8 +24,9 @@ inline std::uint64_t ray_hash(std::uint64_t sweep_seed, std::uint64_t ray_index)
 constexpr int kGaussBits = 12;
 std::vector<float> gaussian_table(double sigma);
 
-// exp(x) for x <= 0 within 3e-7 relative: 2^(x log2 e) split into an exponent and a
-// degree-6 polynomial, inline (a libm call per point cost ~5% of a sweep).
+// exp(x) for x <= 0, within 1e-6 relative for x >= -10 (typical intensity decay times
+// range) and 5e-6 down to -87: 2^(x log2 e) split into an exponent and a degree-6
+// polynomial, inline (a libm call per point cost ~5% of a sweep).
 inline float fast_exp_neg(float x) {
   x = x < -87.0f ? -87.0f : x;               // exp(-87) ~ 1.6e-38: the smallest normal float
   const float t = x * 1.44269504088896341f;  // log2(e)

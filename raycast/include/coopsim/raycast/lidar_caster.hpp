@@ -13,7 +13,11 @@
 // The ego vehicle is transparent to its own lidar: rays start where they leave the
 // ego box, so the ego box is never hit (a zero-size box masks nothing, e.g. for a
 // roadside sensor). Noise is a pure function of (seed, ray index): same seed, same
-// cloud, whatever the thread count.
+// cloud, whatever the thread count (on one CPU type: an AVX-512 pass is chosen at
+// run time and may differ from the scalar one in the last bit of the intensity).
+//
+// Threading: cast() runs its own TBB pass; do not call LidarScene::set_vehicles()
+// while a cast on that scene is running. Errors: coopsim::Error (Embree errors).
 #include <cstdint>
 #include <memory>
 #include <vector>
