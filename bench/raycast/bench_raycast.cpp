@@ -38,6 +38,12 @@ double thread_cpu_s() {
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
+double process_cpu_s() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
 double cpu_seconds(const std::function<void()>& f) {
   const double t0 = thread_cpu_s();
   f();
@@ -47,13 +53,6 @@ double cpu_seconds(const std::function<void()>& f) {
 double best_cpu_of(int reps, const std::function<void()>& f) {
   double best = 1e30;
   for (int i = 0; i < reps; ++i) best = std::min(best, cpu_seconds(f));
-  return best;
-}
-
-// Best of `reps` (the least disturbed run on a shared machine).
-double best_of(int reps, const std::function<void()>& f) {
-  double best = 1e30;
-  for (int i = 0; i < reps; ++i) best = std::min(best, seconds(f));
   return best;
 }
 
@@ -132,35 +131,37 @@ int main(int argc, char** argv) {
     scene.set_vehicles(vehicles);
   }
 
-  // 3. Scaling over CAVs and threads (full pipeline, one pass per step).
+  // 3. Scaling over CAVs and threads (full pipeline, one pass per step). Wall time
+  // for both thread counts (the speed-up), plus CPU time: on a machine shared with
+  // other jobs the wall ratio shows the load, rays per CPU-second show the efficiency.
   {
     std::printf(
-        "\nCAVs  rays/step   1 thread Mrays/s   2 threads Mrays/s   2t/1t   per-CAV ms (1t)\n"
-        "      (1 thread: CPU time; 2 threads: wall time, so load from other jobs shows)\n");
+        "\nCAVs  rays/step  | 1 thread: Mrays/s wall  Mrays/CPU-s | 2 threads: Mrays/s wall"
+        "  Mrays/CPU-s | speed-up 2t/1t (wall)\n");
     const std::vector<int> cavs =
         quick ? std::vector<int>{1, 8, 64} : std::vector<int>{1, 2, 4, 8, 16, 32, 64};
-    double mrays_1cav_1t = 0.0;
     for (int n : cavs) {
       const std::vector<SensorRequest> s = cav_sensors(vehicles, n, 1);
       std::vector<PointCloud> clouds;
       caster.cast(scene, s, clouds);
-      const int r = n >= 32 ? (quick ? 1 : 2) : (quick ? 2 : 5);
-      double t1 = 0, t2 = 0;
-      {
-        tbb::global_control c(tbb::global_control::max_allowed_parallelism, 1);
-        t1 = best_cpu_of(r, [&] { caster.cast(scene, s, clouds); });
+      const int r = n >= 32 ? (quick ? 1 : 3) : (quick ? 2 : 7);
+      double wall[2] = {1e30, 1e30}, cpu[2] = {1e30, 1e30};
+      for (int rep = 0; rep < r; ++rep) {
+        for (int threads = 1; threads <= 2; ++threads) {
+          tbb::global_control c(tbb::global_control::max_allowed_parallelism,
+                                static_cast<std::size_t>(threads));
+          const double c0 = process_cpu_s();
+          wall[threads - 1] =
+              std::min(wall[threads - 1], seconds([&] { caster.cast(scene, s, clouds); }));
+          cpu[threads - 1] = std::min(cpu[threads - 1], process_cpu_s() - c0);
+        }
       }
-      {
-        tbb::global_control c(tbb::global_control::max_allowed_parallelism, 2);
-        t2 = best_of(r, [&] { caster.cast(scene, s, clouds); });
-      }
-      const double total = rays * n;
-      if (n == 1) mrays_1cav_1t = total / t1 / 1e6;
-      std::printf("%4d  %9.0f   %16.2f   %17.2f   %5.2f   %8.2f\n", n, total, total / t1 / 1e6,
-                  total / t2 / 1e6, t1 / t2, t1 * 1e3 / n);
+      const double total = rays * n / 1e6;
+      std::printf("%4d  %9.0f  | %22.2f  %11.2f | %23.2f  %11.2f | %5.2f\n", n, total * 1e6,
+                  total / wall[0], total / cpu[0], total / wall[1], total / cpu[1],
+                  wall[0] / wall[1]);
     }
-    std::printf("(1 CAV, 1 thread: %.2f Mrays/s; a 10 Hz 64 x 2048 lidar needs 1.31 Mrays/s)\n",
-                mrays_1cav_1t);
+    std::printf("(a 10 Hz 64 x 2048 lidar needs 1.31 Mrays/s; load average now: see `uptime`)\n");
   }
   return 0;
 }
