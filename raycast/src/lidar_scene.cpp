@@ -104,6 +104,10 @@ LidarScene::LidarScene(const StaticWorld& world, const std::string& embree_confi
 }
 
 LidarScene::~LidarScene() = default;
+// The device (and the error callback's pointer to it) lives inside Impl on the heap,
+// so moving the handle is safe.
+LidarScene::LidarScene(LidarScene&&) noexcept = default;
+LidarScene& LidarScene::operator=(LidarScene&&) noexcept = default;
 
 const StaticSceneStats& LidarScene::stats() const {
   return impl_->stats;

@@ -178,3 +178,22 @@ TEST(LidarGeometry, EgoBoxIsNeverHit) {
 
 }  // namespace
 }  // namespace coopsim::raycast
+
+namespace coopsim::raycast {
+namespace {
+using namespace test;
+
+TEST(LidarGeometry, MovedSceneKeepsWorking) {
+  LidarScene a(flat_world(-0.02));
+  a.set_vehicles({{car_at(15.0, 0.0), 4}});
+  LidarScene b = std::move(a);
+  b.set_vehicles({{car_at(20.0, 0.0), 4}});
+  const PointCloud c = cast_one(b, LidarCaster{exact_config()}, sensor_on(car_at(0.0, 0.0)));
+  const long i = forward_point(c, 12);
+  ASSERT_GE(i, 0);
+  EXPECT_EQ(c.instance[i], 4);
+  EXPECT_NEAR(c.x[i], 18.0, 1e-4);
+}
+
+}  // namespace
+}  // namespace coopsim::raycast

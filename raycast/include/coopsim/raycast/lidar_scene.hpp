@@ -25,6 +25,8 @@ class LidarScene {
   ~LidarScene();
   LidarScene(const LidarScene&) = delete;
   LidarScene& operator=(const LidarScene&) = delete;
+  LidarScene(LidarScene&&) noexcept;
+  LidarScene& operator=(LidarScene&&) noexcept;
 
   const StaticSceneStats& stats() const;
 
