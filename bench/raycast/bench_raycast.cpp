@@ -111,6 +111,23 @@ int main(int argc, char** argv) {
     std::printf("  ratio full / bare                      %8.3f   (target >= 0.8)\n", full / bare);
   }
 
+  // 1b. The same bare loop with Embree's robust (watertight) mode on the static part.
+  if (!quick) {
+    StaticWorld robust_world = world;
+    robust_world.watertight = true;
+    LidarScene robust(robust_world);
+    robust.set_vehicles(vehicles);
+    tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
+    const std::vector<SensorRequest> s = cav_sensors(vehicles, 1, 0);
+    double t_fast = 1e30, t_robust = 1e30;
+    for (int i = 0; i < reps; ++i) {
+      t_fast = std::min(t_fast, cpu_seconds([&] { caster.cast_bare(scene, s); }));
+      t_robust = std::min(t_robust, cpu_seconds([&] { caster.cast_bare(robust, s); }));
+    }
+    std::printf("  bare loop, watertight static scene     %8.2f   (%.3f of the default)\n",
+                rays / t_robust / 1e6, t_fast / t_robust);
+  }
+
   if (sweep_only) return 0;
 
   // 2. Vehicle update: every vehicle moves, transforms rewritten, top level committed.

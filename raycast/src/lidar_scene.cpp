@@ -74,6 +74,8 @@ LidarScene::LidarScene(const StaticWorld& world, const std::string& embree_confi
 
   s.static_scene = rtcNewScene(dev);
   rtcSetSceneBuildQuality(s.static_scene, RTC_BUILD_QUALITY_HIGH);  // built once, cast often
+  // Watertight (robust) traversal: no ray slips between triangles sharing an edge.
+  if (world.watertight) rtcSetSceneFlags(s.static_scene, RTC_SCENE_FLAG_ROBUST);
   for (const LabelledMesh* m : {&meshes.ground, &meshes.markings, &meshes.buildings}) {
     if (m->triangles() == 0) continue;
     const unsigned id = attach_mesh(dev, s.static_scene, *m);

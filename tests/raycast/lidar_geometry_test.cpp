@@ -197,3 +197,23 @@ TEST(LidarGeometry, MovedSceneKeepsWorking) {
 
 }  // namespace
 }  // namespace coopsim::raycast
+
+namespace coopsim::raycast {
+namespace {
+using namespace test;
+
+TEST(LidarGeometry, WatertightSceneGivesTheSamePlaneRanges) {
+  StaticWorld w = flat_world(0.0);
+  w.watertight = true;
+  LidarScene scene(w);
+  const LidarConfig cfg = exact_config();
+  const PointCloud c = cast_one(scene, LidarCaster{cfg}, sensor_on(car_at(0.0, 0.0)));
+  ASSERT_GT(c.size(), 100000u);
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    const double expect = 1.9 / std::sin(-deg_to_rad(cfg.elevations_deg[c.ring[i]]));
+    ASSERT_NEAR(range_of(c, i), expect, 2e-5 * expect + 1e-4);
+  }
+}
+
+}  // namespace
+}  // namespace coopsim::raycast

@@ -58,6 +58,10 @@ struct StaticWorld {
   std::vector<Building> buildings;
   TerrainPlane terrain;
   double marking_lift_m = 0.005;  // markings float this far above their road
+  // Embree's robust mode (RTC_SCENE_FLAG_ROBUST): no ray ever slips through a shared
+  // edge of two triangles. Off by default: it cost 16% rays/s in bench_raycast, and
+  // a rare slip only shows the terrain under the road (or loses one return).
+  bool watertight = false;
 };
 
 // One vehicle for one step: its box (common VehicleBox, centre on the ground) and the
