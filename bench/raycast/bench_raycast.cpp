@@ -3,7 +3,7 @@
 //      (self-mask, noise, drop-off, labels, compacted output) over the same rays;
 //   2. per-step vehicle update (transforms + top-level commit);
 //   3. 1..64 CAVs in one pass with 1 and 2 TBB threads.
-// Usage: bench_raycast [--quick]
+// Usage: bench_raycast [--quick | --sweep | --png FILE]  (--png: one CAV's BEV picture)
 #include <tbb/global_control.h>
 
 #include <time.h>
@@ -15,6 +15,7 @@
 #include <functional>
 #include <vector>
 
+#include "coopsim/raycast/cloud_io.hpp"
 #include "coopsim/raycast/lidar_caster.hpp"
 #include "coopsim/raycast/lidar_scene.hpp"
 #include "town.hpp"
@@ -70,6 +71,7 @@ std::vector<SensorRequest> cav_sensors(const std::vector<VehicleInstance>& vehic
 int main(int argc, char** argv) {
   const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
   const bool sweep_only = argc > 1 && std::strcmp(argv[1], "--sweep") == 0;  // for profiling
+  const char* png = argc > 2 && std::strcmp(argv[1], "--png") == 0 ? argv[2] : nullptr;
   const bench::TownSpec spec;
   const int n_vehicles = 150;
   StaticWorld world;
@@ -85,6 +87,13 @@ int main(int argc, char** argv) {
       world.buildings.size(), scene.stats().triangles, n_vehicles, t_town * 1e3, t_build * 1e3);
 
   const LidarCaster caster{LidarConfig{}};  // hdl64: 64 x 2048
+  if (png) {
+    std::vector<PointCloud> clouds;
+    caster.cast(scene, cav_sensors(vehicles, 1, 0), clouds);
+    save_bev_png(png, clouds[0], BevGrid::square(160.0, 800));
+    std::printf("wrote %s (%zu points)\n", png, clouds[0].size());
+    return 0;
+  }
   const double rays = static_cast<double>(caster.config().rays_per_sweep());
   const int reps = quick ? 3 : (sweep_only ? 200 : 15);
 
