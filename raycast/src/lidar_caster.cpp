@@ -9,7 +9,9 @@
 
 #include <atomic>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
+#include <string>
 
 #include "coopsim/common/error.hpp"
 #include "lidar_scene_impl.hpp"
@@ -28,7 +30,8 @@ struct LidarCaster::Tables {
   std::vector<float> cos_el, sin_el, cos_az, sin_az, gauss;
   std::uint64_t drop_threshold = 0;  // drop when (hash >> 32) < threshold
   int packets_per_ring = 0;
-  std::size_t slot = 0;  // output slot per ring: whole packets, so padded lanes fit
+  std::size_t slot = 0;     // output slot per ring: whole packets, so padded lanes fit
+  bool use_avx512 = false;  // CPU has it and COOPSIM_RAYCAST_SIMD != "scalar"
 };
 
 namespace {
@@ -140,6 +143,10 @@ std::uint64_t sweep_seed(std::uint64_t run_seed, std::int64_t sensor_id, std::in
                static_cast<std::uint64_t>(step));
 }
 
+namespace {
+bool cpu_has_avx512();  // below, next to the AVX-512 pass
+}  // namespace
+
 LidarCaster::LidarCaster(LidarConfig config) : tables_(std::make_unique<Tables>()) {
   config.validate();
   Tables& t = *tables_;
@@ -160,6 +167,9 @@ LidarCaster::LidarCaster(LidarConfig config) : tables_(std::make_unique<Tables>(
     t.sin_az[static_cast<std::size_t>(i)] = static_cast<float>(std::sin(a));
   }
   t.gauss = gaussian_table(c.range_noise_sigma_m);
+  // COOPSIM_RAYCAST_SIMD=scalar forces the portable pass (tests compare the two).
+  const char* simd = std::getenv("COOPSIM_RAYCAST_SIMD");
+  t.use_avx512 = cpu_has_avx512() && !(simd && std::string(simd) == "scalar");
   t.drop_threshold = static_cast<std::uint64_t>(std::llround(c.drop_probability * 4294967296.0));
 }
 
@@ -339,9 +349,8 @@ bool cpu_has_avx512() {
 std::size_t cast_rings(const LidarCaster::Tables& t, const LidarScene::Impl& s,
                        const SensorFrame& f, std::uint64_t seed, int ring_begin, int ring_end,
                        PointCloud& out, std::size_t first) {
-  static const bool avx512 = cpu_has_avx512();
-  return avx512 ? cast_rings_avx512(t, s, f, seed, ring_begin, ring_end, out, first)
-                : cast_rings_scalar(t, s, f, seed, ring_begin, ring_end, out, first);
+  return t.use_avx512 ? cast_rings_avx512(t, s, f, seed, ring_begin, ring_end, out, first)
+                      : cast_rings_scalar(t, s, f, seed, ring_begin, ring_end, out, first);
 }
 
 // Ring chunks per sensor: one (no compaction copy at all) when a single thread runs

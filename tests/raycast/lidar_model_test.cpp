@@ -4,6 +4,7 @@
 #include <tbb/global_control.h>
 
 #include <cmath>
+#include <cstdlib>
 
 #include "raycast_fixtures.hpp"
 
@@ -126,6 +127,35 @@ TEST(LidarModel, SensorsInOnePassEqualSensorsAlone) {
   EXPECT_NE(sweep_seed(1, 0, 0), sweep_seed(1, 1, 0));
   EXPECT_NE(sweep_seed(1, 0, 0), sweep_seed(1, 0, 1));
   EXPECT_NE(sweep_seed(1, 0, 0), sweep_seed(2, 0, 0));
+}
+
+}  // namespace
+}  // namespace coopsim::raycast
+
+namespace coopsim::raycast {
+namespace {
+using namespace test;
+
+// The AVX-512 compaction pass (used where the CPU has it) and the portable one give
+// the same cloud; intensity may differ in the last bits (FMA contraction).
+TEST(LidarModel, SimdAndScalarPassesAgree) {
+  LidarScene scene(enclosed_world());
+  scene.set_vehicles({{car_at(9.0, 1.0, 0.3), 11}, {car_at(-6.0, -4.0), 12}});
+  const SensorRequest s = sensor_on(car_at(0.0, 0.0), 77);
+  const LidarConfig cfg = lidar_preset("vlp32");  // partial last packets
+  const LidarCaster fast{cfg};
+  setenv("COOPSIM_RAYCAST_SIMD", "scalar", 1);
+  const LidarCaster portable{cfg};
+  unsetenv("COOPSIM_RAYCAST_SIMD");
+  const PointCloud a = cast_one(scene, fast, s), b = cast_one(scene, portable, s);
+  ASSERT_EQ(a.size(), b.size());
+  EXPECT_EQ(a.x, b.x);
+  EXPECT_EQ(a.y, b.y);
+  EXPECT_EQ(a.z, b.z);
+  EXPECT_EQ(a.label, b.label);
+  EXPECT_EQ(a.instance, b.instance);
+  EXPECT_EQ(a.ring, b.ring);
+  for (std::size_t i = 0; i < a.size(); ++i) ASSERT_NEAR(a.intensity[i], b.intensity[i], 1e-6f);
 }
 
 }  // namespace
