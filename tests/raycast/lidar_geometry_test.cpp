@@ -154,6 +154,19 @@ TEST(LidarGeometry, MovingAndRemovingVehiclesMovesTheirPoints) {
   EXPECT_NEAR(c.z[i], 18.0 * t, 1e-4);
   for (std::size_t k = 0; k < c.size(); ++k) ASSERT_NE(c.instance[k], 2);
   EXPECT_EQ(scene.vehicle_count(), 1u);
+
+  // A disabled pool slot comes back with its new vehicle (id 9 in slot 1).
+  scene.set_vehicles({{car_at(20.0, 0.0), 1}, {car_at(0.0, -15.0, kPi / 2), 9}});
+  c = cast_one(scene, caster, s);
+  std::size_t seen9 = 0;
+  for (std::size_t k = 0; k < c.size(); ++k) {
+    seen9 += c.instance[k] == 9;
+    ASSERT_NE(c.instance[k], 2);
+    if (c.instance[k] == 9) {
+      ASSERT_LT(c.y[k], -13.0f + 1e-3f);  // box spans y in [-17, -13]
+    }
+  }
+  EXPECT_GT(seen9, 100u);
 }
 
 TEST(LidarGeometry, EgoBoxIsNeverHit) {
