@@ -87,6 +87,7 @@ std::vector<VehicleInstance> town_vehicles(const TownSpec& t, int count, double 
     const double c = street * pitch + 0.5 * t.street_m + lane * 0.25 * t.street_m;
     VehicleInstance v;
     v.instance_id = i;
+    v.shape = VehicleShape::kCar;
     v.box.length_m = 4.0 + rng.uniform();
     v.box.width_m = 1.8 + 0.2 * rng.uniform();
     v.box.height_m = 1.4 + 0.4 * rng.uniform();

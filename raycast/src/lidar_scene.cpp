@@ -27,17 +27,32 @@ unsigned attach_mesh(RTCDevice device, RTCScene scene, const LabelledMesh& mesh)
   return id;
 }
 
-LabelledMesh unit_box() {
-  LabelledMesh m;
+// An axis-aligned box [lo, hi] as 12 triangles.
+void add_box(LabelledMesh& m, const double lo[3], const double hi[3]) {
+  const std::uint32_t base = static_cast<std::uint32_t>(m.xyz.size() / 3);
   for (int k = 0; k < 8; ++k) {
-    m.add_vertex((k & 1) ? 0.5 : -0.5, (k & 2) ? 0.5 : -0.5, (k & 4) ? 1.0 : 0.0);
+    m.add_vertex((k & 1) ? hi[0] : lo[0], (k & 2) ? hi[1] : lo[1], (k & 4) ? hi[2] : lo[2]);
   }
   // Two triangles per face: -x, +x, -y, +y, bottom, top.
   const std::uint32_t f[6][4] = {{0, 2, 6, 4}, {1, 5, 7, 3}, {0, 4, 5, 1},
                                  {2, 3, 7, 6}, {0, 1, 3, 2}, {4, 6, 7, 5}};
   for (const auto& q : f) {
-    m.add_triangle(q[0], q[1], q[2], SemanticLabel::kVehicle);
-    m.add_triangle(q[0], q[2], q[3], SemanticLabel::kVehicle);
+    m.add_triangle(base + q[0], base + q[1], base + q[2], SemanticLabel::kVehicle);
+    m.add_triangle(base + q[0], base + q[2], base + q[3], SemanticLabel::kVehicle);
+  }
+}
+
+// Unit shapes in box coordinates: [-0.5, 0.5]^2 x [0, 1], +x = front.
+LabelledMesh unit_shape(VehicleShape shape) {
+  LabelledMesh m;
+  if (shape == VehicleShape::kBox) {
+    const double lo[3] = {-0.5, -0.5, 0.0}, hi[3] = {0.5, 0.5, 1.0};
+    add_box(m, lo, hi);
+  } else {  // kCar: body to 55% of the height, cabin from 30% front to 20% rear
+    const double body_lo[3] = {-0.5, -0.5, 0.0}, body_hi[3] = {0.5, 0.5, 0.55};
+    const double cab_lo[3] = {-0.3, -0.45, 0.55}, cab_hi[3] = {0.2, 0.45, 1.0};
+    add_box(m, body_lo, body_hi);
+    add_box(m, cab_lo, cab_hi);
   }
   return m;
 }
@@ -47,6 +62,9 @@ void check_vehicle(const VehicleInstance& v, std::size_t i) {
   const std::string where =
       "vehicles[" + std::to_string(i) + "] (instance " + std::to_string(v.instance_id) + ")";
   if (v.instance_id < 0) throw Error(where, "instance_id must be >= 0");
+  if (v.shape != VehicleShape::kBox && v.shape != VehicleShape::kCar) {
+    throw Error(where, "unknown shape " + std::to_string(static_cast<int>(v.shape)));
+  }
   for (double x :
        {b.pose.x_m, b.pose.y_m, b.pose.z_m, b.pose.yaw_rad, b.pose.pitch_rad, b.pose.roll_rad}) {
     if (!std::isfinite(x)) throw Error(where, "non-finite pose");
@@ -61,7 +79,9 @@ void check_vehicle(const VehicleInstance& v, std::size_t i) {
 
 LidarScene::Impl::~Impl() {
   if (top_scene) rtcReleaseScene(top_scene);
-  if (box_scene) rtcReleaseScene(box_scene);
+  for (RTCScene sc : shape_scene) {
+    if (sc) rtcReleaseScene(sc);
+  }
   if (static_scene) rtcReleaseScene(static_scene);
 }
 
@@ -86,9 +106,12 @@ LidarScene::LidarScene(const StaticWorld& world, const std::string& embree_confi
   for (const auto& l : s.static_labels) s.label_ptr.push_back(l.data());
   s.device.check("lidar scene: static part");
 
-  s.box_scene = rtcNewScene(dev);
-  attach_mesh(dev, s.box_scene, unit_box());
-  rtcCommitScene(s.box_scene);
+  for (VehicleShape shape : {VehicleShape::kBox, VehicleShape::kCar}) {
+    RTCScene& sc = s.shape_scene[static_cast<int>(shape)];
+    sc = rtcNewScene(dev);
+    attach_mesh(dev, sc, unit_shape(shape));
+    rtcCommitScene(sc);
+  }
 
   s.top_scene = rtcNewScene(dev);
   rtcSetSceneFlags(s.top_scene, RTC_SCENE_FLAG_DYNAMIC);
@@ -126,8 +149,9 @@ void LidarScene::set_vehicles(const std::vector<VehicleInstance>& vehicles) {
   // detached, so geomIDs stay stable and nothing is reallocated in steady state.
   while (s.pool.size() < vehicles.size()) {
     RTCGeometry g = rtcNewGeometry(dev, RTC_GEOMETRY_TYPE_INSTANCE);
-    rtcSetGeometryInstancedScene(g, s.box_scene);
+    rtcSetGeometryInstancedScene(g, s.shape_scene[0]);
     const unsigned id = rtcAttachGeometry(s.top_scene, g);
+    s.pool_shape.push_back(VehicleShape::kBox);
     s.pool.push_back(g);  // the scene holds a reference; released with the scene
     rtcReleaseGeometry(g);
     s.pool_geom_id.push_back(id);
@@ -144,6 +168,10 @@ void LidarScene::set_vehicles(const std::vector<VehicleInstance>& vehicles) {
                            float(r[2] * sz),  float(r[5] * sz),  float(r[8] * sz),
                            float(b.pose.x_m), float(b.pose.y_m), float(b.pose.z_m)};
     RTCGeometry g = s.pool[i];
+    if (s.pool_shape[i] != vehicles[i].shape) {
+      rtcSetGeometryInstancedScene(g, s.shape_scene[static_cast<int>(vehicles[i].shape)]);
+      s.pool_shape[i] = vehicles[i].shape;
+    }
     rtcSetGeometryTransform(g, 0, RTC_FORMAT_FLOAT3X4_COLUMN_MAJOR, xfm);
     if (i >= s.active) rtcEnableGeometry(g);
     rtcCommitGeometry(g);

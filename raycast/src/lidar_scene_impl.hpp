@@ -16,8 +16,9 @@ struct LidarScene::Impl {
 
   EmbreeDevice device;
   RTCScene static_scene = nullptr;  // ground, markings, buildings (committed once)
-  RTCScene box_scene = nullptr;     // unit box [-0.5, 0.5]^2 x [0, 1], shared by all vehicles
-  RTCScene top_scene = nullptr;     // instances: static + one per vehicle
+  // Unit shapes in [-0.5, 0.5]^2 x [0, 1], indexed by VehicleShape, shared by all vehicles.
+  RTCScene shape_scene[2] = {nullptr, nullptr};
+  RTCScene top_scene = nullptr;  // instances: static + one per vehicle
   unsigned static_inst_id = RTC_INVALID_GEOMETRY_ID;
 
   // Per-triangle labels of the static scene, indexed [geomID][primID].
@@ -26,6 +27,7 @@ struct LidarScene::Impl {
   // Vehicle instance pool; pool[i] holds this step's vehicle i when i < active.
   std::vector<RTCGeometry> pool;
   std::vector<unsigned> pool_geom_id;
+  std::vector<VehicleShape> pool_shape;  // the unit shape pool[i] currently instances
   std::size_t active = 0;
   // Top-level geomID -> vehicle instance id (kNoInstance for the static instance).
   std::vector<std::int32_t> instance_of_geom;

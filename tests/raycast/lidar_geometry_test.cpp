@@ -230,3 +230,31 @@ TEST(LidarGeometry, WatertightSceneGivesTheSamePlaneRanges) {
 
 }  // namespace
 }  // namespace coopsim::raycast
+
+namespace coopsim::raycast {
+namespace {
+using namespace test;
+
+// Straight ahead (towards the car's rear), a beam that meets x = 13 in the upper 45%
+// of a 1.5 m box: the box
+// stops it at its rear face, the car shape only at the cabin 0.8 m further on.
+TEST(LidarGeometry, CarShapeShowsItsCabinBehindTheBoot) {
+  const LidarConfig cfg = exact_config();
+  const LidarCaster caster(cfg);
+  const int ring = 9;  // -1.83 deg: z = 1.9 - 13 tan(1.83 deg) = 1.48 m at x = 13
+  const double t = std::tan(deg_to_rad(cfg.elevations_deg[ring]));
+  for (VehicleShape shape : {VehicleShape::kBox, VehicleShape::kCar}) {
+    LidarScene scene(flat_world(-0.02));
+    scene.set_vehicles({{car_at(15.0, 0.0), 6, shape}});
+    const PointCloud c = cast_one(scene, caster, sensor_on(car_at(0.0, 0.0)));
+    const long i = forward_point(c, ring);
+    ASSERT_GE(i, 0);
+    EXPECT_EQ(c.instance[i], 6);
+    const double front = shape == VehicleShape::kBox ? 13.0 : 13.8;
+    EXPECT_NEAR(c.x[i], front, 1e-4);
+    EXPECT_NEAR(c.z[i], front * t, 1e-4);
+  }
+}
+
+}  // namespace
+}  // namespace coopsim::raycast

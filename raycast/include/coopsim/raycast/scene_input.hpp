@@ -64,11 +64,17 @@ struct StaticWorld {
   bool watertight = false;
 };
 
-// One vehicle for one step: its box (common VehicleBox, centre on the ground) and the
-// instance id its lidar points carry (>= 0).
+// How a vehicle looks to the lidar, scaled to its box: kBox fills the box; kCar is a
+// coarse car (body to 55% of the height over the full length, a 90%-wide cabin above
+// it from 30% behind the front to 20% before the rear), still inside the box.
+enum class VehicleShape : std::uint8_t { kBox = 0, kCar = 1 };
+
+// One vehicle for one step: its box (common VehicleBox, centre on the ground), the
+// instance id its lidar points carry (>= 0) and its shape.
 struct VehicleInstance {
   VehicleBox box;
   std::int32_t instance_id = 0;
+  VehicleShape shape = VehicleShape::kBox;
 };
 
 struct StaticSceneStats {
