@@ -236,8 +236,8 @@ namespace {
 using namespace test;
 
 // Straight ahead (towards the car's rear), a beam that meets x = 13 in the upper 45%
-// of a 1.5 m box: the box
-// stops it at its rear face, the car shape only at the cabin 0.8 m further on.
+// of a 1.5 m box: the box stops it at its rear face, the car shape only at the cabin
+// 0.8 m further on.
 TEST(LidarGeometry, CarShapeShowsItsCabinBehindTheBoot) {
   const LidarConfig cfg = exact_config();
   const LidarCaster caster(cfg);
