@@ -3,8 +3,8 @@
 //
 // Two levels: a static scene (ground, markings, buildings; per-triangle labels)
 // built once, and a top-level scene (RTC_SCENE_FLAG_DYNAMIC, RTC_BUILD_QUALITY_LOW)
-// holding one instance of it plus one instance per vehicle of a shared unit-box
-// scene scaled by the instance transform. set_vehicles() only rewrites transforms and
+// holding one instance of it plus one instance per vehicle of a shared unit shape
+// (box or coarse car, see VehicleShape) scaled by the instance transform. set_vehicles() only rewrites transforms and
 // commits the top level (a few hundred instances: well under a millisecond).
 //
 // Error model: bad input geometry and every Embree error (reported through the
