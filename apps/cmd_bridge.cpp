@@ -62,6 +62,7 @@ struct BridgeArgs {
   std::optional<double> step_length_s;
   int order = 0;
   bool closed_loop = false;
+  bool subscribe_static = false;
 };
 
 // CPU seconds (user + sys) of this process, or of its reaped children (SUMO).
@@ -97,6 +98,7 @@ void run_bridge(const BridgeArgs& a) {
   opts.cav_count = a.cavs;
   opts.client_order = a.order;
   opts.closed_loop = a.closed_loop;
+  opts.static_attributes_once = !a.subscribe_static;
   if (!a.out.empty()) opts.log_path = (std::filesystem::path(a.out) / "sumo.log").string();
 
   StopSignals signals;
@@ -172,6 +174,8 @@ void add_bridge_command(CLI::App& app) {
   sub->add_option("--sumo", a->sumo, "sumo binary (default: $COOPSIM_SUMO or sumo on PATH)");
   sub->add_option("--order", a->order, "TraCI client order for multi-client runs (setOrder)");
   sub->add_flag("--closed-loop", a->closed_loop, "hand CAVs to coopsim control (setSpeedMode)");
+  sub->add_flag("--subscribe-static", a->subscribe_static,
+                "subscribe type and size every step instead of reading them at departure");
   sub->callback([a] { run_bridge(*a); });
 }
 

@@ -1,9 +1,11 @@
 #!/bin/bash
 # Steps per second of `coopsim bridge` (subscriptions, all vehicles) against `sumo`
 # alone and against SUMO's Python traci with subscriptions: same scenario, same steps,
-# one run each, wall time of the whole process (start-up included for all three),
-# plus CPU seconds (user + sys of the process and the SUMO it reaps), which a busy
-# shared machine distorts far less than wall time.
+# one run each, wall time of the whole process (start-up included for all), plus CPU
+# seconds (user + sys of the process and the SUMO it reaps), which a busy shared
+# machine distorts far less than wall time. "bridge, 9 vars/step" is
+# `coopsim bridge --subscribe-static` (type and size subscribed every step instead of
+# read once at departure), to show what that choice saves.
 #
 # The scenario is generated deterministically into the build dir: a 7x7 netgenerate
 # grid of 2-lane 200 m streets and randomTrips.py with a fixed seed inserting a
@@ -46,18 +48,21 @@ sumo_t=$(timed sumo_alone.log sumo -c grid.sumocfg --seed $SEED --step-length 0.
   --verbose false --duration-log.disable true --no-warnings true)
 bridge_t=$(timed bridge_stdout.log "$COOPSIM" bridge grid.sumocfg --steps "$STEPS" --seed $SEED --step-length 0.1 \
   --out bridge_out)
+bridge9_t=$(timed bridge9_stdout.log "$COOPSIM" bridge grid.sumocfg --steps "$STEPS" --seed $SEED \
+  --step-length 0.1 --subscribe-static --out bridge9_out)
 py_t=$(timed py_traci.log python3 "$HERE/traci_subscriptions.py" grid.sumocfg "$STEPS" $SEED)
 
-python3 - "$STEPS" bridge_out/summary.json "$sumo_t" "$bridge_t" "$py_t" <<'PY'
+python3 - "$STEPS" bridge_out/summary.json "$sumo_t" "$bridge_t" "$py_t" "$bridge9_t" <<'PY'
 import json, sys
 steps = float(sys.argv[1])
 s = json.load(open(sys.argv[2]))
-(sw, sc), (bw, bc), (pw, pc) = (map(float, a.split()) for a in sys.argv[3:6])
+(sw, sc), (bw, bc), (pw, pc), (nw, nc) = (map(float, a.split()) for a in sys.argv[3:7])
 print(f"scenario: {int(steps)} steps of 0.1 s, vehicles seen {s['vehicles_seen']}, "
       f"max concurrent {s['max_concurrent']}")
-print(f"{'':18}{'wall s':>8}{'steps/s':>10}{'ratio':>8}{'CPU s':>8}{'CPU ratio':>11}")
-for name, w, c in (("sumo alone", sw, sc), ("coopsim bridge", bw, bc), ("python traci+subs", pw, pc)):
-    print(f"{name:18}{w:8.2f}{steps / w:10.1f}{sw / w:7.2f}x{c:8.2f}{sc / c:10.2f}x")
+print(f"{'':20}{'wall s':>8}{'steps/s':>10}{'ratio':>8}{'CPU s':>8}{'CPU ratio':>11}")
+for name, w, c in (("sumo alone", sw, sc), ("coopsim bridge", bw, bc),
+                   ("bridge, 9 vars/step", nw, nc), ("python traci+subs", pw, pc)):
+    print(f"{name:20}{w:8.2f}{steps / w:10.1f}{sw / w:7.2f}x{c:8.2f}{sc / c:10.2f}x")
 print(f"inside the bridge run: coopsim {s['coopsim_cpu_s']:.2f} s CPU, SUMO {s['sumo_cpu_s']:.2f} s CPU "
       f"(SUMO alone {sc:.2f} s): SUMO's TraCI server work is the gap")
 print(f"coopsim bridge vs python traci: {pw / bw:.2f}x faster (wall), {pc / bc:.2f}x (CPU)")
