@@ -12,6 +12,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <sstream>
 #include <thread>
 
@@ -182,19 +183,28 @@ TEST_F(BridgeCli, ExitCodes) {
   EXPECT_NE(slurp(c.output_path).find(".csv or .jsonl"), std::string::npos);
 }
 
-TEST_F(BridgeCli, SigintStopsCleanlyWithSummary) {
+// SIGINT and SIGTERM both stop the run cleanly: exit 0, summary written, SUMO gone.
+void stops_cleanly_on(int sig, const std::function<std::string(const std::string&)>& out) {
   const Child c = spawn({"bridge", testing::scenario_path("pose.sumocfg"), "--steps", "100000000",
                          "--out", out("run"), "--trace", out("t.csv")},
                         out("stdout.txt"));
   const pid_t sumo = sumo_child_of(c.pid);
   ASSERT_GT(sumo, 0);
   ASSERT_TRUE(grows_past(out("t.csv"), 1000, 30.0)) << "the run never started stepping";
-  ::kill(c.pid, SIGINT);
+  ::kill(c.pid, sig);
   EXPECT_EQ(wait_exit_code(c.pid), 0) << slurp(c.output_path);
   const auto s = nlohmann::json::parse(slurp(out("run/summary.json")));
   EXPECT_EQ(s["interrupted"], true);
   EXPECT_GT(s["steps"].get<int>(), 0);
   EXPECT_TRUE(becomes_dead(sumo, 3.0));
+}
+
+TEST_F(BridgeCli, SigintStopsCleanlyWithSummary) {
+  stops_cleanly_on(SIGINT, [this](const std::string& n) { return out(n); });
+}
+
+TEST_F(BridgeCli, SigtermStopsCleanlyWithSummary) {
+  stops_cleanly_on(SIGTERM, [this](const std::string& n) { return out(n); });
 }
 
 TEST_F(BridgeCli, SumoDiesWithKilledCoopsim) {
