@@ -1,0 +1,3 @@
+add_executable(bench_core_model stages_bench.cpp)
+target_compile_options(bench_core_model PRIVATE ${COOPSIM_WARNINGS})
+target_link_libraries(bench_core_model PRIVATE coopsim_core_model)

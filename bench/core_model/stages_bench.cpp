@@ -1,0 +1,101 @@
+// ms per agent per frame for each CORE stage with the default (lite) config, at 1 and
+// 2 threads side by side, plus BEV voxelization of a 130k-point cloud.
+//   bench_core_model [frames=20] [partners=2] [method=core]
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "coopsim/core_model/model.hpp"
+
+using namespace coopsim;
+using namespace coopsim::core_model;
+
+namespace {
+
+// 130k points like one 64 x 2048 sweep: a ground ring plus 20 car-sized clusters.
+PointCloud lidar_like_cloud(std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  PointCloud pc;
+  pc.reserve(131072);
+  for (int i = 0; i < 100000; ++i) {
+    const double r = 3.0 + 60.0 * u(rng) * u(rng), a = 2 * kPi * u(rng);
+    pc.push_back(static_cast<float>(r * std::cos(a)), static_cast<float>(r * std::sin(a)), -1.9f,
+                 0.5f, SemanticLabel::kRoad, kNoInstance, 0);
+  }
+  for (int i = 0; i < 31072; ++i) {
+    const int k = i % 20;
+    const double cx = -40 + 4.0 * k, cy = (k % 2 ? 6 : -6);
+    pc.push_back(static_cast<float>(cx + 3.9 * (u(rng) - 0.5)),
+                 static_cast<float>(cy + 1.6 * (u(rng) - 0.5)),
+                 static_cast<float>(-1.9 + 1.56 * u(rng)), 0.5f, SemanticLabel::kVehicle, k, 0);
+  }
+  return pc;
+}
+
+struct Row {
+  double bev = 0, encode = 0, compress = 0, dw = 0, fuse = 0, heads = 0, nms = 0, total = 0;
+  size_t bytes = 0, boxes = 0;
+};
+
+Row run(int threads, int frames, int partners, Method method) {
+  CoreConfig c;
+  c.method = method;
+  c.threads = threads;
+  CoreModel model(c);
+  std::vector<PointCloud> clouds;
+  for (int j = 0; j <= partners; ++j) clouds.push_back(lidar_like_cloud(j + 1));
+  std::vector<Pose> poses(partners + 1);
+  for (int j = 1; j <= partners; ++j) poses[j].x_m = 15.0 * j, poses[j].yaw_rad = 0.3 * j;
+  // Partners' messages are encoded once (their cost is their own agent's encode).
+  std::vector<SparseMessage> msgs;
+  for (int j = 1; j <= partners; ++j)
+    msgs.push_back(model.encode(clouds[j], poses[j], j, 0).message);
+  Row sum;
+  for (int f = -2; f < frames; ++f) {  // two warm-up frames
+    const Encoded e = model.encode(clouds[0], poses[0], 0, f);
+    const Perception p = model.fuse(e, msgs);
+    if (f < 0) continue;
+    const StageTimings& t = p.timings;
+    sum.bev += t.bev_ms, sum.encode += t.encode_ms, sum.compress += t.compress_ms;
+    sum.dw += t.decompress_warp_ms, sum.fuse += t.fuse_ms, sum.heads += t.heads_ms,
+        sum.nms += t.nms_ms;
+    sum.total += t.total_ms();
+    sum.bytes = e.message.wire_bytes();
+    sum.boxes = p.boxes.size();
+  }
+  for (double* v :
+       {&sum.bev, &sum.encode, &sum.compress, &sum.dw, &sum.fuse, &sum.heads, &sum.nms, &sum.total})
+    *v /= frames;
+  return sum;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const int frames = argc > 1 ? std::max(1, std::atoi(argv[1])) : 20;
+  const int partners = argc > 2 ? std::max(0, std::atoi(argv[2])) : 2;
+  const Method method = method_from_name(argc > 3 ? argv[3] : "core");
+  const Row a = run(1, frames, partners, method), b = run(2, frames, partners, method);
+  std::printf(
+      "CORE stages, lite config (256x256x11 BEV, C=32, C'=16, 64x64 message), method %s,\n"
+      "%d partners, mean of %d frames, ms per agent per frame\n",
+      method_name(method).c_str(), partners, frames);
+  std::printf("%-22s %10s %10s %8s\n", "stage", "1 thread", "2 threads", "ratio");
+  auto line = [](const char* name, double x, double y) {
+    std::printf("%-22s %10.2f %10.2f %8.2f\n", name, x, y, y > 0 ? x / y : 0.0);
+  };
+  line("bev (130k points)", a.bev, b.bev);
+  line("encode", a.encode, b.encode);
+  line("compress", a.compress, b.compress);
+  line("decompress+warp", a.dw, b.dw);
+  line("fuse", a.fuse, b.fuse);
+  line("heads", a.heads, b.heads);
+  line("nms", a.nms, b.nms);
+  line("total", a.total, b.total);
+  std::printf("message bytes %zu, boxes %zu (untrained weights)\n", a.bytes, a.boxes);
+  return 0;
+}

@@ -1,0 +1,106 @@
+#pragma once
+// The one typed config of core_model: every number of the network, the heads, the
+// losses and the trainer, with its default and unit here and its limits in
+// config.cpp (load_core_config). Defaults are the "lite" grid for a 2-core CPU; the
+// paper grid is core_model/configs/paper_grid.yaml.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "coopsim/common/bev_grid.hpp"
+#include "coopsim/common/yaml_config.hpp"
+
+namespace coopsim::core_model {
+
+// Fusion methods: one backbone and heads, one fusion module differs.
+enum class Method { kNone, kEarly, kLate, kFCooper, kCore, kCoreNoRecon };
+Method method_from_name(const std::string& name);  // throws Error on unknown names
+std::string method_name(Method m);
+
+enum class WireQuant { kFp16, kInt8 };
+
+struct BevConfig {
+  BevGrid grid;           // x, y extent and cell size (m)
+  double z_min_m = -3.0;  // relative to the lidar
+  double z_max_m = 1.0;
+  int height_bins = 10;              // occupancy channels; + 1 density channel
+  double density_norm_count = 64.0;  // density = min(1, log(1+n)/log(this))
+  int channels() const { return height_bins + 1; }
+};
+
+struct NetworkConfig {
+  std::vector<int> encoder_strides = {2, 1, 1};  // 3x3 conv + BN + ReLU each
+  int feature_channels = 32;                     // C
+  int message_channels = 16;                     // C'
+  int compressor_stride = 2;                     // 1 or 2: message grid = features / this
+  int collab_kernel = 3;                         // l of the depthwise DConv (odd)
+  int det_head_layers = 1;                       // 3x3 conv + BN + ReLU before cls/reg
+  int seg_channels = 16;
+  int seg_layers = 1;  // 3x3 convs after the upsampling deconv
+  int recon_channels = 16;
+  int feature_stride() const {
+    int s = 1;
+    for (int v : encoder_strides) s *= v;
+    return s;
+  }
+};
+
+struct CompressionConfig {
+  double top_k = 0.9;    // fraction of message cells kept by channel-summed |activation|
+  double uniform = 0.9;  // fraction of those kept uniformly at random
+  WireQuant quant = WireQuant::kFp16;
+  double ratio() const { return top_k * uniform; }
+};
+
+struct DetectionConfig {
+  double anchor_length_m = 3.9, anchor_width_m = 1.6, anchor_height_m = 1.56;
+  double anchor_z_m = -1.12;  // box centre in the lidar frame (ground at -1.9 m)
+  double pos_iou = 0.6, neg_iou = 0.45;
+  double focal_alpha = 0.25, focal_gamma = 2.0;
+  double smooth_l1_beta = 1.0 / 9.0;
+  double score_threshold = 0.25;
+  double nms_iou = 0.15;
+  int max_detections = 100;
+};
+
+// Segmentation: one softmax over {background, vehicle, road, lane} at the BEV grid.
+constexpr int kSegClasses = 4;
+enum SegClass : std::uint8_t { kSegBackground = 0, kSegVehicle = 1, kSegRoad = 2, kSegLane = 3 };
+
+struct TrainConfig {
+  double learning_rate = 0.002;  // Adam
+  double recon_weight = 1.0;     // lambda
+  int epochs = 20;
+  int patience = 3;  // early stopping on validation loss
+  std::uint64_t seed = 42;
+  std::string out_dir = "train_out";  // loss.csv, loss.png, checkpoints
+  std::string resume_from;            // checkpoint path or empty
+  bool progress = true;
+};
+
+struct CoreConfig {
+  Method method = Method::kCore;
+  int threads = 1;  // at::set_num_threads
+  std::uint64_t seed = 42;
+  BevConfig bev;
+  NetworkConfig net;
+  CompressionConfig compression;
+  DetectionConfig detection;
+  TrainConfig train;
+
+  bool uses_recon() const { return method == Method::kCore; }
+  // Sets K = R = sqrt(ratio) so that the sent fraction is `ratio` (sweep 1.0 ... 0.1).
+  void set_spatial_ratio(double ratio);
+};
+
+// Loads `reader` (keys as in configs/paper_grid.yaml); validates all limits.
+CoreConfig load_core_config(YamlReader& reader);
+CoreConfig load_core_config_file(const std::string& path);
+void validate(const CoreConfig& c, const std::string& where);
+
+// JSON of the fields that shape the network's parameters (checkpoint compatibility)
+// and of the whole config (for the record).
+std::string shape_json(const CoreConfig& c);
+std::string config_json(const CoreConfig& c);
+
+}  // namespace coopsim::core_model

@@ -1,0 +1,53 @@
+#pragma once
+// The sparse feature message one agent broadcasts (CORE's f_COM output), as plain
+// data so that comm/ can map the same fields onto its IDL type.
+//
+// Values are [point][channel] (channels innermost), quantized for the wire:
+//   fp16 (default): IEEE half, round-to-nearest-even. |error| <= 2^-11 |v| for
+//                   |v| >= 2^-14, <= 2^-25 below; |v| > 65504 is refused (Error).
+//   int8:           q = round(v / s_c), s_c = max_points |v_c| / 127 per channel;
+//                   |error| <= s_c / 2.
+// serialize() is byte-exact and little-endian; wire_bytes() equals its size.
+// deserialize() validates everything (lengths, index range, finite values) and throws
+// coopsim::Error: a receiver catches it, drops and counts the message.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "coopsim/common/geometry.hpp"
+#include "coopsim/core_model/config.hpp"
+
+namespace coopsim::core_model {
+
+struct SparseMessage {
+  std::uint32_t sender_id = 0;
+  std::uint64_t step = 0;
+  Pose sender_pose;  // sensor pose in the world frame
+  // Message grid: rows x cols cells of cell_m over the sender's BEV extent.
+  std::uint16_t rows = 0, cols = 0, channels = 0;
+  float x_min_m = 0, y_min_m = 0, cell_m = 0;
+  float ratio = 1.0f;  // fraction of cells sent (K x R)
+  WireQuant quant = WireQuant::kFp16;
+  std::vector<std::uint32_t> cell_indices;  // row * cols + col, strictly increasing
+  std::vector<std::uint16_t> values_fp16;   // fp16 bits, size = points x channels
+  std::vector<std::int8_t> values_int8;     // int8, size = points x channels
+  std::vector<float> channel_scale;         // int8 only: s_c per channel
+
+  size_t points() const { return cell_indices.size(); }
+  // uint16 indices on the wire when the grid has <= 65536 cells, else uint32.
+  bool wide_indices() const { return static_cast<std::uint32_t>(rows) * cols > 65536u; }
+  size_t wire_bytes() const;
+  std::vector<std::uint8_t> serialize() const;
+  static SparseMessage deserialize(const std::vector<std::uint8_t>& bytes);
+
+  // Fills the values from floats ([point][channel]) with this->quant.
+  void set_values(const std::vector<float>& values);
+  std::vector<float> values() const;  // dequantized, [point][channel]
+  // Throws Error when sizes or indices are inconsistent.
+  void validate(const std::string& where) const;
+};
+
+std::uint16_t float_to_half(float f);  // round to nearest even; inf/nan preserved
+float half_to_float(std::uint16_t h);
+
+}  // namespace coopsim::core_model

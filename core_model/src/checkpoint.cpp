@@ -1,0 +1,83 @@
+#include "checkpoint.hpp"
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "coopsim/common/error.hpp"
+
+namespace coopsim::core_model {
+
+namespace {
+constexpr const char* kMetaKey = "coopsim_meta";
+constexpr const char* kFormat = "coopsim-core-checkpoint";
+}  // namespace
+
+void save_checkpoint(const CoreModel::Impl& m, const std::string& path, const std::string& extra) {
+  nlohmann::json meta;
+  meta["format"] = kFormat;
+  meta["format_version"] = kCheckpointFormatVersion;
+  meta["shape"] = nlohmann::json::parse(shape_json(m.config));
+  meta["config"] = nlohmann::json::parse(config_json(m.config));
+  meta["extra"] = nlohmann::json::parse(extra);
+  try {
+    torch::serialize::OutputArchive archive;
+    m.net->save(archive);
+    archive.write(kMetaKey, c10::IValue(meta.dump()));
+    // Write then rename, so a crash never leaves a half checkpoint under the real name.
+    const std::string tmp = path + ".tmp";
+    archive.save_to(tmp);
+    std::filesystem::rename(tmp, path);
+  } catch (const c10::Error& e) {
+    throw Error(path, std::string("cannot write checkpoint: ") + e.what_without_backtrace());
+  } catch (const std::filesystem::filesystem_error& e) {
+    throw Error(path, std::string("cannot write checkpoint: ") + e.what());
+  }
+}
+
+std::string load_checkpoint(CoreModel::Impl& m, const std::string& path) {
+  if (!std::filesystem::exists(path)) throw Error(path, "checkpoint not found");
+  torch::serialize::InputArchive archive;
+  nlohmann::json meta;
+  try {
+    archive.load_from(path);
+    c10::IValue v;
+    if (!archive.try_read(kMetaKey, v) || !v.isString())
+      throw Error(path, "not a coopsim checkpoint (no coopsim_meta)");
+    meta = nlohmann::json::parse(v.toStringRef());
+  } catch (const c10::Error& e) {
+    throw Error(path, std::string("cannot read checkpoint: ") + e.what_without_backtrace());
+  } catch (const nlohmann::json::exception& e) {
+    throw Error(path, std::string("corrupt checkpoint metadata: ") + e.what());
+  }
+  if (meta.value("format", "") != kFormat) throw Error(path, "not a coopsim checkpoint");
+  if (meta.value("format_version", -1) != kCheckpointFormatVersion)
+    throw Error(path, "checkpoint format version " +
+                          std::to_string(meta.value("format_version", -1)) + ", this build reads " +
+                          std::to_string(kCheckpointFormatVersion));
+  const nlohmann::json want = nlohmann::json::parse(shape_json(m.config));
+  std::string diff;
+  for (auto it = want.begin(); it != want.end(); ++it) {
+    const auto have = meta["shape"].find(it.key());
+    if (have == meta["shape"].end() || *have != it.value())
+      diff += " " + it.key() + " (checkpoint " +
+              (have == meta["shape"].end() ? std::string("absent") : have->dump()) + ", config " +
+              it.value().dump() + ");";
+  }
+  if (!diff.empty()) throw Error(path, "checkpoint does not fit the config:" + diff);
+  try {
+    m.net->load(archive);
+  } catch (const c10::Error& e) {
+    throw Error(path, std::string("checkpoint tensors do not fit: ") + e.what_without_backtrace());
+  }
+  m.net->eval();
+  return meta["extra"].dump();
+}
+
+void CoreModel::save(const std::string& path) const {
+  save_checkpoint(*impl_, path);
+}
+void CoreModel::load(const std::string& path) {
+  load_checkpoint(*impl_, path);
+}
+
+}  // namespace coopsim::core_model

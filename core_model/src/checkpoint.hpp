@@ -1,0 +1,17 @@
+#pragma once
+// Checkpoint files: torch::serialize archive of the network + a JSON string
+// {format, format_version, shape, config, extra} under the key "coopsim_meta".
+#include <string>
+
+#include "model_impl.hpp"
+
+namespace coopsim::core_model {
+
+constexpr int kCheckpointFormatVersion = 1;
+
+void save_checkpoint(const CoreModel::Impl& m, const std::string& path,
+                     const std::string& extra_json = "{}");
+// Loads into m after checking format and shape; returns the "extra" JSON text.
+std::string load_checkpoint(CoreModel::Impl& m, const std::string& path);
+
+}  // namespace coopsim::core_model

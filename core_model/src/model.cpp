@@ -1,0 +1,195 @@
+#include <chrono>
+
+#include "coopsim/common/error.hpp"
+#include "model_impl.hpp"
+#include "ops.hpp"
+
+namespace coopsim::core_model {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+}  // namespace
+
+CoreModel::Impl::Impl(const CoreConfig& c) : config(c) {
+  validate(c, "CoreModel");
+  at::set_num_threads(c.threads);
+  torch::manual_seed(c.seed);
+  net = CoreNet(c);
+  net->eval();
+  anchors = make_anchors(c.bev.grid, c.net.feature_stride(), c.detection);
+}
+
+BevGrid CoreModel::Impl::feature_grid() const {
+  BevGrid g = config.bev.grid;
+  g.cell_m *= config.net.feature_stride();
+  return g;
+}
+
+torch::Tensor CoreModel::Impl::receive(const torch::Tensor& grids, const std::vector<Rigid2>& rel) {
+  if (grids.size(0) == 0) return torch::Tensor();
+  return warp_features(net->decompressor->forward(grids), rel, feature_grid());
+}
+
+Heads CoreModel::Impl::heads(const torch::Tensor& fused, bool with_recon) {
+  Heads h;
+  std::tie(h.cls, h.reg) = net->det->forward(fused);
+  h.seg = net->seg->forward(fused);
+  if (with_recon && net->recon) h.recon = net->recon->forward(fused);
+  return h;
+}
+
+CoreModel::CoreModel(const CoreConfig& config) : impl_(std::make_unique<Impl>(config)) {}
+CoreModel::~CoreModel() = default;
+const CoreConfig& CoreModel::config() const {
+  return impl_->config;
+}
+
+Encoded CoreModel::encode(const PointCloud& cloud, const Pose& pose, std::uint32_t sender_id,
+                          std::uint64_t step) {
+  Impl& m = *impl_;
+  torch::NoGradGuard no_grad;
+  Encoded out;
+  auto t0 = Clock::now();
+  const BevImage bev = voxelize(cloud, m.config.bev);
+  out.timings.bev_ms = ms_since(t0);
+
+  t0 = Clock::now();
+  auto frame = std::make_shared<EncodedFrame>();
+  frame->features = m.net->encoder->forward(to_tensor(bev));
+  frame->pose = pose;
+  out.timings.encode_ms = ms_since(t0);
+
+  SparseMessage& msg = out.message;
+  msg.sender_id = sender_id;
+  msg.step = step;
+  msg.sender_pose = pose;
+  msg.quant = m.config.compression.quant;
+  if (m.net->sends_features()) {
+    t0 = Clock::now();
+    const torch::Tensor grid = m.net->compressor->forward(frame->features)[0];  // [C',h,w]
+    const torch::Tensor cells = select_cells(grid, m.config.compression);
+    const torch::Tensor values =
+        grid.flatten(1).index_select(1, cells).t().contiguous();  // [points, C']
+    msg.rows = static_cast<std::uint16_t>(grid.size(1));
+    msg.cols = static_cast<std::uint16_t>(grid.size(2));
+    msg.channels = static_cast<std::uint16_t>(grid.size(0));
+    const BevGrid& g = m.config.bev.grid;
+    msg.x_min_m = static_cast<float>(g.x_min_m);
+    msg.y_min_m = static_cast<float>(g.y_min_m);
+    msg.cell_m = static_cast<float>(g.cell_m * m.config.net.feature_stride() *
+                                    m.config.net.compressor_stride);
+    msg.ratio = static_cast<float>(cells.numel()) / static_cast<float>(msg.rows * msg.cols);
+    const int64_t* ci = cells.data_ptr<int64_t>();
+    msg.cell_indices.assign(ci, ci + cells.numel());
+    const float* v = values.data_ptr<float>();
+    msg.set_values(std::vector<float>(v, v + values.numel()));
+    out.timings.compress_ms = ms_since(t0);
+  }
+  out.features = std::move(frame);
+  return out;
+}
+
+Encoded CoreModel::encode_early(const PointCloud& cloud, const Pose& pose,
+                                const std::vector<PosedCloud>& partners) {
+  return encode(merge_clouds(cloud, pose, partners), pose);
+}
+
+Perception CoreModel::fuse(const Encoded& ego, const std::vector<SparseMessage>& partners,
+                           const BevGrid* mask_grid) {
+  Impl& m = *impl_;
+  if (!ego.features) throw Error("CoreModel::fuse", "ego features missing (call encode first)");
+  torch::NoGradGuard no_grad;
+  Perception p;
+  p.timings = ego.timings;
+  const torch::Tensor& feats = ego.features->features;
+
+  auto t0 = Clock::now();
+  torch::Tensor warped;
+  if (m.net->sends_features() && !partners.empty()) {
+    const int Cm = m.config.net.message_channels;
+    const int64_t h = feats.size(2) / m.config.net.compressor_stride;
+    const int64_t w = feats.size(3) / m.config.net.compressor_stride;
+    std::vector<torch::Tensor> grids;
+    std::vector<Rigid2> rel;
+    for (const SparseMessage& msg : partners) {
+      const std::string where =
+          "CoreModel::fuse: message of sender " + std::to_string(msg.sender_id);
+      msg.validate(where);
+      if (msg.channels != Cm || msg.rows != h || msg.cols != w)
+        throw Error(where, "grid " + std::to_string(msg.channels) + "x" + std::to_string(msg.rows) +
+                               "x" + std::to_string(msg.cols) + " does not match the model's " +
+                               std::to_string(Cm) + "x" + std::to_string(h) + "x" +
+                               std::to_string(w));
+      const std::vector<float> values = msg.values();
+      const int64_t n = static_cast<int64_t>(msg.points());
+      std::vector<int64_t> idx(msg.cell_indices.begin(), msg.cell_indices.end());
+      torch::Tensor grid = torch::zeros({Cm, h * w});
+      if (n > 0) {
+        const torch::Tensor vt =
+            torch::from_blob(const_cast<float*>(values.data()), {n, Cm}, torch::kFloat32).t();
+        grid.index_copy_(1, torch::from_blob(idx.data(), {n}, torch::kLong), vt);
+      }
+      grids.push_back(grid.view({Cm, h, w}));
+      rel.push_back(relative_pose(ego.features->pose, msg.sender_pose));
+    }
+    warped = m.receive(torch::stack(grids), rel);
+    p.partners_used = static_cast<int>(partners.size());
+  }
+  p.timings.decompress_warp_ms = ms_since(t0);
+
+  t0 = Clock::now();
+  const torch::Tensor fused = m.net->fuse(feats, warped);
+  p.timings.fuse_ms = ms_since(t0);
+
+  t0 = Clock::now();
+  const Heads h = m.heads(fused, false);
+  const torch::Tensor scores = torch::sigmoid(h.cls).flatten().contiguous();
+  const torch::Tensor codes = h.reg.view({kAnchorsPerCell, kBoxCode, h.reg.size(2), h.reg.size(3)})
+                                  .permute({0, 2, 3, 1})
+                                  .contiguous();
+  p.mask_grid = mask_grid ? *mask_grid : m.config.bev.grid;
+  torch::Tensor logits = h.seg;
+  if (mask_grid) logits = resample(logits, m.config.bev.grid, *mask_grid);
+  const torch::Tensor labels = logits.argmax(1).to(torch::kUInt8).contiguous();
+  const std::uint8_t* lp = labels.data_ptr<std::uint8_t>();
+  p.seg_labels.assign(lp, lp + labels.numel());
+  p.timings.heads_ms = ms_since(t0);
+
+  t0 = Clock::now();
+  p.boxes = decode_detections(m.anchors, scores.data_ptr<float>(), codes.data_ptr<float>(),
+                              m.config.detection);
+  p.timings.nms_ms = ms_since(t0);
+  return p;
+}
+
+std::vector<std::uint8_t> Perception::mask(SegClass c) const {
+  std::vector<std::uint8_t> out(seg_labels.size());
+  for (size_t i = 0; i < out.size(); ++i) out[i] = seg_labels[i] == c ? 1 : 0;
+  return out;
+}
+
+std::vector<BevBox> late_fuse(const Pose& ego_pose, const std::vector<BevBox>& ego_boxes,
+                              const std::vector<std::pair<Pose, std::vector<BevBox>>>& partners,
+                              const DetectionConfig& d) {
+  std::vector<BevBox> all = ego_boxes;
+  for (const auto& [pose, boxes] : partners) {
+    const Rigid2 r = relative_pose(pose, ego_pose);
+    const double dyaw = std::atan2(r.s, r.c);
+    for (BevBox b : boxes) {
+      const double x = b.x_m, y = b.y_m;
+      b.x_m = r.c * x - r.s * y + r.tx;
+      b.y_m = r.s * x + r.c * y + r.ty;
+      b.z_m += pose.z_m - ego_pose.z_m;
+      b.yaw_rad = wrap_angle_rad(b.yaw_rad + dyaw);
+      all.push_back(b);
+    }
+  }
+  std::vector<BevBox> out;
+  for (int k : rotated_nms(all, d.nms_iou)) out.push_back(all[k]);
+  return out;
+}
+
+}  // namespace coopsim::core_model

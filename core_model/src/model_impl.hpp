@@ -1,0 +1,36 @@
+#pragma once
+// CoreModel's private state (torch), shared by model.cpp, checkpoint.cpp, the
+// trainer and the white-box tests.
+#include <torch/torch.h>
+
+#include "coopsim/core_model/anchors.hpp"
+#include "coopsim/core_model/model.hpp"
+#include "network.hpp"
+
+namespace coopsim::core_model {
+
+struct EncodedFrame {
+  torch::Tensor features;  // [1,C,h,w]
+  Pose pose;
+};
+
+// Outputs of one forward pass for one ego.
+struct Heads {
+  torch::Tensor cls, reg, seg, recon;  // recon undefined unless method core
+};
+
+struct CoreModel::Impl {
+  explicit Impl(const CoreConfig& c);
+  // Receiver side for dense (training) or scattered (inference) message grids
+  // [J,C',h',w'] -> ego-frame partner features [J,C,h,w].
+  torch::Tensor receive(const torch::Tensor& message_grids,
+                        const std::vector<Rigid2>& ego_to_partner);
+  Heads heads(const torch::Tensor& fused, bool with_recon);
+  BevGrid feature_grid() const;  // extent of the BEV grid, cells of feature stride
+
+  CoreConfig config;
+  CoreNet net{nullptr};
+  AnchorGrid anchors;
+};
+
+}  // namespace coopsim::core_model
