@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <random>
 #include <string>
 #include <vector>
@@ -36,8 +37,16 @@ PointCloud lidar_like_cloud(std::uint64_t seed) {
   return pc;
 }
 
+// Process CPU time: on a shared 2-core machine wall time also counts other jobs.
+double cpu_ms() {
+  timespec ts;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
+}
+
 struct Row {
-  double bev = 0, encode = 0, compress = 0, dw = 0, fuse = 0, heads = 0, nms = 0, total = 0;
+  double bev = 0, encode = 0, compress = 0, dw = 0, fuse = 0, heads = 0, nms = 0, total = 0,
+         cpu = 0;
   size_t bytes = 0, boxes = 0;
 };
 
@@ -56,9 +65,11 @@ Row run(int threads, int frames, int partners, Method method) {
     msgs.push_back(model.encode(clouds[j], poses[j], j, 0).message);
   Row sum;
   for (int f = -2; f < frames; ++f) {  // two warm-up frames
+    const double c0 = cpu_ms();
     const Encoded e = model.encode(clouds[0], poses[0], 0, f);
     const Perception p = model.fuse(e, msgs);
     if (f < 0) continue;
+    sum.cpu += cpu_ms() - c0;
     const StageTimings& t = p.timings;
     sum.bev += t.bev_ms, sum.encode += t.encode_ms, sum.compress += t.compress_ms;
     sum.dw += t.decompress_warp_ms, sum.fuse += t.fuse_ms, sum.heads += t.heads_ms,
@@ -67,8 +78,8 @@ Row run(int threads, int frames, int partners, Method method) {
     sum.bytes = e.message.wire_bytes();
     sum.boxes = p.boxes.size();
   }
-  for (double* v :
-       {&sum.bev, &sum.encode, &sum.compress, &sum.dw, &sum.fuse, &sum.heads, &sum.nms, &sum.total})
+  for (double* v : {&sum.bev, &sum.encode, &sum.compress, &sum.dw, &sum.fuse, &sum.heads, &sum.nms,
+                    &sum.total, &sum.cpu})
     *v /= frames;
   return sum;
 }
@@ -95,7 +106,8 @@ int main(int argc, char** argv) {
   line("fuse", a.fuse, b.fuse);
   line("heads", a.heads, b.heads);
   line("nms", a.nms, b.nms);
-  line("total", a.total, b.total);
+  line("total (wall)", a.total, b.total);
+  line("total (process cpu)", a.cpu, b.cpu);
   std::printf("message bytes %zu, boxes %zu (untrained weights)\n", a.bytes, a.boxes);
   return 0;
 }

@@ -28,9 +28,17 @@ BevGrid CoreModel::Impl::feature_grid() const {
   return g;
 }
 
+BevGrid CoreModel::Impl::message_grid() const {
+  BevGrid g = feature_grid();
+  g.cell_m *= config.net.compressor_stride;
+  return g;
+}
+
 torch::Tensor CoreModel::Impl::receive(const torch::Tensor& grids, const std::vector<Rigid2>& rel) {
   if (grids.size(0) == 0) return torch::Tensor();
-  return warp_features(net->decompressor->forward(grids), rel, feature_grid());
+  // Warp the message itself (Sec. 3.3: I_j->i = Gamma(I_j^down)), then decompress in the
+  // ego frame: C' channels on the coarse grid make the sampling ~8x cheaper.
+  return net->decompressor->forward(warp_features(grids, rel, message_grid()));
 }
 
 Heads CoreModel::Impl::heads(const torch::Tensor& fused, bool with_recon) {

@@ -22,11 +22,12 @@ struct Heads {
 struct CoreModel::Impl {
   explicit Impl(const CoreConfig& c);
   // Receiver side for dense (training) or scattered (inference) message grids
-  // [J,C',h',w'] -> ego-frame partner features [J,C,h,w].
+  // [J,C',h',w'] in partner frames -> warped, decompressed ego-frame features [J,C,h,w].
   torch::Tensor receive(const torch::Tensor& message_grids,
                         const std::vector<Rigid2>& ego_to_partner);
   Heads heads(const torch::Tensor& fused, bool with_recon);
   BevGrid feature_grid() const;  // extent of the BEV grid, cells of feature stride
+  BevGrid message_grid() const;  // ... cells of feature x compressor stride
 
   CoreConfig config;
   CoreNet net{nullptr};

@@ -6,6 +6,18 @@ namespace coopsim::core_model {
 
 namespace nn = torch::nn;
 
+PointwiseImpl::PointwiseImpl(int in, int out, bool with_bias) {
+  // Conv2d's default init (kaiming uniform, a = sqrt(5)) reduces to U(+-1/sqrt(in)).
+  const double bound = 1.0 / std::sqrt(static_cast<double>(in));
+  weight = register_parameter("weight", torch::empty({out, in}).uniform_(-bound, bound));
+  if (with_bias) bias = register_parameter("bias", torch::empty({out}).uniform_(-bound, bound));
+}
+torch::Tensor PointwiseImpl::forward(const torch::Tensor& x) {
+  // oneDNN's 1x1 convolution: measured 5-10x faster here than torch::mm per image and
+  // ~30x faster than torch::matmul's broadcast path.
+  return torch::conv2d(x, weight.view({weight.size(0), weight.size(1), 1, 1}), bias);
+}
+
 ConvBnReluImpl::ConvBnReluImpl(int in, int out, int kernel, int stride) {
   conv = register_module(
       "conv",
@@ -17,14 +29,14 @@ torch::Tensor ConvBnReluImpl::forward(const torch::Tensor& x) {
   return torch::relu(bn->forward(conv->forward(x)));
 }
 
-DeconvBnReluImpl::DeconvBnReluImpl(int in, int out, int stride) {
-  deconv = register_module(
-      "deconv",
-      nn::ConvTranspose2d(nn::ConvTranspose2dOptions(in, out, stride).stride(stride).bias(false)));
+DeconvBnReluImpl::DeconvBnReluImpl(int in, int out, int s) : stride(s) {
+  deconv = register_module("deconv", Pointwise(in, out * s * s, false));
   bn = register_module("bn", nn::BatchNorm2d(out));
 }
 torch::Tensor DeconvBnReluImpl::forward(const torch::Tensor& x) {
-  return torch::relu(bn->forward(deconv->forward(x)));
+  torch::Tensor y = deconv->forward(x);
+  if (stride > 1) y = torch::pixel_shuffle(y, stride);
+  return torch::relu(bn->forward(y));
 }
 
 EncoderImpl::EncoderImpl(int in_channels, const NetworkConfig& c) {
@@ -40,40 +52,59 @@ torch::Tensor EncoderImpl::forward(torch::Tensor x) {
 }
 
 CompressorImpl::CompressorImpl(const NetworkConfig& c) {
-  squeeze = register_module("squeeze", ConvBnRelu(c.feature_channels, c.message_channels, 1, 1));
+  squeeze = register_module("squeeze", Pointwise(c.feature_channels, c.message_channels, false));
+  squeeze_bn = register_module("squeeze_bn", nn::BatchNorm2d(c.message_channels));
   down = register_module("down", ConvBnRelu(c.message_channels, c.message_channels,
                                             c.compressor_stride == 1 ? 1 : 3, c.compressor_stride));
 }
 torch::Tensor CompressorImpl::forward(const torch::Tensor& x) {
-  return down->forward(squeeze->forward(x));
+  return down->forward(torch::relu(squeeze_bn->forward(squeeze->forward(x))));
 }
 
 DecompressorImpl::DecompressorImpl(const NetworkConfig& c) {
   up = register_module("up",
                        DeconvBnRelu(c.message_channels, c.message_channels, c.compressor_stride));
-  expand = register_module("expand", ConvBnRelu(c.message_channels, c.feature_channels, 1, 1));
+  expand = register_module("expand", Pointwise(c.message_channels, c.feature_channels, false));
+  expand_bn = register_module("expand_bn", nn::BatchNorm2d(c.feature_channels));
 }
 torch::Tensor DecompressorImpl::forward(const torch::Tensor& x) {
-  return expand->forward(up->forward(x));
+  return torch::relu(expand_bn->forward(expand->forward(up->forward(x))));
 }
 
 CollaborationImpl::CollaborationImpl(const NetworkConfig& c) {
   const int C = c.feature_channels, half = std::max(1, C / 2);
-  conf->push_back(nn::Conv2d(nn::Conv2dOptions(C, half, 1)));
-  conf->push_back(nn::ReLU());
-  conf->push_back(nn::Conv2d(nn::Conv2dOptions(half, 2, 1)));
-  register_module("conf", conf);
-  w1 = register_module("w1", nn::Conv2d(nn::Conv2dOptions(2 * C, 2 * C, 1)));
+  conf1 = register_module("conf1", Pointwise(C, half));
+  conf2 = register_module("conf2", Pointwise(half, 2));
+  w1 = register_module("w1", Pointwise(2 * C, 2 * C));
   dconv = register_module(
       "dconv",
       nn::Conv2d(
           nn::Conv2dOptions(2 * C, C, c.collab_kernel).padding(c.collab_kernel / 2).groups(C)));
-  w2 = register_module("w2", nn::Conv2d(nn::Conv2dOptions(C, C, 1)));
+  w2 = register_module("w2", Pointwise(C, C));
 }
 
 torch::Tensor CollaborationImpl::confidence(const torch::Tensor& x) {
   // Two-way softmax over {empty, object}: the object probability is P in [0, 1].
-  return torch::softmax(conf->forward(x), 1).narrow(1, 1, 1);
+  return torch::softmax(conf2->forward(torch::relu(conf1->forward(x))), 1).narrow(1, 1, 1);
+}
+
+torch::Tensor CollaborationImpl::depthwise_pairs(const torch::Tensor& a) {
+  // out[c] = b[c] + sum_{dy,dx} w[c,0,dy,dx] a[2c](+dy,+dx) + w[c,1,dy,dx] a[2c+1](+dy,+dx),
+  // exactly Conv2d(2C, C, l, padding l/2, groups C).
+  const int64_t J = a.size(0), C = a.size(1) / 2, H = a.size(2), W = a.size(3);
+  const int64_t l = dconv->weight.size(2), p = l / 2;
+  const torch::Tensor padded =
+      torch::constant_pad_nd(a, {p, p, p, p}).view({J, C, 2, H + 2 * p, W + 2 * p});
+  const torch::Tensor w = dconv->weight;  // [C, 2, l, l]
+  torch::Tensor out = dconv->bias.view({1, C, 1, 1}).expand({J, C, H, W}).clone();
+  for (int64_t k = 0; k < 2; ++k) {
+    const torch::Tensor plane = padded.select(2, k);
+    for (int64_t dy = 0; dy < l; ++dy)
+      for (int64_t dx = 0; dx < l; ++dx)
+        out.addcmul_(plane.narrow(2, dy, H).narrow(3, dx, W),
+                     w.select(1, k).select(1, dy).select(1, dx).view({1, C, 1, 1}));
+  }
+  return out;
 }
 
 torch::Tensor CollaborationImpl::forward(const torch::Tensor& ego, const torch::Tensor& partners) {
@@ -82,7 +113,7 @@ torch::Tensor CollaborationImpl::forward(const torch::Tensor& ego, const torch::
   const torch::Tensor request = 1.0 - confidence(ego);        // R_i [1,1,H,W]
   const torch::Tensor mask = request * confidence(partners);  // M(j->i) [J,1,H,W]
   const torch::Tensor a = w1->forward(torch::cat({ego.expand({J, -1, -1, -1}), partners}, 1));
-  const torch::Tensor update = dconv->forward(a) * w2->forward(partners) * mask;
+  const torch::Tensor update = depthwise_pairs(a) * w2->forward(partners) * mask;
   // avg_j (update_j + I_i) = I_i + avg_j update_j
   return ego + update.mean(0, true);
 }
@@ -97,7 +128,7 @@ ReconDecoderImpl::ReconDecoderImpl(const NetworkConfig& c, int bev_channels) {
     in = c.recon_channels;
   }
   register_module("blocks", blocks);
-  out = register_module("out", nn::Conv2d(nn::Conv2dOptions(c.recon_channels, bev_channels, 1)));
+  out = register_module("out", Pointwise(c.recon_channels, bev_channels));
 }
 torch::Tensor ReconDecoderImpl::forward(const torch::Tensor& x) {
   return out->forward(blocks->forward(x));
@@ -108,8 +139,8 @@ DetHeadImpl::DetHeadImpl(const NetworkConfig& c) {
   for (int i = 0; i < c.det_head_layers; ++i) trunk->push_back(ConvBnRelu(C, C, 3, 1));
   trunk->push_back(nn::Identity());
   register_module("trunk", trunk);
-  cls = register_module("cls", nn::Conv2d(nn::Conv2dOptions(C, 2, 1)));
-  reg = register_module("reg", nn::Conv2d(nn::Conv2dOptions(C, 14, 1)));
+  cls = register_module("cls", Pointwise(C, 2));
+  reg = register_module("reg", Pointwise(C, 14));
   // Focal-loss prior (RetinaNet): start at p = 0.01 so the many negatives don't swamp.
   torch::NoGradGuard guard;
   cls->bias.fill_(-std::log((1.0 - 0.01) / 0.01));
@@ -120,12 +151,16 @@ std::pair<torch::Tensor, torch::Tensor> DetHeadImpl::forward(const torch::Tensor
 }
 
 SegHeadImpl::SegHeadImpl(const NetworkConfig& c) {
-  layers->push_back(DeconvBnRelu(c.feature_channels, c.seg_channels, c.feature_stride()));
-  for (int i = 0; i < c.seg_layers; ++i)
+  int in = c.feature_channels;
+  if (c.seg_layers > 0) {
+    layers->push_back(ConvBnRelu(in, c.seg_channels, 3, 1));
+    in = c.seg_channels;
+  }
+  layers->push_back(DeconvBnRelu(in, c.seg_channels, c.feature_stride()));
+  for (int i = 1; i < c.seg_layers; ++i)
     layers->push_back(ConvBnRelu(c.seg_channels, c.seg_channels, 3, 1));
   register_module("layers", layers);
-  logits = register_module(
-      "logits", nn::Conv2d(nn::Conv2dOptions(c.seg_channels, kSegClasses, 3).padding(1)));
+  logits = register_module("logits", Pointwise(c.seg_channels, kSegClasses));
 }
 torch::Tensor SegHeadImpl::forward(const torch::Tensor& x) {
   return logits->forward(layers->forward(x));

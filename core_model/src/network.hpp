@@ -7,6 +7,15 @@
 
 namespace coopsim::core_model {
 
+// A 1x1 convolution with weight [out, in]; also the compute of the stride-s
+// transposed convs (pointwise + pixel shuffle), whose own CPU kernel was 5-10x slower.
+struct PointwiseImpl : torch::nn::Module {
+  PointwiseImpl(int in, int out, bool bias = true);
+  torch::Tensor forward(const torch::Tensor& x);
+  torch::Tensor weight, bias;
+};
+TORCH_MODULE(Pointwise);
+
 // 3x3 (or k x k) conv + BN + ReLU.
 struct ConvBnReluImpl : torch::nn::Module {
   ConvBnReluImpl(int in, int out, int kernel, int stride);
@@ -16,11 +25,14 @@ struct ConvBnReluImpl : torch::nn::Module {
 };
 TORCH_MODULE(ConvBnRelu);
 
-// Transposed conv (kernel = stride) + BN + ReLU: exact upsampling by `stride`.
+// Transposed conv with kernel = stride (s) + BN + ReLU: exact upsampling by s. Such a
+// deconv is a pointwise map to out*s*s channels followed by a pixel shuffle, which is
+// how it is computed (same function, far faster on CPU).
 struct DeconvBnReluImpl : torch::nn::Module {
   DeconvBnReluImpl(int in, int out, int stride);
   torch::Tensor forward(const torch::Tensor& x);
-  torch::nn::ConvTranspose2d deconv{nullptr};
+  int stride = 1;
+  Pointwise deconv{nullptr};
   torch::nn::BatchNorm2d bn{nullptr};
 };
 TORCH_MODULE(DeconvBnRelu);
@@ -38,7 +50,9 @@ TORCH_MODULE(Encoder);
 struct CompressorImpl : torch::nn::Module {
   explicit CompressorImpl(const NetworkConfig& c);
   torch::Tensor forward(const torch::Tensor& x);
-  ConvBnRelu squeeze{nullptr}, down{nullptr};
+  Pointwise squeeze{nullptr};
+  torch::nn::BatchNorm2d squeeze_bn{nullptr};
+  ConvBnRelu down{nullptr};
 };
 TORCH_MODULE(Compressor);
 
@@ -48,20 +62,24 @@ struct DecompressorImpl : torch::nn::Module {
   explicit DecompressorImpl(const NetworkConfig& c);
   torch::Tensor forward(const torch::Tensor& x);
   DeconvBnRelu up{nullptr};
-  ConvBnRelu expand{nullptr};
+  Pointwise expand{nullptr};
+  torch::nn::BatchNorm2d expand_bn{nullptr};
 };
 TORCH_MODULE(Decompressor);
 
 // f_COL, Sec. 3.3: P = softmax(1x1 convs)[object channel], R = 1 - P,
 // M(j->i) = R_i * P_j, update_j = DConv_lxl(W1 [I_i, I_j->i]) * (W2 I_j->i) * M + I_i,
-// DConv depthwise (groups = C) 2C -> C; result = average over partners.
+// DConv depthwise (groups = C) 2C -> C; result = average over partners. The DConv
+// weights live in a Conv2d [C, 2, l, l] but are applied as l*l shifted multiply-adds
+// (grouped conv with 2 channels per group was ~25 ms at 128 x 128 on one core).
 struct CollaborationImpl : torch::nn::Module {
   explicit CollaborationImpl(const NetworkConfig& c);
   torch::Tensor confidence(const torch::Tensor& x);  // [N,1,H,W] in [0,1]
   // ego [1,C,H,W], partners [J,C,H,W] (J may be 0) -> [1,C,H,W]
   torch::Tensor forward(const torch::Tensor& ego, const torch::Tensor& partners);
-  torch::nn::Sequential conf;
-  torch::nn::Conv2d w1{nullptr}, dconv{nullptr}, w2{nullptr};
+  torch::Tensor depthwise_pairs(const torch::Tensor& a);  // DConv of [J,2C,H,W]
+  Pointwise conf1{nullptr}, conf2{nullptr}, w1{nullptr}, w2{nullptr};
+  torch::nn::Conv2d dconv{nullptr};
 };
 TORCH_MODULE(Collaboration);
 
@@ -71,7 +89,7 @@ struct ReconDecoderImpl : torch::nn::Module {
   ReconDecoderImpl(const NetworkConfig& c, int bev_channels);
   torch::Tensor forward(const torch::Tensor& x);
   torch::nn::Sequential blocks;
-  torch::nn::Conv2d out{nullptr};
+  Pointwise out{nullptr};
 };
 TORCH_MODULE(ReconDecoder);
 
@@ -80,16 +98,18 @@ struct DetHeadImpl : torch::nn::Module {
   // -> {cls logits [1,A,H,W], reg [1,7A,H,W]}
   std::pair<torch::Tensor, torch::Tensor> forward(const torch::Tensor& x);
   torch::nn::Sequential trunk;
-  torch::nn::Conv2d cls{nullptr}, reg{nullptr};
+  Pointwise cls{nullptr}, reg{nullptr};
 };
 TORCH_MODULE(DetHead);
 
-// Upsampling deconv to the BEV input grid, seg_layers 3x3 conv + BN + ReLU, 3x3 logits.
+// seg_layers 3x3 conv + BN + ReLU at the feature grid (C -> seg_channels), an upsampling
+// deconv to the BEV input grid, a 3x3 conv + BN + ReLU there when seg_layers > 1, and
+// pointwise logits (a 3x3 conv with 4 outputs at 256 x 256 cost ~10 ms in oneDNN).
 struct SegHeadImpl : torch::nn::Module {
   explicit SegHeadImpl(const NetworkConfig& c);
   torch::Tensor forward(const torch::Tensor& x);  // [1,4,h,w]
   torch::nn::Sequential layers;
-  torch::nn::Conv2d logits{nullptr};
+  Pointwise logits{nullptr};
 };
 TORCH_MODULE(SegHead);
 
@@ -98,7 +118,7 @@ TORCH_MODULE(SegHead);
 struct CoreNetImpl : torch::nn::Module {
   explicit CoreNetImpl(const CoreConfig& c);
   bool sends_features() const;  // fcooper, core, core_norecon
-  // Partners' features (own frames) -> fused ego-frame features; J = 0 gives `ego`.
+  // Warped partner features -> fused ego-frame features; J = 0 gives `ego`.
   torch::Tensor fuse(const torch::Tensor& ego, const torch::Tensor& warped_partners);
 
   Method method;

@@ -20,7 +20,7 @@ inline CoreConfig small_config(Method method) {
   c.net.message_channels = 8;
   c.net.seg_channels = 8;
   c.net.recon_channels = 8;
-  c.threads = 2;
+  c.threads = 1;  // the suite runs beside other builds: no spinning second thread
   c.train.progress = false;
   return c;
 }
