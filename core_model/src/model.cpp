@@ -1,3 +1,5 @@
+#include <malloc.h>
+
 #include <chrono>
 
 #include "coopsim/common/error.hpp"
@@ -16,6 +18,14 @@ double ms_since(Clock::time_point t0) {
 CoreModel::Impl::Impl(const CoreConfig& c) : config(c) {
   validate(c, "CoreModel");
   at::set_num_threads(c.threads);
+  // Softmax confidences and masked products underflow into denormals, which x86 handles
+  // ~100x slower; flushing them to zero changes no result that matters.
+  at::globalContext().setFlushDenormal(true);
+  // glibc returns every block over 128 KiB to the kernel on free, so each frame's
+  // feature maps were fresh pages to fault in and zero: measured 136 ms instead of
+  // 20 ms for fuse() with 2 partners. Keep freed blocks up to 32 MiB in the heap.
+  mallopt(M_MMAP_THRESHOLD, 32 * 1024 * 1024);
+  mallopt(M_TRIM_THRESHOLD, 256 * 1024 * 1024);
   torch::manual_seed(c.seed);
   net = CoreNet(c);
   net->eval();
@@ -161,9 +171,17 @@ Perception CoreModel::fuse(const Encoded& ego, const std::vector<SparseMessage>&
   p.mask_grid = mask_grid ? *mask_grid : m.config.bev.grid;
   torch::Tensor logits = h.seg;
   if (mask_grid) logits = resample(logits, m.config.bev.grid, *mask_grid);
-  const torch::Tensor labels = logits.argmax(1).to(torch::kUInt8).contiguous();
-  const std::uint8_t* lp = labels.data_ptr<std::uint8_t>();
-  p.seg_labels.assign(lp, lp + labels.numel());
+  // Plain argmax over the 4 class planes (aten's argmax over dim 1 cost ~10 ms).
+  const torch::Tensor lg = logits.contiguous();
+  const int64_t plane = lg.size(2) * lg.size(3);
+  const float* lv = lg.data_ptr<float>();
+  p.seg_labels.assign(plane, 0);
+  for (int64_t i = 0; i < plane; ++i) {
+    float best = lv[i];
+    for (int k = 1; k < kSegClasses; ++k)
+      if (lv[k * plane + i] > best)
+        best = lv[k * plane + i], p.seg_labels[i] = static_cast<std::uint8_t>(k);
+  }
   p.timings.heads_ms = ms_since(t0);
 
   t0 = Clock::now();

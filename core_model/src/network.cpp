@@ -13,9 +13,12 @@ PointwiseImpl::PointwiseImpl(int in, int out, bool with_bias) {
   if (with_bias) bias = register_parameter("bias", torch::empty({out}).uniform_(-bound, bound));
 }
 torch::Tensor PointwiseImpl::forward(const torch::Tensor& x) {
-  // oneDNN's 1x1 convolution: measured 5-10x faster here than torch::mm per image and
-  // ~30x faster than torch::matmul's broadcast path.
-  return torch::conv2d(x, weight.view({weight.size(0), weight.size(1), 1, 1}), bias);
+  const torch::Tensor w = weight.view({weight.size(0), weight.size(1), 1, 1});
+  // Single-threaded 1x1 convs of small batches go to aten's BLAS path, measured ~20x
+  // slower here than oneDNN (profile: _slow_conv2d_forward); inference calls oneDNN.
+  if (!torch::GradMode::is_enabled() && x.is_contiguous())
+    return at::mkldnn_convolution(x, w, bias, {0, 0}, {1, 1}, {1, 1}, 1);
+  return torch::conv2d(x, w, bias);
 }
 
 ConvBnReluImpl::ConvBnReluImpl(int in, int out, int kernel, int stride) {

@@ -8,7 +8,9 @@
 // Methods: none/early/late ignore partner messages in fuse() (early: encode_early();
 // late: late_fuse() on each agent's single-agent boxes). A message whose grid does not
 // match the model's is refused with coopsim::Error (the caller drops and counts it).
-// Not thread-safe: one CoreModel per agent thread.
+// Not thread-safe: one CoreModel per agent thread. Constructing one sets process-wide
+// knobs: torch's thread count, flush-denormal, and glibc's mmap/trim thresholds (32 MiB /
+// 256 MiB, so per-frame tensors reuse heap pages instead of faulting fresh ones).
 #include <memory>
 #include <string>
 #include <utility>
