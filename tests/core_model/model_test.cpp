@@ -76,6 +76,18 @@ TEST(Model, MessagesCarryTheConfiguredRatioAndFuse) {
   EXPECT_THROW(model.fuse(ego, {wrong}), Error);
 }
 
+TEST(Model, SpatialRatioSweepSendsTheMatchingCellCount) {
+  for (double r : {1.0, 0.8, 0.6, 0.4, 0.2, 0.1}) {
+    CoreConfig c = small_config(Method::kCore);
+    c.set_spatial_ratio(r);
+    CoreModel model(c);
+    const SparseMessage m = model.encode(synth::scene_cloud(kScene, 1), Pose{}).message;
+    const long k = std::lround(std::sqrt(r) * 256);  // 16 x 16 message grid
+    EXPECT_EQ(static_cast<long>(m.points()), std::max(1L, std::lround(std::sqrt(r) * k))) << r;
+    EXPECT_EQ(m.serialize().size(), m.wire_bytes());
+  }
+}
+
 TEST(Model, SegmentationResamplesOntoARequestedGrid) {
   CoreModel model(small_config(Method::kNone));
   const Encoded e = model.encode(synth::scene_cloud(kScene, 1), Pose{});
