@@ -14,5 +14,7 @@ void add_eval_command(CLI::App& app);
 void add_world_command(CLI::App& app);
 void add_scenario_command(CLI::App& app);
 void add_bridge_command(CLI::App& app);
+void add_lidar_command(CLI::App& app);
+void add_gen_data_command(CLI::App& app);
 
 }  // namespace coopsim::cli

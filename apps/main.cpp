@@ -22,6 +22,8 @@ int main(int argc, char** argv) {
   coopsim::cli::add_world_command(app);
   coopsim::cli::add_scenario_command(app);
   coopsim::cli::add_bridge_command(app);
+  coopsim::cli::add_lidar_command(app);
+  coopsim::cli::add_gen_data_command(app);
 
   try {
     app.parse(argc, argv);  // subcommand callbacks run inside parse

@@ -1,0 +1,76 @@
+// One step of lidar for several sensors plus visibility counts (see lidar_frame.hpp).
+#include "coopsim/agent/lidar_frame.hpp"
+
+#include <chrono>
+#include <cmath>
+
+#include "coopsim/common/error.hpp"
+
+namespace coopsim::agent {
+
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+Pose lidar_pose(const VehicleBox& box, const raycast::LidarConfig& config) {
+  // Yaw-only mount transform: SUMO's nets here are flat (pitch, roll 0), and the
+  // mount height is measured from the ground under the box centre (lidar_config.hpp).
+  Pose p = box.pose;
+  const double c = std::cos(p.yaw_rad), s = std::sin(p.yaw_rad);
+  p.x_m += c * config.mount_x_m - s * config.mount_y_m;
+  p.y_m += s * config.mount_x_m + c * config.mount_y_m;
+  p.z_m += config.mount_z_m;
+  return p;
+}
+
+LidarFrameCaster::LidarFrameCaster(const sim_bridge::StaticWorld& world,
+                                   raycast::LidarConfig config, std::uint64_t run_seed)
+    : scene_(to_scene_input(world)), caster_(std::move(config)), run_seed_(run_seed) {}
+
+std::vector<int> LidarFrameCaster::cav_indices(const sim_bridge::WorldState& world) {
+  std::vector<int> out;
+  for (std::size_t i = 0; i < world.vehicles.size(); ++i) {
+    if (world.vehicles[i].is_cav) out.push_back(static_cast<int>(i));
+  }
+  return out;
+}
+
+LidarFrame LidarFrameCaster::cast(const sim_bridge::WorldState& world,
+                                  const std::vector<int>& sensors) {
+  LidarFrame frame;
+  frame.step = world.step;
+  frame.sensors = sensors;
+  auto t0 = std::chrono::steady_clock::now();
+  scene_.set_vehicles(vehicle_instances(world, ids_));
+  frame.scene_update_s = seconds_since(t0);
+
+  std::vector<raycast::SensorRequest> requests;
+  requests.reserve(sensors.size());
+  for (const int i : sensors) {
+    if (i < 0 || static_cast<std::size_t>(i) >= world.vehicles.size()) {
+      throw Error("LidarFrameCaster::cast",
+                  "sensor index " + std::to_string(i) + " outside the step's " +
+                      std::to_string(world.vehicles.size()) + " vehicles");
+    }
+    const auto& v = world.vehicles[static_cast<std::size_t>(i)];
+    const std::int32_t id = ids_.id_of(v.id);
+    frame.sensor_ids.push_back(id);
+    requests.push_back({v.box, raycast::sweep_seed(run_seed_, id, world.step)});
+  }
+  t0 = std::chrono::steady_clock::now();
+  caster_.cast(scene_, requests, frame.clouds);
+  frame.raycast_s = seconds_since(t0);
+
+  for (const auto& cloud : frame.clouds) {
+    for (const std::int32_t inst : cloud.instance) {
+      if (inst != kNoInstance) ++frame.visible_points[inst];
+    }
+  }
+  return frame;
+}
+
+}  // namespace coopsim::agent
