@@ -131,6 +131,47 @@ TEST_F(GenDataLayout, FramesLoadWithMasksGroundTruthAndNoEgoPoints) {
   EXPECT_GT(checked_in_front, 0) << "no vehicle right in front of any CAV: test saw nothing";
 }
 
+// Masks and clouds share one frame (the CAV's lidar frame, bev_grid.hpp's PNG
+// orientation): vehicle points fall on vehicle-mask cells, road points on road cells.
+TEST_F(GenDataLayout, MasksAlignWithLabelledPoints) {
+  dataset::DatasetReader reader(root_);
+  const BevGrid grid = reader.protocol("train", "urban_grid").mask_grid;
+  std::int64_t veh_total = 0, veh_on = 0, road_total = 0, road_on = 0;
+  for (const auto cav : reader.cavs("train", "urban_grid")) {
+    for (const int frame : {140, 280}) {
+      const auto r = reader.load_frame("train", "urban_grid", cav, frame);
+      const auto m = reader.load_masks("train", "urban_grid", cav, frame);
+      const auto& c = r.cloud;
+      for (std::size_t i = 0; i < c.size(); ++i) {
+        int row = 0, col = 0;
+        if (!grid.cell_of(c.x[i], c.y[i], row, col)) continue;
+        const int img_row = grid.rows() - 1 - row;
+        if (c.label[i] == static_cast<std::uint8_t>(SemanticLabel::kVehicle)) {
+          // Vehicle points lie ON the box faces, i.e. on the mask's boundary, and a cell
+          // is set when its centre is inside: accept the cell or a neighbour.
+          ++veh_total;
+          bool near = false;
+          for (int dr = -1; dr <= 1 && !near; ++dr) {
+            for (int dc = -1; dc <= 1 && !near; ++dc) {
+              const int rr = img_row + dr, cc = col + dc;
+              near = rr >= 0 && rr < grid.rows() && cc >= 0 && cc < grid.cols() &&
+                     m.vehicle.at(cc, rr)[0] == 255;
+            }
+          }
+          veh_on += near;
+        } else if (c.label[i] == static_cast<std::uint8_t>(SemanticLabel::kRoad)) {
+          ++road_total;
+          road_on += m.road.at(col, img_row)[0] == 255;
+        }
+      }
+    }
+  }
+  ASSERT_GT(veh_total, 100);
+  ASSERT_GT(road_total, 10000);
+  EXPECT_GT(static_cast<double>(veh_on) / veh_total, 0.98) << veh_on << " / " << veh_total;
+  EXPECT_GT(static_cast<double>(road_on) / road_total, 0.95) << road_on << " / " << road_total;
+}
+
 TEST(GenDataCli, BadScenarioIsExit1NamingTheFileAndBadOptionExit2) {
   const auto dir = fresh_dir("gen_bad");
   auto r = run_coopsim("gen-data /nonexistent/dir/scenario.yaml --out " + dir);
