@@ -44,6 +44,8 @@ void add_gen_data_command(CLI::App& app) {
       ->check(CLI::Range(1e-3, agent::GenDataConfig::Limits::kMaxMaskExtentM));
   sub->add_option("--mask-size", c->mask_size_px, "BEV mask cells per side (default 256)")
       ->check(CLI::Range(1, agent::GenDataConfig::Limits::kMaxMaskPx));
+  sub->add_option("--vehicle-shape", c->vehicle_shape, "what the lidar sees of a vehicle: box, car")
+      ->check(CLI::IsMember({"box", "car"}));
   sub->callback([c] {
     c->generator_version = COOPSIM_VERSION;
     print_stats(agent::generate_dataset(*c));

@@ -25,7 +25,7 @@ namespace coopsim::cli {
 namespace {
 
 struct LidarArgs {
-  std::string scenario, vehicle, out;
+  std::string scenario, vehicle, out, vehicle_shape = "box";
   int step = 0;
   std::optional<std::uint64_t> seed;
 };
@@ -82,7 +82,8 @@ void run_lidar(const LidarArgs& a) {
   if (ec) throw Error(a.out, "cannot create output directory: " + ec.message());
 
   agent::LidarFrameCaster caster(sim_bridge::static_world_from_sumocfg(manifest.sumocfg_path),
-                                 lidar, seed);
+                                 lidar, seed,
+                                 agent::parse_vehicle_shape(a.vehicle_shape, "--vehicle-shape"));
   sim_bridge::SimBridgeOptions opts;
   opts.seed = seed;
   sim_bridge::SimBridge bridge(manifest, opts);
@@ -141,6 +142,7 @@ void run_lidar(const LidarArgs& a) {
       {"step", world->step},
       {"sim_time_s", world->sim_time_s},
       {"seed", seed},
+      {"vehicle_shape", a.vehicle_shape},
       {"rays_per_sweep", lidar.rays_per_sweep()},
       {"vehicles", vehicles},
       {"visible_points", visible},
@@ -169,6 +171,8 @@ void add_lidar_command(CLI::App& app) {
   sub->add_option("--vehicle", a->vehicle, "one vehicle id (default: every CAV)");
   sub->add_option("--out", a->out, "output directory")->required();
   sub->add_option("--seed", a->seed, "SUMO and lidar noise seed (default: the manifest's)");
+  sub->add_option("--vehicle-shape", a->vehicle_shape, "what the lidar sees of a vehicle: box, car")
+      ->check(CLI::IsMember({"box", "car"}));
   sub->callback([a] { run_lidar(*a); });
 }
 

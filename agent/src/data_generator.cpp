@@ -40,6 +40,7 @@ void GenDataConfig::validate() const {
     throw UsageError("--mask-extent", "must be in (0, 1000] m");
   if (mask_size_px < 1 || mask_size_px > L::kMaxMaskPx)
     throw UsageError("--mask-size", "must be in [1, 4096] px");
+  parse_vehicle_shape(vehicle_shape, "--vehicle-shape");
 }
 
 std::string gen_config_json(const GenDataConfig& c, std::uint64_t seed,
@@ -57,6 +58,7 @@ std::string gen_config_json(const GenDataConfig& c, std::uint64_t seed,
         {"cell_m", c.mask_extent_m / c.mask_size_px},
         {"lane_width_m", c.mask_lane_width_m}}},
       {"lidar", nlohmann::json::parse(lidar_json)},
+      {"vehicle_shape", c.vehicle_shape},
       {"frame_numbering", "simulation step"},
       {"cav_id", "instance id: first-seen index of the SUMO vehicle id"},
   };
@@ -90,7 +92,8 @@ GenDataStats generate_dataset(const GenDataConfig& config) {
   protocol.mask_grid = BevGrid::square(seg.extent_m, seg.size_px);
 
   dataset::DatasetWriter writer(config.out_dir);
-  LidarFrameCaster caster(static_world, lidar, seed);
+  LidarFrameCaster caster(static_world, lidar, seed,
+                          parse_vehicle_shape(config.vehicle_shape, "--vehicle-shape"));
   sim_bridge::SimBridgeOptions opts;
   opts.seed = seed;
   sim_bridge::SimBridge bridge(manifest, opts);

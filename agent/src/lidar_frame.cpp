@@ -28,8 +28,12 @@ Pose lidar_pose(const VehicleBox& box, const raycast::LidarConfig& config) {
 }
 
 LidarFrameCaster::LidarFrameCaster(const sim_bridge::StaticWorld& world,
-                                   raycast::LidarConfig config, std::uint64_t run_seed)
-    : scene_(to_scene_input(world)), caster_(std::move(config)), run_seed_(run_seed) {}
+                                   raycast::LidarConfig config, std::uint64_t run_seed,
+                                   raycast::VehicleShape shape)
+    : scene_(to_scene_input(world)),
+      caster_(std::move(config)),
+      run_seed_(run_seed),
+      shape_(shape) {}
 
 std::vector<int> LidarFrameCaster::cav_indices(const sim_bridge::WorldState& world) {
   std::vector<int> out;
@@ -45,7 +49,7 @@ LidarFrame LidarFrameCaster::cast(const sim_bridge::WorldState& world,
   frame.step = world.step;
   frame.sensors = sensors;
   auto t0 = std::chrono::steady_clock::now();
-  scene_.set_vehicles(vehicle_instances(world, ids_));
+  scene_.set_vehicles(vehicle_instances(world, ids_, shape_));
   frame.scene_update_s = seconds_since(t0);
 
   std::vector<raycast::SensorRequest> requests;

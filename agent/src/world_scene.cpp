@@ -48,11 +48,22 @@ std::int32_t InstanceIds::find(const std::string& sumo_id) const {
 }
 
 std::vector<raycast::VehicleInstance> vehicle_instances(const sim_bridge::WorldState& world,
-                                                        InstanceIds& ids) {
+                                                        InstanceIds& ids,
+                                                        raycast::VehicleShape shape) {
   std::vector<raycast::VehicleInstance> out;
   out.reserve(world.vehicles.size());
-  for (const auto& v : world.vehicles) out.push_back({v.box, ids.id_of(v.id)});
+  for (const auto& v : world.vehicles) out.push_back({v.box, ids.id_of(v.id), shape});
   return out;
+}
+
+raycast::VehicleShape parse_vehicle_shape(const std::string& name, const std::string& option) {
+  if (name == "box") return raycast::VehicleShape::kBox;
+  if (name == "car") return raycast::VehicleShape::kCar;
+  throw UsageError(option, "unknown vehicle shape '" + name + "' (box, car)");
+}
+
+const char* vehicle_shape_name(raycast::VehicleShape shape) {
+  return shape == raycast::VehicleShape::kCar ? "car" : "box";
 }
 
 }  // namespace coopsim::agent

@@ -3,9 +3,11 @@
 // lie on the other vehicle's box where geometry puts them.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "coopsim/agent/lidar_frame.hpp"
+#include "coopsim/common/error.hpp"
 #include "coopsim/sim_bridge/scenario_manifest.hpp"
 
 namespace coopsim::agent {
@@ -71,6 +73,33 @@ TEST_F(LidarFrameVisibility, CountsArePointsOnEachVehicle) {
   EXPECT_EQ(both.visible(0), on_a);
   EXPECT_EQ(both.visible(1), on_b);  // same seed for a at the same step: same cloud
   EXPECT_EQ(both.clouds[0].x, only_a.clouds[0].x);
+}
+
+// Seen from behind, a box shows its rear face up to its full height; raycast's car
+// shape only up to its body (55% of the height: the cabin starts 20% before the rear).
+TEST_F(LidarFrameVisibility, CarShapeLowersTheRearFace) {
+  const auto b = world_->bounds();
+  const double x0 = b.xmax_m + 150.0, y0 = 0.5 * (b.ymin_m + b.ymax_m);
+  sim_bridge::WorldState w;
+  w.step = 3;
+  w.vehicles = {car("a", x0, y0), car("b", x0 + 10.0, y0)};
+  const double rear_x = 10.0 - 2.25, body_top_z = 0.55 * 1.5 - 1.9;  // a's sensor frame
+  double top_z[2] = {-10.0, -10.0};
+  for (const auto shape : {raycast::VehicleShape::kBox, raycast::VehicleShape::kCar}) {
+    LidarFrameCaster caster(*world_, raycast::LidarConfig{}, 5, shape);
+    const LidarFrame f = caster.cast(w, {0});
+    double& top = top_z[static_cast<int>(shape)];
+    for (std::size_t i = 0; i < f.clouds[0].size(); ++i) {
+      if (f.clouds[0].instance[i] == 1 && f.clouds[0].x[i] < rear_x + 0.1) {
+        top = std::max(top, static_cast<double>(f.clouds[0].z[i]));
+      }
+    }
+  }
+  EXPECT_GT(top_z[0], body_top_z + 0.3);  // box: rear face well above the body line
+  EXPECT_LT(top_z[1], body_top_z + 0.05);
+  EXPECT_GT(top_z[1], body_top_z - 0.3);  // car: its rear face ends at the body top
+  EXPECT_THROW(parse_vehicle_shape("boat", "--vehicle-shape"), UsageError);
+  EXPECT_EQ(parse_vehicle_shape("car", "x"), raycast::VehicleShape::kCar);
 }
 
 TEST_F(LidarFrameVisibility, LidarPoseAddsTheMount) {

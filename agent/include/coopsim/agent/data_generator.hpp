@@ -35,6 +35,9 @@ struct GenDataConfig {
   double mask_extent_m = 102.4;
   int mask_size_px = 256;
   double mask_lane_width_m = 0.2;
+  // What the lidar sees of a vehicle: "box" (its ground-truth box) or "car" (raycast's
+  // coarse car shape inside the box). Boxes by default: the scene the model was specified on.
+  std::string vehicle_shape = "box";
   std::string generator_version = "unknown";
   bool progress = true;  // the stderr ProgressLine
 

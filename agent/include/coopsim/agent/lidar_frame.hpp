@@ -44,7 +44,8 @@ Pose lidar_pose(const VehicleBox& box, const raycast::LidarConfig& config);
 class LidarFrameCaster {
  public:
   LidarFrameCaster(const sim_bridge::StaticWorld& world, raycast::LidarConfig config,
-                   std::uint64_t run_seed);
+                   std::uint64_t run_seed,
+                   raycast::VehicleShape shape = raycast::VehicleShape::kBox);
 
   // Call every step (cheap): keeps instance ids independent of the sampling.
   void observe(const sim_bridge::WorldState& world) { ids_.observe(world); }
@@ -61,6 +62,7 @@ class LidarFrameCaster {
   raycast::LidarScene scene_;
   raycast::LidarCaster caster_;
   std::uint64_t run_seed_;
+  raycast::VehicleShape shape_;
   InstanceIds ids_;
 };
 

@@ -40,8 +40,14 @@ class InstanceIds {
   std::unordered_map<std::string, std::int32_t> ids_;
 };
 
-// Every vehicle of the step as a lidar-scene instance (order of world.vehicles).
-std::vector<raycast::VehicleInstance> vehicle_instances(const sim_bridge::WorldState& world,
-                                                        InstanceIds& ids);
+// Every vehicle of the step as a lidar-scene instance (order of world.vehicles), all
+// with one shape (kBox: the ground-truth box itself; kCar: raycast's coarse car inside it).
+std::vector<raycast::VehicleInstance> vehicle_instances(
+    const sim_bridge::WorldState& world, InstanceIds& ids,
+    raycast::VehicleShape shape = raycast::VehicleShape::kBox);
+
+// "box" or "car"; anything else is a coopsim::UsageError naming `option`.
+raycast::VehicleShape parse_vehicle_shape(const std::string& name, const std::string& option);
+const char* vehicle_shape_name(raycast::VehicleShape shape);
 
 }  // namespace coopsim::agent
