@@ -15,7 +15,7 @@ packages=(
   libtorch-dev libopenblas0-pthread
   libcli11-dev libspdlog-dev nlohmann-json3-dev libyaml-cpp-dev libpugixml-dev zlib1g-dev
   libsqlite3-dev libcpp-httplib-dev
-  libgtest-dev libgmock-dev libbenchmark-dev
+  libgtest-dev libgmock-dev libbenchmark-dev chromium
 )
 
 missing=()

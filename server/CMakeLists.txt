@@ -2,4 +2,4 @@
 # sees boxes, masks and byte counts, so it can score any method offline or live.
 coopsim_add_component(NAME server
   PUBLIC_DEPS coopsim_common coopsim_dataset
-  PRIVATE_DEPS nlohmann_json::nlohmann_json)
+  PRIVATE_DEPS nlohmann_json::nlohmann_json SQLite::SQLite3 PkgConfig::HTTPLIB)

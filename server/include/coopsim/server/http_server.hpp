@@ -1,0 +1,57 @@
+#pragma once
+// The HTTP API and dashboard over a LiveRuns core (cpp-httplib kept out of this header).
+//
+//   GET  /                              the dashboard (HTML+JS+CSS in the binary)
+//   GET  /api/runs                      {"runs": [run, ...]} newest first
+//   GET  /api/runs/<id>                 run: scenario, method, status, steps, totals
+//   GET  /api/runs/<id>/metrics?from=&to=   {"run_id", "metrics": [step rows]}
+//   GET  /api/runs/<id>/buckets         {"run_id", "buckets": {dimension: [rows]}}
+//   GET  /api/runs/<id>/frame.png       the latest BEV frame (GT vs predicted, first CAV)
+// only with allow_writes (otherwise 403):
+//   POST /api/runs                      {scenario, method, config, git_commit} -> 201 {"id"}
+//   POST /api/runs/<id>/resume          -> {"id", "last_step"}
+//   POST /api/runs/<id>/steps           a StepRecord (step_record.hpp JSON) -> step row
+//   POST /api/runs/<id>/finish          {"status": "done"} (optional body)
+// Errors are {"error": "..."} with 400 (malformed id, query or body), 403 (writes off),
+// 404 (unknown run or path), 409 (run not live / step not increasing), 500 (store).
+// Reads open their own store connection per request (WAL: they never block a write).
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <thread>
+
+#include "coopsim/server/live_scorer_runs.hpp"
+
+namespace coopsim::server {
+
+struct HttpOptions {
+  std::string host = "127.0.0.1";  // loopback unless asked otherwise
+  int port = 8080;                 // 0 picks a free port (tests)
+  bool allow_writes = false;
+};
+
+// "HOST:PORT" (PORT 0..65535) -> options; UsageError naming `where` otherwise.
+HttpOptions parse_http_address(const std::string& text, const std::string& where);
+
+class HttpServer {
+ public:
+  HttpServer(LiveRuns& runs, HttpOptions options);
+  ~HttpServer();  // stops and joins
+  HttpServer(const HttpServer&) = delete;
+  HttpServer& operator=(const HttpServer&) = delete;
+
+  // Binds the socket (Error naming host:port when it cannot) and returns the port.
+  int bind();
+  void serve();             // blocks until stop()
+  void start_background();  // serve() on a thread
+  void stop();
+  int port() const { return port_; }
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  int port_ = -1;
+  std::thread thread_;
+};
+
+}  // namespace coopsim::server

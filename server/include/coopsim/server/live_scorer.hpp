@@ -1,0 +1,81 @@
+#pragma once
+// Scores one run as its steps arrive: AP@0.5/0.7 and seg IoU overall and per
+// connectivity bucket (bucket.hpp), bytes per message and per link, partners, drops by
+// reason, per-stage timings and safety. Single-threaded: the owner serialises calls.
+//
+// Cost: ingest() re-sorts the run's scored predictions for the cumulative AP of the
+// step's row, O(P log P) for P predictions so far; fine for runs of a few thousand
+// steps, the size the dashboard is for.
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "coopsim/server/bucket.hpp"
+#include "coopsim/server/step_record.hpp"
+
+namespace coopsim::server {
+
+// One row of "metrics over time": cumulative AP/IoU plus this step's rates.
+struct StepMetrics {
+  std::int64_t step = 0;
+  double sim_time_s = 0;
+  double rtf = 0;             // step_s / wall_time_s; 0 when wall time is unknown
+  double ap50 = 0, ap70 = 0;  // cumulative up to this step (0 while undefined)
+  double iou_vehicle = 0, iou_road = 0, iou_lane = 0;  // cumulative
+  double kb_per_message = 0;                           // this step's mean (1 KB = 1000 bytes)
+  double partners_mean = 0;                            // this step, over CAVs
+  std::uint64_t messages = 0, bytes_out = 0, drops = 0;
+  int collisions = 0, hard_brakes = 0;
+  double min_ttc_s = -1;  // -1: no conflict this step
+};
+
+// One row of a per-condition table.
+struct BucketMetrics {
+  BucketKey key;
+  std::uint64_t cav_steps = 0;
+  bool ap50_defined = false, ap70_defined = false;
+  double ap50 = 0, ap70 = 0;
+  std::size_t num_gt = 0;
+  double iou_vehicle = 0, iou_road = 0, iou_lane = 0;  // 0 when no seg counts arrived
+  double bytes_per_message = 0, partners_mean = 0;
+  std::uint64_t messages = 0, drops = 0;
+};
+
+struct RunTotals {
+  std::uint64_t steps = 0, cav_steps = 0, messages = 0, bytes_out = 0;
+  double bytes_per_message_mean = 0, bytes_per_message_p95 = 0;
+  std::map<std::string, double> bytes_per_link;  // link -> total bytes
+  std::map<std::string, std::uint64_t> drops;    // reason -> count
+  std::map<std::string, double> timing_mean_ms;  // stage -> mean ms
+  double partners_mean = 0, rtf_mean = 0;
+  int collisions = 0, hard_brakes = 0;
+  double min_ttc_s = -1;  // -1: none seen
+};
+
+class LiveScorer {
+ public:
+  LiveScorer();
+  ~LiveScorer();
+  LiveScorer(LiveScorer&&) noexcept;
+  LiveScorer& operator=(LiveScorer&&) noexcept;
+
+  // Scores one step and returns its row. Steps must increase (Error otherwise: a
+  // replayed or duplicated step would count twice).
+  StepMetrics ingest(const StepRecord& r);
+  // The buckets the step of the last ingest() touched (for the store's upsert).
+  std::vector<BucketMetrics> touched_buckets() const;
+  std::vector<BucketMetrics> buckets() const;
+  RunTotals totals() const;
+  std::int64_t last_step() const;  // -1 before the first step
+  // The latest step's view of its first CAV: GT (green) vs predicted (red) boxes,
+  // as PNG bytes; empty before the first step.
+  std::string latest_frame_png() const;
+
+ private:
+  struct State;
+  std::unique_ptr<State> s_;
+};
+
+}  // namespace coopsim::server

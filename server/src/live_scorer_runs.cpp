@@ -1,0 +1,71 @@
+#include "coopsim/server/live_scorer_runs.hpp"
+
+#include "coopsim/common/error.hpp"
+
+namespace coopsim::server {
+
+LiveRuns::LiveRuns(const std::string& db_path) : db_path_(db_path), store_(db_path) {}
+
+std::int64_t LiveRuns::start(const RunInfo& info) {
+  std::lock_guard<std::mutex> lock(mu_);
+  const std::int64_t id = store_.create_run(info);
+  scorers_.emplace(id, LiveScorer{});
+  return id;
+}
+
+std::int64_t LiveRuns::resume(std::int64_t run_id) {
+  std::lock_guard<std::mutex> lock(mu_);
+  if (!store_.run(run_id))
+    throw Error(db_path_, "no run with id " + std::to_string(run_id) + " to resume");
+  LiveScorer scorer;
+  const std::vector<std::string> records = store_.step_records(run_id);
+  for (std::size_t i = 0; i < records.size(); ++i)
+    scorer.ingest(step_record_from_json(records[i], db_path_ + ": run " + std::to_string(run_id) +
+                                                        " stored step " + std::to_string(i)));
+  const std::int64_t last = scorer.last_step();
+  scorers_[run_id] = std::move(scorer);
+  store_.set_status(run_id, "running", false);
+  return last;
+}
+
+LiveScorer& LiveRuns::live(std::int64_t run_id) {
+  const auto it = scorers_.find(run_id);
+  if (it == scorers_.end())
+    throw Error("run " + std::to_string(run_id), "not a live run (start or resume it first)");
+  return it->second;
+}
+
+StepMetrics LiveRuns::ingest(std::int64_t run_id, const StepRecord& record) {
+  std::lock_guard<std::mutex> lock(mu_);
+  LiveScorer& scorer = live(run_id);
+  const StepMetrics m = scorer.ingest(record);
+  try {
+    store_.append_step(run_id, record, m, scorer.touched_buckets(),
+                       run_totals_to_json(scorer.totals()));
+  } catch (...) {
+    // The scorer is now a step ahead of the record: drop it, resume() rebuilds it.
+    scorers_.erase(run_id);
+    throw;
+  }
+  return m;
+}
+
+void LiveRuns::finish(std::int64_t run_id, const std::string& status) {
+  std::lock_guard<std::mutex> lock(mu_);
+  live(run_id);
+  store_.set_status(run_id, status, true);
+  scorers_.erase(run_id);
+}
+
+std::string LiveRuns::latest_frame_png(std::int64_t run_id) const {
+  std::lock_guard<std::mutex> lock(mu_);
+  const auto it = scorers_.find(run_id);
+  return it == scorers_.end() ? std::string() : it->second.latest_frame_png();
+}
+
+bool LiveRuns::is_live(std::int64_t run_id) const {
+  std::lock_guard<std::mutex> lock(mu_);
+  return scorers_.count(run_id) != 0;
+}
+
+}  // namespace coopsim::server
