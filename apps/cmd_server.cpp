@@ -1,0 +1,66 @@
+// `coopsim server`: the scoring server on its own: run store + HTTP API + dashboard.
+// Runs until SIGINT/SIGTERM. Ingestion is over POST /api/... when --allow-writes is
+// given (the DDS adapter is wired by `coopsim run` / a later --domain option).
+#include <signal.h>
+
+#include <cstdio>
+#include <thread>
+
+#include "commands.hpp"
+#include "coopsim/common/error.hpp"
+#include "coopsim/server/http_server.hpp"
+#include "coopsim/server/live_scorer_runs.hpp"
+
+namespace coopsim::cli {
+
+namespace {
+
+struct ServerArgs {
+  std::string http = "127.0.0.1:8080";
+  std::string db = "coopsim_runs.db";
+  bool allow_writes = false;
+};
+
+void run_server(const ServerArgs& a) {
+  server::HttpOptions options = server::parse_http_address(a.http, "--http");
+  options.allow_writes = a.allow_writes;
+  // Block the stop signals before any thread starts, so only the waiter below gets them
+  // (a signal handler may not call into the HTTP server).
+  sigset_t stop_signals;
+  sigemptyset(&stop_signals);
+  sigaddset(&stop_signals, SIGINT);
+  sigaddset(&stop_signals, SIGTERM);
+  pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
+
+  server::LiveRuns runs(a.db);
+  server::HttpServer http(runs, options);
+  const int port = http.bind();
+  std::printf("coopsim server: http://%s:%d/ (db %s, writes %s)\n", options.host.c_str(), port,
+              a.db.c_str(), a.allow_writes ? "allowed" : "off");
+  std::fflush(stdout);
+  std::thread waiter([&] {
+    int sig = 0;
+    sigwait(&stop_signals, &sig);
+    http.stop();
+  });
+  http.serve();
+  // serve() also returns if the listener fails: wake the waiter so it can be joined.
+  pthread_kill(waiter.native_handle(), SIGTERM);
+  waiter.join();
+}
+
+}  // namespace
+
+void add_server_command(CLI::App& app) {
+  auto args = std::make_shared<ServerArgs>();
+  auto* sub = app.add_subcommand("server", "Serve the run store: HTTP JSON API and dashboard");
+  sub->add_option("--http", args->http, "HOST:PORT to listen on (port 0: any free port)")
+      ->capture_default_str();
+  sub->add_option("--db", args->db, "SQLite run store file (created if missing)")
+      ->capture_default_str();
+  sub->add_flag("--allow-writes", args->allow_writes,
+                "Enable the POST endpoints (create runs, ingest steps, finish, resume)");
+  sub->callback([args] { run_server(*args); });
+}
+
+}  // namespace coopsim::cli
