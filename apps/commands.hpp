@@ -12,5 +12,6 @@ namespace coopsim::cli {
 void add_version_command(CLI::App& app);
 void add_eval_command(CLI::App& app);
 void add_server_command(CLI::App& app);
+void add_report_command(CLI::App& app);
 
 }  // namespace coopsim::cli

@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   coopsim::cli::add_version_command(app);
   coopsim::cli::add_eval_command(app);
   coopsim::cli::add_server_command(app);
+  coopsim::cli::add_report_command(app);
 
   try {
     app.parse(argc, argv);  // subcommand callbacks run inside parse
