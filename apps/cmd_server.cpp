@@ -19,6 +19,7 @@ struct ServerArgs {
   std::string http = "127.0.0.1:8080";
   std::string db = "coopsim_runs.db";
   bool allow_writes = false;
+  int ap_every_steps = 10;
 };
 
 void run_server(const ServerArgs& a) {
@@ -32,7 +33,7 @@ void run_server(const ServerArgs& a) {
   sigaddset(&stop_signals, SIGTERM);
   pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
 
-  server::LiveRuns runs(a.db);
+  server::LiveRuns runs(a.db, a.ap_every_steps);
   server::HttpServer http(runs, options);
   const int port = http.bind();
   std::printf("coopsim server: http://%s:%d/ (db %s, writes %s)\n", options.host.c_str(), port,
@@ -60,6 +61,11 @@ void add_server_command(CLI::App& app) {
       ->capture_default_str();
   sub->add_flag("--allow-writes", args->allow_writes,
                 "Enable the POST endpoints (create runs, ingest steps, finish, resume)");
+  sub->add_option("--ap-every", args->ap_every_steps,
+                  "Refresh the live AP/bucket rows every N steps (AP re-sorts all predictions "
+                  "so far; finish and resume are always exact)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100000));
   sub->callback([args] { run_server(*args); });
 }
 

@@ -45,7 +45,11 @@ BucketMetrics row_of(const BucketKey& key, const Bucket& b) {
 
 struct LiveScorer::State {
   std::map<BucketKey, Bucket> buckets;
-  std::vector<BucketKey> touched;
+  int ap_every_steps = 1;
+  std::uint64_t since_refresh = 0;
+  std::vector<BucketKey> touched;        // since the last refresh
+  std::vector<BucketMetrics> refreshed;  // rows computed at the last refresh
+  StepMetrics last_scores;               // AP/IoU of the last refresh
   ByteStats bytes;
   std::map<std::string, StreamingStats> timings;
   std::map<std::string, std::uint64_t> drops;
@@ -55,12 +59,39 @@ struct LiveScorer::State {
   StepRecord latest;
 };
 
-LiveScorer::LiveScorer() : s_(std::make_unique<State>()) {}
+LiveScorer::LiveScorer(int ap_every_steps) : s_(std::make_unique<State>()) {
+  if (ap_every_steps < 1)
+    throw Error("ap_every_steps", "must be >= 1, got " + std::to_string(ap_every_steps));
+  s_->ap_every_steps = ap_every_steps;
+}
 LiveScorer::~LiveScorer() = default;
 LiveScorer::LiveScorer(LiveScorer&&) noexcept = default;
 LiveScorer& LiveScorer::operator=(LiveScorer&&) noexcept = default;
 
 StepMetrics LiveScorer::ingest(const StepRecord& r) {
+  return add(r, true);
+}
+
+void LiveScorer::replay(const StepRecord& r) {
+  add(r, false);
+}
+
+void LiveScorer::refresh() {
+  State& s = *s_;
+  s.refreshed.clear();
+  for (const BucketKey& k : s.touched) s.refreshed.push_back(row_of(k, s.buckets.at(k)));
+  s.touched.clear();
+  s.since_refresh = 0;
+  const auto all = s.buckets.find(BucketKey{"all", "all"});
+  if (all != s.buckets.end()) {
+    const BucketMetrics row = row_of(all->first, all->second);
+    StepMetrics& m = s.last_scores;
+    m.ap50 = row.ap50, m.ap70 = row.ap70;
+    m.iou_vehicle = row.iou_vehicle, m.iou_road = row.iou_road, m.iou_lane = row.iou_lane;
+  }
+}
+
+StepMetrics LiveScorer::add(const StepRecord& r, bool score) {
   State& s = *s_;
   if (r.step <= s.last_step)
     throw Error("step " + std::to_string(r.step),
@@ -70,7 +101,7 @@ StepMetrics LiveScorer::ingest(const StepRecord& r) {
   m.sim_time_s = r.sim_time_s;
   m.rtf = r.wall_time_s > 0 ? r.step_s / r.wall_time_s : 0.0;
   if (m.rtf > 0) s.rtf.add(m.rtf);
-  s.touched.clear();
+  if (score) s.refreshed.clear();
   std::uint64_t step_bytes = 0, partners = 0;
   for (const CavStep& c : r.cavs) {
     std::uint64_t cav_bytes = 0, cav_drops = 0;
@@ -99,12 +130,12 @@ StepMetrics LiveScorer::ingest(const StepRecord& r) {
   m.bytes_out = step_bytes;
   m.kb_per_message = m.messages ? step_bytes / 1000.0 / m.messages : 0.0;
   m.partners_mean = r.cavs.empty() ? 0.0 : static_cast<double>(partners) / r.cavs.size();
-  const auto all = s.buckets.find(BucketKey{"all", "all"});
-  if (all != s.buckets.end()) {
-    const BucketMetrics row = row_of(all->first, all->second);
-    m.ap50 = row.ap50, m.ap70 = row.ap70;
-    m.iou_vehicle = row.iou_vehicle, m.iou_road = row.iou_road, m.iou_lane = row.iou_lane;
-  }
+  // AP re-sorts every prediction so far: only every ap_every_steps-th step (and never
+  // while replaying); rows in between carry the last refresh's scores.
+  if (score && ++s.since_refresh >= static_cast<std::uint64_t>(s.ap_every_steps)) refresh();
+  m.ap50 = s.last_scores.ap50, m.ap70 = s.last_scores.ap70;
+  m.iou_vehicle = s.last_scores.iou_vehicle, m.iou_road = s.last_scores.iou_road;
+  m.iou_lane = s.last_scores.iou_lane;
   m.collisions = r.safety.collisions;
   m.hard_brakes = r.safety.hard_brakes;
   m.min_ttc_s = std::isfinite(r.safety.min_ttc_s) ? r.safety.min_ttc_s : -1.0;
@@ -119,9 +150,7 @@ StepMetrics LiveScorer::ingest(const StepRecord& r) {
 }
 
 std::vector<BucketMetrics> LiveScorer::touched_buckets() const {
-  std::vector<BucketMetrics> out;
-  for (const BucketKey& k : s_->touched) out.push_back(row_of(k, s_->buckets.at(k)));
-  return out;
+  return s_->refreshed;
 }
 
 std::vector<BucketMetrics> LiveScorer::buckets() const {

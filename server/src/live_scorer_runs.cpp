@@ -4,12 +4,15 @@
 
 namespace coopsim::server {
 
-LiveRuns::LiveRuns(const std::string& db_path) : db_path_(db_path), store_(db_path) {}
+LiveRuns::LiveRuns(const std::string& db_path, int ap_every_steps)
+    : db_path_(db_path), ap_every_steps_(ap_every_steps), store_(db_path) {
+  LiveScorer check(ap_every_steps);  // rejects a bad value here, not at the first run
+}
 
 std::int64_t LiveRuns::start(const RunInfo& info) {
   std::lock_guard<std::mutex> lock(mu_);
   const std::int64_t id = store_.create_run(info);
-  scorers_.emplace(id, LiveScorer{});
+  scorers_.emplace(id, LiveScorer{ap_every_steps_});
   return id;
 }
 
@@ -17,11 +20,12 @@ std::int64_t LiveRuns::resume(std::int64_t run_id) {
   std::lock_guard<std::mutex> lock(mu_);
   if (!store_.run(run_id))
     throw Error(db_path_, "no run with id " + std::to_string(run_id) + " to resume");
-  LiveScorer scorer;
+  LiveScorer scorer(ap_every_steps_);
   const std::vector<std::string> records = store_.step_records(run_id);
   for (std::size_t i = 0; i < records.size(); ++i)
-    scorer.ingest(step_record_from_json(records[i], db_path_ + ": run " + std::to_string(run_id) +
+    scorer.replay(step_record_from_json(records[i], db_path_ + ": run " + std::to_string(run_id) +
                                                         " stored step " + std::to_string(i)));
+  scorer.refresh();  // one AP computation for the whole replayed run
   const std::int64_t last = scorer.last_step();
   scorers_[run_id] = std::move(scorer);
   store_.set_status(run_id, "running", false);
@@ -52,7 +56,10 @@ StepMetrics LiveRuns::ingest(std::int64_t run_id, const StepRecord& record) {
 
 void LiveRuns::finish(std::int64_t run_id, const std::string& status) {
   std::lock_guard<std::mutex> lock(mu_);
-  live(run_id);
+  LiveScorer& scorer = live(run_id);
+  // Rows may lag up to ap_every_steps - 1 steps: store the exact ones before closing.
+  scorer.refresh();
+  store_.write_buckets(run_id, scorer.touched_buckets(), run_totals_to_json(scorer.totals()));
   store_.set_status(run_id, status, true);
   scorers_.erase(run_id);
 }

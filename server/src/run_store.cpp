@@ -115,20 +115,38 @@ void RunStore::append_step(std::int64_t run_id, const StepRecord& record, const 
     s.bind(13, m.bytes_out).bind(14, m.drops).bind(15, m.collisions).bind(16, m.hard_brakes);
     s.bind(17, m.min_ttc_s).bind(18, step_record_to_json(record));
     s.run();
-    Stmt b(
-        db_, path_,
-        "INSERT OR REPLACE INTO buckets VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
-    for (const BucketMetrics& k : touched) {
-      b.bind(1, run_id).bind(2, k.key.dimension).bind(3, k.key.label).bind(4, k.cav_steps);
-      b.bind(5, int(k.ap50_defined)).bind(6, int(k.ap70_defined)).bind(7, k.ap50).bind(8, k.ap70);
-      b.bind(9, static_cast<std::int64_t>(k.num_gt)).bind(10, k.iou_vehicle);
-      b.bind(11, k.iou_road).bind(12, k.iou_lane).bind(13, k.bytes_per_message);
-      b.bind(14, k.partners_mean).bind(15, k.messages).bind(16, k.drops);
-      b.run();
-      b.reset();
-    }
+    upsert_buckets(run_id, touched);
     Stmt r(db_, path_, "UPDATE runs SET last_step = ?, totals_json = ? WHERE id = ?");
     r.bind(1, m.step).bind(2, totals_json).bind(3, run_id);
+    r.run();
+    exec("COMMIT;");
+  } catch (...) {
+    sqlite3_exec(db_, "ROLLBACK;", nullptr, nullptr, nullptr);
+    throw;
+  }
+}
+
+void RunStore::upsert_buckets(std::int64_t run_id, const std::vector<BucketMetrics>& rows) {
+  Stmt b(db_, path_,
+         "INSERT OR REPLACE INTO buckets VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+  for (const BucketMetrics& k : rows) {
+    b.bind(1, run_id).bind(2, k.key.dimension).bind(3, k.key.label).bind(4, k.cav_steps);
+    b.bind(5, int(k.ap50_defined)).bind(6, int(k.ap70_defined)).bind(7, k.ap50).bind(8, k.ap70);
+    b.bind(9, static_cast<std::int64_t>(k.num_gt)).bind(10, k.iou_vehicle);
+    b.bind(11, k.iou_road).bind(12, k.iou_lane).bind(13, k.bytes_per_message);
+    b.bind(14, k.partners_mean).bind(15, k.messages).bind(16, k.drops);
+    b.run();
+    b.reset();
+  }
+}
+
+void RunStore::write_buckets(std::int64_t run_id, const std::vector<BucketMetrics>& rows,
+                             const std::string& totals_json) {
+  exec("BEGIN IMMEDIATE;");
+  try {
+    upsert_buckets(run_id, rows);
+    Stmt r(db_, path_, "UPDATE runs SET totals_json = ? WHERE id = ?");
+    r.bind(1, totals_json).bind(2, run_id);
     r.run();
     exec("COMMIT;");
   } catch (...) {

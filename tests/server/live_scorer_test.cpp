@@ -123,6 +123,30 @@ TEST(LiveScorer, RejectsStepsThatDoNotIncrease) {
   EXPECT_EQ(scorer.last_step(), 4);
 }
 
+TEST(LiveScorer, ApEveryNStepsCarriesRowsAndRefreshIsExact) {
+  EXPECT_THROW(LiveScorer(0), Error);
+  LiveScorer every3(3), exact;
+  std::vector<double> carried;
+  for (int k = 0; k < 5; ++k) {
+    carried.push_back(every3.ingest(test::synthetic_step(k)).ap50);
+    exact.ingest(test::synthetic_step(k));
+    EXPECT_EQ(every3.touched_buckets().empty(), k != 2) << k;  // refreshed at the 3rd step
+  }
+  // Steps 0, 1: no refresh yet (0); step 2 refreshes: 0..2 -> 4 of 6; 3, 4 carry it.
+  EXPECT_EQ(carried, (std::vector<double>{0.0, 0.0, 4.0 / 6.0, 4.0 / 6.0, 4.0 / 6.0}));
+  every3.refresh();
+  const auto a = every3.buckets(), b = exact.buckets();
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) EXPECT_DOUBLE_EQ(a[i].ap50, b[i].ap50);
+  // Replay accumulates without scoring; one refresh gives the exact rows.
+  LiveScorer replayed;
+  for (int k = 0; k < 5; ++k) replayed.replay(test::synthetic_step(k));
+  EXPECT_TRUE(replayed.touched_buckets().empty());
+  replayed.refresh();
+  EXPECT_EQ(replayed.touched_buckets().size(), b.size());
+  EXPECT_DOUBLE_EQ(replayed.buckets().front().ap50, b.front().ap50);
+}
+
 TEST(StepRecordJson, RoundTripsAndNamesBadKeys) {
   const StepRecord r = test::synthetic_step(7);
   const StepRecord back = step_record_from_json(step_record_to_json(r), "test");

@@ -75,6 +75,21 @@ TEST(RunStore, StoresRunsStepsAndBuckets) {
   EXPECT_TRUE(store.buckets(other).empty());
 }
 
+TEST(RunStore, FinishStoresExactBucketsWhenApIsRefreshedEveryNSteps) {
+  test::TempDir dir;
+  LiveRuns runs(dir / "runs.db", 4);
+  const auto id = runs.start(synthetic_info());
+  for (int k = 0; k < 10; ++k) runs.ingest(id, test::synthetic_step(k));
+  RunStore store(dir / "runs.db");
+  // Refreshed after steps 3 and 7: the stored "all" row is steps 0..7 (12 of 16).
+  EXPECT_DOUBLE_EQ(store.buckets(id).front().ap50, 0.75);
+  EXPECT_EQ(store.buckets(id).front().cav_steps, 8u);
+  runs.finish(id);
+  EXPECT_EQ(store.buckets(id).front().cav_steps, 10u);
+  EXPECT_DOUBLE_EQ(store.buckets(id).front().ap50, 0.75);  // 15 of 20
+  EXPECT_THROW(LiveRuns(dir / "runs.db", 0), Error);
+}
+
 TEST(RunStore, UnknownRunsAndDeadRunsAreErrors) {
   test::TempDir dir;
   LiveRuns runs(dir / "runs.db");

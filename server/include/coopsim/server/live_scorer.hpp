@@ -3,9 +3,11 @@
 // connectivity bucket (bucket.hpp), bytes per message and per link, partners, drops by
 // reason, per-stage timings and safety. Single-threaded: the owner serialises calls.
 //
-// Cost: ingest() re-sorts the run's scored predictions for the cumulative AP of the
-// step's row, O(P log P) for P predictions so far; fine for runs of a few thousand
-// steps, the size the dashboard is for.
+// Cost: AP re-sorts the run's scored predictions, O(P log P) for P predictions so far
+// (bench_server_live: ~100 ms after 1000 steps of 7 CAVs x 25 boxes). So the AP/IoU
+// columns and bucket rows are refreshed every `ap_every_steps`-th ingest() (1: every
+// step, exact; the server's live default is larger), rows in between carry the last
+// refresh's values, and refresh() makes everything exact (finish, resume).
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -56,7 +58,7 @@ struct RunTotals {
 
 class LiveScorer {
  public:
-  LiveScorer();
+  explicit LiveScorer(int ap_every_steps = 1);  // Error when < 1
   ~LiveScorer();
   LiveScorer(LiveScorer&&) noexcept;
   LiveScorer& operator=(LiveScorer&&) noexcept;
@@ -64,7 +66,13 @@ class LiveScorer {
   // Scores one step and returns its row. Steps must increase (Error otherwise: a
   // replayed or duplicated step would count twice).
   StepMetrics ingest(const StepRecord& r);
-  // The buckets the step of the last ingest() touched (for the store's upsert).
+  // Accumulates a stored step without computing any AP (resume replays a whole run,
+  // then calls refresh() once).
+  void replay(const StepRecord& r);
+  // Recomputes the rows of every bucket touched since the last refresh.
+  void refresh();
+  // The rows the last ingest()/refresh() recomputed (for the store's upsert); empty
+  // when the last ingest() did not refresh.
   std::vector<BucketMetrics> touched_buckets() const;
   std::vector<BucketMetrics> buckets() const;
   RunTotals totals() const;
@@ -74,6 +82,7 @@ class LiveScorer {
   std::string latest_frame_png() const;
 
  private:
+  StepMetrics add(const StepRecord& r, bool score);
   struct State;
   std::unique_ptr<State> s_;
 };

@@ -18,7 +18,8 @@ namespace coopsim::server {
 
 class LiveRuns {
  public:
-  explicit LiveRuns(const std::string& db_path);
+  // ap_every_steps: see LiveScorer (1 = AP refreshed every step).
+  explicit LiveRuns(const std::string& db_path, int ap_every_steps = 1);
 
   std::int64_t start(const RunInfo& info);  // a new run, status "running"
   // Continues a stored run (status back to "running"); Error if the id is unknown.
@@ -37,6 +38,7 @@ class LiveRuns {
  private:
   LiveScorer& live(std::int64_t run_id);
   std::string db_path_;
+  int ap_every_steps_ = 1;
   mutable std::mutex mu_;
   RunStore store_;
   std::map<std::int64_t, LiveScorer> scorers_;

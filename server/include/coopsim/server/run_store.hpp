@@ -43,6 +43,9 @@ class RunStore {
   std::int64_t create_run(const RunInfo& info);
   void append_step(std::int64_t run_id, const StepRecord& record, const StepMetrics& metrics,
                    const std::vector<BucketMetrics>& touched, const std::string& totals_json);
+  // Bucket rows and totals alone (one transaction), e.g. the exact rows at finish.
+  void write_buckets(std::int64_t run_id, const std::vector<BucketMetrics>& rows,
+                     const std::string& totals_json);
   void set_status(std::int64_t run_id, const std::string& status, bool ended);
 
   std::vector<RunInfo> runs() const;  // newest first
@@ -59,6 +62,7 @@ class RunStore {
 
  private:
   void exec(const char* sql) const;
+  void upsert_buckets(std::int64_t run_id, const std::vector<BucketMetrics>& rows);
   std::string path_;
   sqlite3* db_ = nullptr;
 };
