@@ -19,7 +19,8 @@ struct ServerArgs {
   std::string http = "127.0.0.1:8080";
   std::string db = "coopsim_runs.db";
   bool allow_writes = false;
-  int ap_every_steps = 10;
+  int ap_every_steps =
+      50;  // bench_server_live: a refresh after 3000 steps of 7 CAVs costs ~1.6 s CPU
 };
 
 void run_server(const ServerArgs& a) {

@@ -3,11 +3,14 @@
 // connectivity bucket (bucket.hpp), bytes per message and per link, partners, drops by
 // reason, per-stage timings and safety. Single-threaded: the owner serialises calls.
 //
-// Cost: AP re-sorts the run's scored predictions, O(P log P) for P predictions so far
-// (bench_server_live: ~100 ms after 1000 steps of 7 CAVs x 25 boxes). So the AP/IoU
+// Cost (bench_server_live, 7 CAVs x 25 boxes per step, loaded 2-core box, CPU time):
+// each CAV-step is matched once per bucket it lands in (6), and a refresh re-sorts
+// every prediction of every touched bucket: ~0.57 s after 1000 steps, so AP/IoU
 // columns and bucket rows are refreshed every `ap_every_steps`-th ingest() (1: every
-// step, exact; the server's live default is larger), rows in between carry the last
-// refresh's values, and refresh() makes everything exact (finish, resume).
+// step, exact, what tests use; `coopsim server --ap-every`, default 50), rows in
+// between carry the last refresh's values, and refresh() makes everything exact
+// (finish, resume). A cheaper design (match once per CAV-step, per-bucket score
+// histograms) is future work.
 #include <cstdint>
 #include <map>
 #include <memory>
