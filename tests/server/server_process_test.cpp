@@ -28,7 +28,8 @@ struct ServerProcess {
   int port = -1;
 };
 
-// Starts the server on a free port and reads the port from its first stdout line.
+// Starts the server on a free port (AP refreshed every step, so rows are exact) and
+// reads the port from its first stdout line.
 ServerProcess start_server(const std::string& db) {
   int fds[2];
   if (pipe(fds) != 0) return {};
@@ -38,7 +39,7 @@ ServerProcess start_server(const std::string& db) {
     close(fds[0]);
     const std::string bin = std::string(COOPSIM_BINARY_DIR) + "/bin/coopsim";
     execl(bin.c_str(), bin.c_str(), "server", "--http", "127.0.0.1:0", "--db", db.c_str(),
-          "--allow-writes", static_cast<char*>(nullptr));
+          "--allow-writes", "--ap-every", "1", static_cast<char*>(nullptr));
     _exit(127);
   }
   close(fds[1]);
