@@ -37,6 +37,7 @@ select{background:#2a2e36;color:#dde;border:1px solid #444}
 <script>
 const $ = id => document.getElementById(id);
 let runId = new URLSearchParams(location.search).get('run');
+let cache = {run: null, rows: []};
 const fmt = (v, d) => (v === null || v === undefined) ? '-' : Number(v).toFixed(d);
 async function get(url) { const r = await fetch(url, {cache: 'no-store'}); if (!r.ok) throw new Error(url + ' ' + r.status); return r.json(); }
 function chart(canvas, series) {
@@ -70,7 +71,11 @@ async function refresh() {
     $('run-title').textContent = `run ${run.id} · ${run.scenario} · ${run.method}`;
     $('status').textContent = run.status + (run.live ? ' (live)' : '');
     $('steps').textContent = run.steps;
-    const m = (await get('/api/runs/' + runId + '/metrics')).metrics;
+    // Only the new rows: a long run is not re-sent every second.
+    if (cache.run !== runId) cache = {run: runId, rows: []};
+    const from = cache.rows.length ? cache.rows[cache.rows.length - 1].step + 1 : 0;
+    cache.rows = cache.rows.concat((await get('/api/runs/' + runId + '/metrics?from=' + from)).metrics);
+    const m = cache.rows;
     if (m.length) {
       const last = m[m.length - 1];
       $('ap50').textContent = fmt(last.ap50, 3); $('ap70').textContent = fmt(last.ap70, 3);
