@@ -16,5 +16,7 @@ void add_scenario_command(CLI::App& app);
 void add_bridge_command(CLI::App& app);
 void add_lidar_command(CLI::App& app);
 void add_gen_data_command(CLI::App& app);
+void add_server_command(CLI::App& app);
+void add_report_command(CLI::App& app);
 
 }  // namespace coopsim::cli
