@@ -3,6 +3,10 @@
 // given (the DDS adapter is wired by `coopsim run` / a later --domain option).
 #include <signal.h>
 
+#include <atomic>
+#include <chrono>
+#include <csignal>
+
 #include <cstdio>
 #include <thread>
 
@@ -23,16 +27,20 @@ struct ServerArgs {
       50;  // bench_server_live: a refresh after 3000 steps of 7 CAVs costs ~1.6 s CPU
 };
 
+volatile std::sig_atomic_t g_stop_signal = 0;
+
 void run_server(const ServerArgs& a) {
   server::HttpOptions options = server::parse_http_address(a.http, "--http");
   options.allow_writes = a.allow_writes;
-  // Block the stop signals before any thread starts, so only the waiter below gets them
-  // (a signal handler may not call into the HTTP server).
-  sigset_t stop_signals;
-  sigemptyset(&stop_signals);
-  sigaddset(&stop_signals, SIGINT);
-  sigaddset(&stop_signals, SIGTERM);
-  pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
+  // Stop signals only set a flag: a signal handler may not call into the HTTP server,
+  // and sigwait() is not enough because libraries linked into this binary (torch's
+  // thread pools) start threads before main() that would take the signal instead.
+  g_stop_signal = 0;
+  struct sigaction sa {};
+  sa.sa_handler = [](int sig) { g_stop_signal = sig; };
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
 
   server::LiveRuns runs(a.db, a.ap_every_steps);
   server::HttpServer http(runs, options);
@@ -40,14 +48,15 @@ void run_server(const ServerArgs& a) {
   std::printf("coopsim server: http://%s:%d/ (db %s, writes %s)\n", options.host.c_str(), port,
               a.db.c_str(), a.allow_writes ? "allowed" : "off");
   std::fflush(stdout);
+  std::atomic<bool> served{false};
   std::thread waiter([&] {
-    int sig = 0;
-    sigwait(&stop_signals, &sig);
+    while (g_stop_signal == 0 && !served.load()) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
     http.stop();
   });
   http.serve();
-  // serve() also returns if the listener fails: wake the waiter so it can be joined.
-  pthread_kill(waiter.native_handle(), SIGTERM);
+  served = true;  // serve() also returns if the listener fails: let the waiter finish
   waiter.join();
 }
 

@@ -8,45 +8,6 @@
 
 namespace coopsim::core_model {
 
-std::uint16_t float_to_half(float f) {
-  std::uint32_t x;
-  std::memcpy(&x, &f, 4);
-  const std::uint32_t sign = (x >> 16) & 0x8000u;
-  const std::uint32_t exp = (x >> 23) & 0xffu;
-  std::uint32_t mant = x & 0x7fffffu;
-  if (exp == 0xffu) return static_cast<std::uint16_t>(sign | 0x7c00u | (mant ? 0x200u : 0u));
-  const int e = static_cast<int>(exp) - 127 + 15;
-  if (e >= 31) return static_cast<std::uint16_t>(sign | 0x7c00u);  // overflow -> inf
-  if (e <= 0) {
-    if (e < -10) return static_cast<std::uint16_t>(sign);  // below half the smallest subnormal
-    mant |= 0x800000u;
-    const int shift = 14 - e;  // 24-bit mantissa -> subnormal 10-bit field
-    std::uint32_t h = mant >> shift;
-    const std::uint32_t rem = mant & ((1u << shift) - 1), half = 1u << (shift - 1);
-    if (rem > half || (rem == half && (h & 1u))) ++h;
-    return static_cast<std::uint16_t>(sign | h);
-  }
-  std::uint32_t h = (static_cast<std::uint32_t>(e) << 10) | (mant >> 13);
-  const std::uint32_t rem = mant & 0x1fffu;
-  if (rem > 0x1000u || (rem == 0x1000u && (h & 1u))) ++h;  // may carry into the exponent: ok
-  return static_cast<std::uint16_t>(sign | h);
-}
-
-float half_to_float(std::uint16_t h) {
-  const std::uint32_t sign = (h & 0x8000u) << 16;
-  const std::uint32_t exp = (h >> 10) & 0x1fu, mant = h & 0x3ffu;
-  float out;
-  if (exp == 0) {
-    out = std::ldexp(static_cast<float>(mant), -24);
-    if (sign) out = -out;
-    return out;
-  }
-  std::uint32_t x = exp == 31 ? (sign | 0x7f800000u | (mant << 13))
-                              : (sign | ((exp - 15 + 127) << 23) | (mant << 13));
-  std::memcpy(&out, &x, 4);
-  return out;
-}
-
 void SparseMessage::set_values(const std::vector<float>& v) {
   values_fp16.clear();
   values_int8.clear();

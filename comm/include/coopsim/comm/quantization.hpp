@@ -6,13 +6,13 @@
 #include <vector>
 
 #include "coopsim/comm/messages.hpp"
+#include "coopsim/common/half_float.hpp"
 
 namespace coopsim::comm {
 
-// IEEE 754 binary16 with round-to-nearest-even; overflow gives inf, tiny values
-// subnormals. Exact for every value a half can hold.
-uint16_t float_to_half(float value);
-float half_to_float(uint16_t half);
+// fp16 codec: common/half_float.hpp (shared with core_model's SparseMessage).
+using coopsim::float_to_half;
+using coopsim::half_to_float;
 
 // Sets out.channels, quantization, scales, cell_indices and values from `values`
 // (cell_indices.size() x channels floats, cell-major). Other fields are untouched.

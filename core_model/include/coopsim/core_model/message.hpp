@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "coopsim/common/geometry.hpp"
+#include "coopsim/common/half_float.hpp"
 #include "coopsim/core_model/config.hpp"
 
 namespace coopsim::core_model {
@@ -47,7 +48,8 @@ struct SparseMessage {
   void validate(const std::string& where) const;
 };
 
-std::uint16_t float_to_half(float f);  // round to nearest even; inf/nan preserved
-float half_to_float(std::uint16_t h);
+// fp16 codec shared with comm/: common/half_float.hpp.
+using coopsim::float_to_half;
+using coopsim::half_to_float;
 
 }  // namespace coopsim::core_model
