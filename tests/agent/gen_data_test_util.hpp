@@ -1,4 +1,5 @@
 #pragma once
+#include <unistd.h>
 // Helpers of the gen-data / lidar CLI tests: run the real coopsim binary, read files.
 #include <sys/wait.h>
 
@@ -48,8 +49,11 @@ inline std::string read_bytes(const std::filesystem::path& path) {
 }
 
 // A fresh, empty folder under the build tree.
+// One folder per process: ctest runs each test in its own process, in parallel with -j,
+// and a shared folder would be wiped by one test while another reads it.
 inline std::string fresh_dir(const std::string& name) {
-  const auto dir = std::filesystem::path(COOPSIM_BINARY_DIR) / "test_out" / "agent" / name;
+  const auto dir = std::filesystem::path(COOPSIM_BINARY_DIR) / "test_out" / "agent" /
+                   (name + "_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir.string();
