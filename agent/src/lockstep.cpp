@@ -1,0 +1,67 @@
+#include "coopsim/agent/lockstep.hpp"
+
+#include <chrono>
+#include <map>
+
+#include "agent_wire.hpp"
+
+namespace coopsim::agent {
+
+comm::WorldMsg to_world_msg(const sim_bridge::WorldState& w) {
+  comm::WorldMsg m;
+  m.step = w.step;
+  m.sim_time_s = w.sim_time_s;
+  m.vehicles.reserve(w.vehicles.size());
+  for (const auto& v : w.vehicles)
+    m.vehicles.push_back(comm::VehicleState{v.id, v.type_id, to_wire(v.box.pose), v.speed_mps,
+                                            v.box.length_m, v.box.width_m, v.box.height_m,
+                                            v.is_cav});
+  return m;
+}
+
+LockstepBarrier::LockstepBarrier(comm::Participant& dds, int ready_timeout_ms)
+    : ready_timeout_ms_(ready_timeout_ms),
+      world_out_(dds),
+      ready_in_(dds, {}, "bridge"),
+      control_in_(dds, {}, "bridge") {}
+
+void LockstepBarrier::publish_world(const sim_bridge::WorldState& w) {
+  world_out_.write(to_world_msg(w));
+}
+
+std::vector<std::string> LockstepBarrier::wait_ready(std::int64_t step,
+                                                     const std::set<std::string>& expected) {
+  using Clock = std::chrono::steady_clock;
+  const comm::ValidationContext ctx{step, &expected};
+  std::set<std::string> ready;
+  const auto deadline = Clock::now() + std::chrono::milliseconds(ready_timeout_ms_);
+  std::vector<comm::ReadyMsg> got;
+  while (true) {
+    got.clear();
+    ready_in_.take_valid(ctx, got);
+    for (const auto& r : got)
+      if (r.step == step) ready.insert(r.agent);
+    if (ready.size() >= expected.size()) break;
+    const auto now = Clock::now();
+    if (now >= deadline) break;
+    ready_in_.wait(std::chrono::duration_cast<std::chrono::milliseconds>(deadline - now));
+  }
+  std::vector<std::string> late;
+  for (const auto& id : expected)
+    if (!ready.count(id)) late.push_back(id);
+  return late;
+}
+
+std::vector<comm::ControlMsg> LockstepBarrier::take_controls(std::int64_t step,
+                                                             const std::set<std::string>& agents) {
+  std::vector<comm::ControlMsg> got;
+  control_in_.take_valid(comm::ValidationContext{step, &agents}, got);
+  std::map<std::string, comm::ControlMsg> last;
+  for (auto& c : got)
+    if (c.step == step) last[c.agent] = c;
+  std::vector<comm::ControlMsg> out;
+  for (auto& [id, c] : last) out.push_back(c);
+  return out;
+}
+
+}  // namespace coopsim::agent

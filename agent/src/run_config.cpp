@@ -1,0 +1,33 @@
+#include "coopsim/agent/run_config.hpp"
+
+#include "coopsim/common/error.hpp"
+#include "coopsim/core_model/config.hpp"
+
+namespace coopsim::agent {
+
+void RunConfig::check() const {
+  if (scenario.empty())
+    throw UsageError("<scenario>", "a scenario manifest or .sumocfg is required");
+  try {
+    core_model::method_from_name(method);
+  } catch (const Error& e) {
+    throw UsageError("--method", e.what());
+  }
+  if (cavs && (*cavs < 1 || *cavs > 64)) throw UsageError("--cavs", "must be in [1, 64]");
+  if (steps && (*steps < 1 || *steps > 1000000)) throw UsageError("--steps", "must be in [1, 1e6]");
+  if (threads < 1 || threads > 256) throw UsageError("--threads", "must be in [1, 256]");
+  if (domain_id > 232) throw UsageError("--domain", "DDS domain ids are 0..232");
+  if (budget_policy && *budget_policy != "drop" && *budget_policy != "lower_ratio")
+    throw UsageError("--budget-policy", "must be drop or lower_ratio");
+  if (azimuth_steps && (*azimuth_steps < 1 || *azimuth_steps > 100000))
+    throw UsageError("--azimuth-steps", "must be in [1, 100000]");
+  if (gather_timeout_ms < 1 || gather_timeout_ms > 600000)
+    throw UsageError("gather_timeout_ms", "must be in [1, 600000]");
+  if (ready_timeout_ms < 1 || ready_timeout_ms > 600000)
+    throw UsageError("ready_timeout_ms", "must be in [1, 600000]");
+  if (png_frames < 0 || png_frames > 1000) throw UsageError("--png-frames", "must be in [0, 1000]");
+  if (out_dir.empty()) throw UsageError("--out", "must not be empty");
+  planner.validate();
+}
+
+}  // namespace coopsim::agent

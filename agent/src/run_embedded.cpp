@@ -1,0 +1,378 @@
+// The embedded run loop: bridge step -> world on DDS -> all lidars in one cast -> agents
+// (publish phase, then collaborate phase, each parallel over agents) -> lockstep barrier
+// on coopsim_ready -> controls to SUMO -> scoring of the perception received on DDS.
+//
+// One DDS participant is shared by all agents and the scorer: a participant per agent
+// would add discovery traffic and a thread set per agent for nothing on one host, and
+// comm's README notes that a shared participant must keep ignore_own_samples off (each
+// agent skips its own samples instead). The messages still go through Cyclone's
+// serialization and validation exactly as between processes.
+#include <oneapi/tbb/parallel_for.h>
+#include <oneapi/tbb/task_arena.h>
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+
+#include "agent_host.hpp"
+#include "agent_wire.hpp"
+#include "coopsim/agent/agent_runtime.hpp"
+#include "coopsim/agent/lockstep.hpp"
+#include "coopsim/agent/run.hpp"
+#include "coopsim/comm/participant.hpp"
+#include "coopsim/comm/validation.hpp"
+#include "coopsim/common/error.hpp"
+#include "coopsim/common/progress.hpp"
+#include "coopsim/core_model/bev.hpp"
+#include "coopsim/raycast/lidar_caster.hpp"
+#include "coopsim/raycast/lidar_scene.hpp"
+#include "coopsim/server/comm_stats.hpp"
+#include "coopsim/sim_bridge/scenario_manifest.hpp"
+#include "coopsim/sim_bridge/sim_bridge.hpp"
+#include "run_bev_png.hpp"
+#include "run_scene_glue.hpp"
+#include "run_scoring.hpp"
+
+namespace coopsim::agent {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+using nlohmann::json;
+namespace fs = std::filesystem;
+
+double ms_since(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+// A jsonl file flushed per step: whatever happens later, written lines stay.
+class Jsonl {
+ public:
+  explicit Jsonl(const fs::path& path) : path_(path.string()), f_(path) {
+    if (!f_) throw Error(path_, "cannot open for writing");
+  }
+  void write(const json& j) { f_ << j.dump() << '\n'; }
+  void flush() {
+    f_.flush();
+    if (!f_) throw Error(path_, "write failed");
+  }
+
+ private:
+  std::string path_;
+  std::ofstream f_;
+};
+
+json drops_json(const comm::DropCounters& d) {
+  json j = json::object();
+  for (size_t i = 0; i < comm::kDropReasonCount; ++i) {
+    const auto r = static_cast<comm::DropReason>(i);
+    if (d.get(r)) j[comm::to_string(r)] = d.get(r);
+  }
+  return j;
+}
+
+void add_drops(comm::DropCounters& total, const comm::DropCounters& d) {
+  for (size_t i = 0; i < comm::kDropReasonCount; ++i) {
+    const auto r = static_cast<comm::DropReason>(i);
+    for (uint64_t k = 0; k < d.get(r); ++k) total.add(r);
+  }
+}
+
+int expected_cavs(const RunConfig& cfg, const sim_bridge::ScenarioManifest& m) {
+  if (cfg.cavs) return *cfg.cavs;
+  if (m.cavs.mode == sim_bridge::CavMode::kIds) return static_cast<int>(m.cavs.ids.size());
+  if (m.cavs.mode == sim_bridge::CavMode::kCount) return m.cavs.count;
+  return 8;
+}
+
+struct Totals {
+  std::uint64_t messages_out = 0, bytes_out = 0, thinned = 0, late_ready = 0;
+  std::map<std::string, std::uint64_t> outcomes;
+  std::map<std::string, double> stage_ms;
+  std::uint64_t agent_steps = 0;
+  double raycast_ms = 0, step_ms = 0;
+  server::StreamingStats bytes_per_message, sent_ratio, partners_used;
+  std::map<std::string, comm::DropCounters> drops;  // per agent, cumulative
+};
+}  // namespace
+
+json run_embedded(const RunConfig& cfg, const std::atomic<bool>* stop) {
+  cfg.check();
+  const sim_bridge::ScenarioManifest manifest = sim_bridge::load_scenario(cfg.scenario);
+  const int steps = cfg.steps.value_or(manifest.duration_steps);
+  const std::uint64_t seed = cfg.seed.value_or(manifest.seed);
+  const fs::path out(cfg.out_dir);
+  std::error_code ec;
+  fs::create_directories(out, ec);
+  if (ec) throw Error(cfg.out_dir, "cannot create the output directory: " + ec.message());
+
+  // Configs: the manifest's blocks, then the command line.
+  YamlReader lidar_yaml(manifest.lidar, manifest.manifest_path, "lidar");
+  raycast::LidarConfig lidar = raycast::load_lidar_config(lidar_yaml);
+  if (!cfg.lidar_preset.empty()) lidar = raycast::lidar_preset(cfg.lidar_preset);
+  if (cfg.azimuth_steps) lidar.azimuth_steps = *cfg.azimuth_steps;
+  lidar.validate("coopsim run --lidar/--azimuth-steps: ");
+  YamlReader conn_yaml(manifest.connectivity, manifest.manifest_path, "connectivity");
+  comm::ConnectivityConfig conn = comm::load_connectivity(conn_yaml);
+  comm::apply_overrides(conn,
+                        comm::ConnectivityOverrides{cfg.comm_range_m, cfg.loss_p, cfg.latency_steps,
+                                                    cfg.budget_bytes},
+                        "coopsim run");
+  if (cfg.budget_policy)
+    conn.budget_policy =
+        *cfg.budget_policy == "drop" ? comm::BudgetPolicy::drop : comm::BudgetPolicy::lower_ratio;
+
+  const sim_bridge::StaticWorld world =
+      sim_bridge::static_world_from_sumocfg(manifest.sumocfg_path);
+
+  AgentContext ctx;
+  ctx.model.method = core_model::method_from_name(cfg.method);
+  ctx.weights = cfg.weights;
+  ctx.connectivity = conn;
+  ctx.seed = seed;
+  ctx.planner = cfg.planner;
+  const sim_bridge::SegConfig seg_config;  // the scorer's grid: 100 m, 256 px
+  ctx.mask_grid = BevGrid::square(seg_config.extent_m, seg_config.size_px);
+  ctx.gather_timeout_ms = cfg.gather_timeout_ms;
+  const int parallel = std::max(1, std::min(cfg.threads, expected_cavs(cfg, manifest)));
+  ctx.torch_threads = std::max(1, cfg.threads / parallel);
+
+  comm::ParticipantConfig dds;
+  dds.domain_id = cfg.domain_id;
+  dds.domain_tag = cfg.domain_tag;
+  comm::Participant participant(dds);
+  LockstepBarrier lockstep(participant, cfg.ready_timeout_ms);
+  comm::Inbox<comm::PerceptionMsg> perception_in(participant, {}, "scorer");
+
+  sim_bridge::SimBridgeOptions bopts;
+  bopts.seed = seed;
+  bopts.cav_count = cfg.cavs;
+  bopts.closed_loop = !cfg.open_loop;
+  bopts.log_path = (out / "sumo.log").string();
+  sim_bridge::SimBridge bridge(manifest, bopts);
+  AgentHost host(world, lidar, ctx, participant, cfg.threads, manifest.step_length_s);
+
+  Jsonl perception_log(out / "perception.jsonl"), connectivity_log(out / "connectivity.jsonl"),
+      timings_log(out / "timings.jsonl");
+  RunScorer scorer(world, seg_config);
+  Totals tot;
+  std::vector<int> png_steps;
+  for (int i = 1; i <= cfg.png_frames; ++i) png_steps.push_back(i * steps / (cfg.png_frames + 1));
+  ProgressLine progress("run " + cfg.method, static_cast<std::uint64_t>(steps), "steps");
+  const auto t_run = Clock::now();
+  std::string error;
+  int done = 0;
+  double sim_time_s = 0.0;
+  try {
+    while (done < steps && !(stop && stop->load())) {
+      const auto t_step = Clock::now();
+      const sim_bridge::WorldState& w = bridge.step();
+      if (bridge.ended()) break;
+      sim_time_s = w.sim_time_s;
+      lockstep.publish_world(w);
+
+      // Every CAV's lidar in one parallel cast, then the agents (unless they run in
+      // other processes: then this is the bridge and scorer of a distributed run).
+      HostStep hs;
+      std::set<std::string> cav_ids;
+      for (const auto& v : w.vehicles)
+        if (v.is_cav) {
+          hs.cavs.push_back(&v);
+          cav_ids.insert(v.id);
+        }
+      if (cfg.external_agents)
+        host.cast(w, hs);
+      else
+        host.run(w, cav_ids, hs);
+      tot.raycast_ms += hs.raycast_ms;
+      const double raycast_ms = hs.raycast_ms;
+      const std::vector<PointCloud>& clouds = hs.clouds;
+      const std::set<std::string>& visible = hs.visible;
+      std::vector<AgentStepInput> inputs(hs.cavs.size());
+      for (size_t i = 0; i < hs.cavs.size(); ++i)
+        inputs[i].sensor_pose = sensor_pose(hs.cavs[i]->box, lidar);
+      const std::vector<AgentStepResult>& results = hs.results;
+      std::vector<std::string> order;
+      for (const auto* v : hs.cavs) order.push_back(v->id);
+
+      // Lockstep barrier: every live agent's ready, or the timeout (reported).
+      const std::vector<std::string> late = lockstep.wait_ready(w.step, cav_ids);
+      tot.late_ready += late.size();
+      if (!late.empty())
+        spdlog::warn("step {}: {} agent(s) not ready in time", w.step, late.size());
+      for (const auto& c : lockstep.take_controls(w.step, cav_ids))
+        if (!cfg.open_loop && bridge.is_cav(c.agent) && w.find(c.agent))
+          bridge.set_cav_speed(c.agent, c.speed_mps);
+
+      // Scoring of what the agents published.
+      std::map<std::string, size_t> slot;
+      for (size_t i = 0; i < order.size(); ++i) slot[order[i]] = i;
+      std::vector<comm::PerceptionMsg> perceptions;
+      perception_in.take_valid(comm::ValidationContext{w.step, &cav_ids}, perceptions);
+      for (const comm::PerceptionMsg& pm : perceptions) {
+        auto s = slot.find(pm.agent);
+        if (s == slot.end() || pm.step != w.step) continue;
+        const size_t i = s->second;
+        const AgentStepResult* r = i < results.size() ? &results[i] : nullptr;
+        json line = scorer.add(pm, inputs[i].sensor_pose, w, visible);
+        line["step"] = w.step;
+        line["agent"] = pm.agent;
+        line["partners_used"] = pm.partners_used;
+        line["bytes_in"] = pm.bytes_in;
+        line["bytes_out"] = pm.bytes_out;
+        line["speed_mps"] = hs.cavs[i]->speed_mps;
+        if (r) {
+          line["commanded_speed_mps"] = r->plan.speed_mps;
+          line["lead_gap_m"] = r->plan.gap_m;
+        }
+        json boxes = json::array();
+        for (const auto& b : pm.boxes)
+          boxes.push_back({b.x_m, b.y_m, b.z_m, b.l_m, b.w_m, b.h_m, b.yaw_rad, b.score});
+        line["boxes"] = boxes;
+        perception_log.write(line);
+        if (!png_steps.empty() && i == 0 &&
+            std::find(png_steps.begin(), png_steps.end(), done + 1) != png_steps.end()) {
+          BevPicture pic;
+          pic.grid = ctx.model.bev.grid;
+          pic.seg_grid = ctx.mask_grid;
+          if (r) pic.seg_labels = r->seg_labels;
+          pic.ego_cloud = &clouds[i];
+          const std::vector<std::pair<Pose, std::string>> none;
+          for (const auto& [pose, sender] : r ? r->partner_poses : none) {
+            auto ps = slot.find(sender);  // the partner's cloud of this step
+            if (ps != slot.end())
+              pic.partner_clouds.push_back(core_model::transform_cloud(
+                  clouds[ps->second], inputs[ps->second].sensor_pose, inputs[i].sensor_pose));
+          }
+          pic.gt = ground_truth(w, pm.agent, inputs[i].sensor_pose, visible);
+          pic.predicted = from_wire(pm.boxes);
+          write_bev_png(
+              (out / ("bev_" + std::to_string(w.step) + "_" + pm.agent + ".png")).string(), pic);
+        }
+      }
+      scorer.add_safety(w, manifest.step_length_s, cfg.planner.corridor_half_width_m);
+
+      // Connectivity and timings of the step.
+      json links = json::array();
+      for (size_t i = 0; i < results.size(); ++i) {
+        const AgentStepResult& r = results[i];
+        const std::string& id = order[i];
+        for (const LinkRecord& l : r.links) {
+          links.push_back({{"receiver", id},
+                           {"sender", l.sender},
+                           {"capture_step", l.capture_step},
+                           {"outcome", comm::to_string(l.outcome)},
+                           {"distance_m", l.distance_m}});
+          ++tot.outcomes[comm::to_string(l.outcome)];
+        }
+        tot.drops[id] = r.drops;
+        tot.messages_out += r.messages_out;
+        tot.bytes_out += r.bytes_out;
+        if (r.messages_out) tot.bytes_per_message.add(static_cast<double>(r.bytes_out));
+        if (r.sent_ratio > 0) tot.sent_ratio.add(r.sent_ratio);
+        tot.partners_used.add(static_cast<double>(r.partners_used.size()));
+        tot.thinned += r.thinned ? 1 : 0;
+        json t = {{"step", w.step}, {"agent", id}, {"raycast_all_ms", raycast_ms}};
+        for (const auto& [stage, ms] : r.timings_ms) {
+          t[stage] = ms;
+          tot.stage_ms[stage] += ms;
+        }
+        timings_log.write(t);
+        ++tot.agent_steps;
+      }
+      json drops = json::object();
+      for (size_t i = 0; i < results.size(); ++i)
+        if (results[i].drops.total()) drops[order[i]] = drops_json(results[i].drops);
+      connectivity_log.write({{"step", w.step},
+                              {"links", links},
+                              {"invalid_dropped", drops},
+                              {"expected", results.empty() ? 0 : results[0].expected},
+                              {"not_ready", late}});
+      perception_log.flush();
+      connectivity_log.flush();
+      timings_log.flush();
+      tot.step_ms += ms_since(t_step);
+      ++done;
+
+      const double wall = std::chrono::duration<double>(Clock::now() - t_run).count();
+      const server::ApResult ap = scorer.ap(0.7);
+      char extra[200];
+      std::snprintf(
+          extra, sizeof extra, "t=%.1fs rtf=%.3f msgs=%llu KB/msg=%.1f AP@0.7=%.3f", w.sim_time_s,
+          wall > 0 ? w.sim_time_s / wall : 0.0, static_cast<unsigned long long>(tot.messages_out),
+          tot.bytes_per_message.count() ? tot.bytes_per_message.mean() / 1024.0 : 0.0, ap.value);
+      if (cfg.progress) progress.update(static_cast<std::uint64_t>(done), extra);
+    }
+  } catch (const Error& e) {
+    error = e.what();
+  }
+  if (cfg.progress) progress.finish();
+  const double wall_s = std::chrono::duration<double>(Clock::now() - t_run).count();
+
+  json summary = scorer.summary();
+  summary["scenario"] = manifest.name;
+  summary["method"] = cfg.method;
+  summary["closed_loop"] = !cfg.open_loop;
+  summary["steps"] = done;
+  summary["steps_requested"] = steps;
+  summary["seed"] = seed;
+  summary["sim_time_s"] = sim_time_s;
+  summary["wall_s"] = wall_s;
+  summary["real_time_factor"] = wall_s > 0 ? sim_time_s / wall_s : 0.0;
+  summary["threads"] = cfg.threads;
+  summary["torch_threads_per_agent"] = ctx.torch_threads;
+  summary["cavs_seen"] = host.agents_created();
+  summary["external_agents"] = cfg.external_agents;
+  summary["lidar"] = {{"channels", lidar.channels()}, {"azimuth_steps", lidar.azimuth_steps}};
+  summary["connectivity"] = {
+      {"range_m", conn.range_m},
+      {"max_partners", conn.max_partners},
+      {"loss_p", conn.loss.p},
+      {"loss_model", static_cast<int>(conn.loss.model)},
+      {"latency_steps", conn.latency_steps},
+      {"budget_bytes_per_step", conn.budget_bytes_per_step},
+      {"budget_policy", conn.budget_policy == comm::BudgetPolicy::drop ? "drop" : "lower_ratio"},
+      {"outages", conn.outages.size()}};
+  const server::StatsSummary bpm = tot.bytes_per_message.summary();
+  summary["messages"] = {
+      {"sent", tot.messages_out},
+      {"bytes_sent", tot.bytes_out},
+      {"bytes_per_message_mean", bpm.mean},
+      {"bytes_per_message_p95", bpm.p95},
+      {"sent_ratio_mean", tot.sent_ratio.count() ? tot.sent_ratio.mean() : 0.0},
+      {"thinned_to_budget", tot.thinned},
+      {"link_outcomes", tot.outcomes},
+      {"partners_used_mean", tot.partners_used.count() ? tot.partners_used.mean() : 0.0}};
+  comm::DropCounters all_drops;
+  for (const auto& [id, d] : tot.drops) add_drops(all_drops, d);
+  summary["invalid_dropped"] = drops_json(all_drops);
+  summary["invalid_dropped_total"] = all_drops.total();
+  summary["agents_not_ready"] = tot.late_ready;
+  json stages = json::object();
+  for (const auto& [stage, ms] : tot.stage_ms)
+    stages[stage] = tot.agent_steps ? ms / tot.agent_steps : 0.0;
+  summary["mean_agent_stage_ms"] = stages;
+  summary["mean_raycast_all_ms"] = done ? tot.raycast_ms / done : 0.0;
+  summary["mean_step_ms"] = done ? tot.step_ms / done : 0.0;
+  summary["interrupted"] = stop && stop->load();
+  summary["ended_by_sumo"] = bridge.ended();
+  summary["bridge_collisions"] = bridge.stats().collisions;
+  if (!error.empty()) summary["error"] = error;
+  try {
+    bridge.close();
+  } catch (const std::exception& e) {
+    spdlog::warn("closing SUMO: {}", e.what());
+  }
+  {
+    const fs::path p = out / "summary.json";
+    std::ofstream f(p);
+    f << summary.dump(2) << '\n';
+    if (!f) throw Error(p.string(), "cannot write the summary");
+  }
+  if (!error.empty()) throw Error("coopsim run", error);
+  return summary;
+}
+
+}  // namespace coopsim::agent

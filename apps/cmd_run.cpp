@@ -1,0 +1,97 @@
+// `coopsim run`: the embedded closed loop (SUMO child, all CAV agents, the scorer in one
+// process, DDS carrying every message). Parsing and wiring only: agent/run.hpp does it.
+// SIGINT/SIGTERM stop the run after the current step; summary.json is still written.
+#include <nlohmann/json.hpp>
+
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <memory>
+
+#include "commands.hpp"
+#include "coopsim/agent/run.hpp"
+
+namespace coopsim::cli {
+
+namespace {
+
+std::atomic<bool> g_run_stop{false};
+
+extern "C" void on_run_stop(int) {
+  g_run_stop.store(true);
+}
+
+// SIGINT/SIGTERM handlers for the run's lifetime, restored after it.
+class RunSignals {
+ public:
+  RunSignals() {
+    g_run_stop.store(false);
+    struct sigaction sa {};
+    sa.sa_handler = on_run_stop;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, &old_int_);
+    sigaction(SIGTERM, &sa, &old_term_);
+  }
+  ~RunSignals() {
+    sigaction(SIGINT, &old_int_, nullptr);
+    sigaction(SIGTERM, &old_term_, nullptr);
+  }
+
+ private:
+  struct sigaction old_int_ {
+  }, old_term_{};
+};
+
+void run_command(const agent::RunConfig& cfg) {
+  RunSignals signals;
+  const nlohmann::json s = agent::run_embedded(cfg, &g_run_stop);
+  auto num = [&](const char* a, const char* b) {
+    return s.contains(a) && s[a].contains(b) && s[a][b].is_number() ? s[a][b].get<double>() : 0.0;
+  };
+  std::printf(
+      "run summary: method %s, steps %d, sim %.1f s, rtf %.3f, AP@0.5 %.3f, AP@0.7 %.3f, "
+      "IoU vehicle %.3f road %.3f lane %.3f, %.0f B/msg, collisions %lld, hard brakes %lld%s\n",
+      s["method"].get<std::string>().c_str(), s["steps"].get<int>(), s["sim_time_s"].get<double>(),
+      s["real_time_factor"].get<double>(), num("ap50", "value"), num("ap70", "value"),
+      s["seg_iou"]["vehicle"]["iou"].get<double>(), s["seg_iou"]["road"]["iou"].get<double>(),
+      s["seg_iou"]["lane"]["iou"].get<double>(), num("messages", "bytes_per_message_mean"),
+      static_cast<long long>(s["safety"]["collisions"].get<std::int64_t>()),
+      static_cast<long long>(s["safety"]["hard_brakes"].get<std::int64_t>()),
+      s["interrupted"].get<bool>() ? " (interrupted)" : "");
+  std::fflush(stdout);
+}
+
+}  // namespace
+
+void add_run_command(CLI::App& app) {
+  auto c = std::make_shared<agent::RunConfig>();
+  auto* sub = app.add_subcommand("run", "Closed-loop cooperative perception run (embedded)");
+  sub->add_option("scenario", c->scenario, "scenario manifest (.yaml) or .sumocfg")->required();
+  sub->add_option("--method", c->method, "core, core_norecon, fcooper, early, late, none")
+      ->check(CLI::IsMember({"core", "core_norecon", "fcooper", "early", "late", "none"}));
+  sub->add_option("--cavs", c->cavs, "CAVs: the first N departing vehicles");
+  sub->add_option("--steps", c->steps, "steps to run (default: the manifest's duration)");
+  sub->add_option("--comm-range", c->comm_range_m, "communication range in m");
+  sub->add_option("--loss", c->loss_p, "Bernoulli message loss probability");
+  sub->add_option("--latency", c->latency_steps, "latency in steps");
+  sub->add_option("--budget", c->budget_bytes, "per-link byte budget per step (0: none)");
+  sub->add_option("--budget-policy", c->budget_policy, "drop or lower_ratio")
+      ->check(CLI::IsMember({"drop", "lower_ratio"}));
+  sub->add_option("--seed", c->seed, "run seed (SUMO, lidar noise, loss)");
+  sub->add_option("--out", c->out_dir, "output directory")->capture_default_str();
+  sub->add_option("--weights", c->weights, "CORE checkpoint (default: seeded random init)");
+  sub->add_option("--threads", c->threads, "worker threads (agents x torch)")
+      ->capture_default_str();
+  sub->add_flag("--open-loop", c->open_loop, "keep SUMO's control of the CAVs");
+  sub->add_option("--domain", c->domain_id, "DDS domain id (0..232)");
+  sub->add_option("--domain-tag", c->domain_tag, "DDS discovery tag");
+  sub->add_option("--lidar", c->lidar_preset, "lidar preset override (hdl64, vlp32)");
+  sub->add_option("--azimuth-steps", c->azimuth_steps, "rays per beam override");
+  sub->add_option("--png-frames", c->png_frames, "BEV pictures to write")->capture_default_str();
+  sub->add_option("--gather-timeout-ms", c->gather_timeout_ms, "wait for partners' messages");
+  sub->add_option("--ready-timeout-ms", c->ready_timeout_ms, "lockstep barrier timeout");
+  sub->add_flag("!--no-progress", c->progress, "no progress line");
+  sub->callback([c] { run_command(*c); });
+}
+
+}  // namespace coopsim::cli

@@ -1,0 +1,62 @@
+// Real-time factor and per-stage timings of the embedded run for 1, 2, 4, 8 CAVs on
+// the default scenario (core, two threads), side by side in one run:
+//   bench_run_scaling [--steps N] [--scenario FILE] [--cavs 1,2,4,8] [--azimuth-steps N]
+// The first 40 steps (CAVs departing) are part of every run alike. Wall time on a
+// shared machine is noisy: compare the rows of one invocation, not across days.
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <cstdlib>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "coopsim/agent/run.hpp"
+
+int main(int argc, char** argv) {
+  coopsim::agent::RunConfig base;
+  base.scenario = std::string(COOPSIM_SOURCE_DIR) + "/scenarios/urban_grid/scenario.yaml";
+  base.steps = 60;
+  base.threads = 2;
+  base.png_frames = 0;
+  base.progress = false;
+  base.domain_id = 160;
+  base.domain_tag = "coopsim-agent-bench";
+  std::vector<int> cav_counts = {1, 2, 4, 8};
+  for (int i = 1; i + 1 < argc; i += 2) {
+    const std::string k = argv[i], v = argv[i + 1];
+    if (k == "--steps")
+      base.steps = std::atoi(v.c_str());
+    else if (k == "--scenario")
+      base.scenario = v;
+    else if (k == "--azimuth-steps")
+      base.azimuth_steps = std::atoi(v.c_str());
+    else if (k == "--threads")
+      base.threads = std::atoi(v.c_str());
+    else if (k == "--cavs") {
+      cav_counts.clear();
+      std::stringstream ss(v);
+      for (std::string t; std::getline(ss, t, ',');) cav_counts.push_back(std::atoi(t.c_str()));
+    } else {
+      std::fprintf(stderr, "unknown option %s\n", k.c_str());
+      return 2;
+    }
+  }
+  std::printf("%5s %6s %8s %9s %9s %9s %9s %9s %9s %9s\n", "cavs", "steps", "rtf", "step_ms",
+              "raycast", "encode", "compress", "gather", "fuse", "heads");
+  for (int n : cav_counts) {
+    coopsim::agent::RunConfig c = base;
+    c.cavs = n;
+    c.out_dir = "/tmp/coopsim_bench_run_" + std::to_string(n);
+    const nlohmann::json s = coopsim::agent::run_embedded(c);
+    const auto& st = s["mean_agent_stage_ms"];
+    auto g = [&](const char* k) { return st.contains(k) ? st[k].get<double>() : 0.0; };
+    std::printf("%5d %6d %8.3f %9.1f %9.1f %9.1f %9.1f %9.1f %9.1f %9.1f\n", n,
+                s["steps"].get<int>(), s["real_time_factor"].get<double>(),
+                s["mean_step_ms"].get<double>(), s["mean_raycast_all_ms"].get<double>(),
+                g("encode_ms"), g("compress_ms"), g("gather_ms"),
+                g("fuse_ms") + g("decompress_warp_ms"), g("heads_ms") + g("nms_ms"));
+    std::fflush(stdout);
+  }
+  return 0;
+}
