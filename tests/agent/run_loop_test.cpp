@@ -134,7 +134,7 @@ TEST(RunLoop, SigintLeavesAValidSummaryAndJsonl) {
     ::_exit(127);
   }
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  while (read_jsonl(dir + "/run/timings.jsonl").size() < 4 &&
+  while (read_jsonl(dir + "/timings.jsonl").size() < 4 &&
          std::chrono::steady_clock::now() < deadline)
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
   ::kill(pid, SIGINT);
@@ -142,14 +142,14 @@ TEST(RunLoop, SigintLeavesAValidSummaryAndJsonl) {
   ::waitpid(pid, &status, 0);
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 0);
-  const auto s = read_json(dir + "/run/summary.json");
+  const auto s = read_json(dir + "/summary.json");
   EXPECT_EQ(s["interrupted"], true);
   const int steps = s["steps"].get<int>();
   EXPECT_GT(steps, 0);
   EXPECT_LT(steps, 500);
-  EXPECT_EQ(read_jsonl(dir + "/run/connectivity.jsonl").size(), static_cast<size_t>(steps));
-  EXPECT_EQ(read_jsonl(dir + "/run/perception.jsonl").size(),
-            read_jsonl(dir + "/run/timings.jsonl").size());
+  EXPECT_EQ(read_jsonl(dir + "/connectivity.jsonl").size(), static_cast<size_t>(steps));
+  EXPECT_EQ(read_jsonl(dir + "/perception.jsonl").size(),
+            read_jsonl(dir + "/timings.jsonl").size());
 }
 
 }  // namespace
