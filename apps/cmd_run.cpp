@@ -91,6 +91,10 @@ void add_run_command(CLI::App& app) {
   sub->add_option("--gather-timeout-ms", c->gather_timeout_ms, "wait for partners' messages");
   sub->add_option("--ready-timeout-ms", c->ready_timeout_ms, "lockstep barrier timeout");
   sub->add_flag("!--no-progress", c->progress, "no progress line");
+  sub->add_flag("--external-agents", c->external_agents,
+                "distributed: be the bridge + scorer; agents run in `coopsim agent` processes");
+  sub->add_option("--agent-processes", c->agent_processes,
+                  "distributed: wait for this many agent processes before stepping");
   sub->callback([c] { run_command(*c); });
 }
 

@@ -15,5 +15,6 @@ void add_world_command(CLI::App& app);
 void add_scenario_command(CLI::App& app);
 void add_bridge_command(CLI::App& app);
 void add_run_command(CLI::App& app);
+void add_agent_command(CLI::App& app);
 
 }  // namespace coopsim::cli

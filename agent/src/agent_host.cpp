@@ -25,6 +25,13 @@ AgentHost::AgentHost(const sim_bridge::StaticWorld& world, const raycast::LidarC
       arena_(threads),
       step_s_(step_s) {}
 
+void AgentHost::prepare(const std::vector<std::string>& ids) {
+  for (const std::string& id : ids) {
+    auto& a = agents_[id];
+    if (!a) a = std::make_unique<CavAgent>(id, next_index_++, dds_, ctx_);
+  }
+}
+
 void AgentHost::cast(const sim_bridge::WorldState& w, HostStep& s) {
   const auto t0 = std::chrono::steady_clock::now();
   // Instance ids over every vehicle in world order, so each process numbers alike and
@@ -46,8 +53,9 @@ void AgentHost::run(const sim_bridge::WorldState& w, const std::set<std::string>
   cast(w, s);
   std::set<std::string> hosted;
   for (const auto* v : s.cavs) hosted.insert(v->id);
+  seen_.insert(hosted.begin(), hosted.end());
   for (auto it = agents_.begin(); it != agents_.end();)  // agents go with their CAV
-    it = hosted.count(it->first) ? std::next(it) : agents_.erase(it);
+    it = hosted.count(it->first) || !seen_.count(it->first) ? std::next(it) : agents_.erase(it);
   std::vector<CavAgent*> order;
   s.inputs.assign(s.cavs.size(), AgentStepInput{});
   for (size_t i = 0; i < s.cavs.size(); ++i) {

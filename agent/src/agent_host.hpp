@@ -35,6 +35,10 @@ class AgentHost {
   AgentHost(const sim_bridge::StaticWorld& world, const raycast::LidarConfig& lidar,
             const AgentContext& ctx, comm::Participant& dds, int threads, double step_s);
 
+  // Creates the agents (and their DDS endpoints) of `ids` now, before their CAVs
+  // appear, so that other processes discover them before the first message.
+  void prepare(const std::vector<std::string>& ids);
+
   // Lidars of `cavs` (CAVs of `w`), and the visibility set from their points.
   void cast(const sim_bridge::WorldState& w, HostStep& s);
   // cast() plus both agent phases for s.cavs; `all_cavs` are the step's known senders.
@@ -54,6 +58,7 @@ class AgentHost {
   tbb::task_arena arena_;
   double step_s_;
   std::map<std::string, std::unique_ptr<CavAgent>> agents_;
+  std::set<std::string> seen_;  // CAVs that were present at least once
   std::uint32_t next_index_ = 0;
 };
 

@@ -25,6 +25,10 @@ LockstepBarrier::LockstepBarrier(comm::Participant& dds, int ready_timeout_ms)
       ready_in_(dds, {}, "bridge"),
       control_in_(dds, {}, "bridge") {}
 
+bool LockstepBarrier::wait_for_agents(std::uint32_t n, int timeout_ms) {
+  return world_out_.wait_for_readers(n, std::chrono::milliseconds(timeout_ms));
+}
+
 void LockstepBarrier::publish_world(const sim_bridge::WorldState& w) {
   world_out_.write(to_world_msg(w));
 }

@@ -27,6 +27,10 @@ void RunConfig::check() const {
     throw UsageError("ready_timeout_ms", "must be in [1, 600000]");
   if (png_frames < 0 || png_frames > 1000) throw UsageError("--png-frames", "must be in [0, 1000]");
   if (out_dir.empty()) throw UsageError("--out", "must not be empty");
+  if (agent_processes < 0 || agent_processes > 64)
+    throw UsageError("--agent-processes", "must be in [0, 64]");
+  if (!(idle_timeout_s > 0.0) || idle_timeout_s > 3600.0)
+    throw UsageError("--idle-timeout-s", "must be in (0, 3600]");
   planner.validate();
 }
 

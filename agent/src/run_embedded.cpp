@@ -16,6 +16,7 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <thread>
 
 #include "agent_host.hpp"
 #include "agent_wire.hpp"
@@ -35,6 +36,7 @@
 #include "run_bev_png.hpp"
 #include "run_scene_glue.hpp"
 #include "run_scoring.hpp"
+#include "run_setup.hpp"
 
 namespace coopsim::agent {
 
@@ -100,44 +102,20 @@ struct Totals {
 
 json run_embedded(const RunConfig& cfg, const std::atomic<bool>* stop) {
   cfg.check();
-  const sim_bridge::ScenarioManifest manifest = sim_bridge::load_scenario(cfg.scenario);
+  const sim_bridge::ScenarioManifest probe = sim_bridge::load_scenario(cfg.scenario);
+  const RunSetup setup = make_run_setup(cfg, expected_cavs(cfg, probe));
+  const sim_bridge::ScenarioManifest& manifest = setup.manifest;
   const int steps = cfg.steps.value_or(manifest.duration_steps);
-  const std::uint64_t seed = cfg.seed.value_or(manifest.seed);
+  const std::uint64_t seed = setup.seed;
+  const raycast::LidarConfig& lidar = setup.lidar;
+  const comm::ConnectivityConfig& conn = setup.ctx.connectivity;
+  const sim_bridge::StaticWorld& world = setup.world;
+  const AgentContext& ctx = setup.ctx;
+  const sim_bridge::SegConfig& seg_config = setup.seg;
   const fs::path out(cfg.out_dir);
   std::error_code ec;
   fs::create_directories(out, ec);
   if (ec) throw Error(cfg.out_dir, "cannot create the output directory: " + ec.message());
-
-  // Configs: the manifest's blocks, then the command line.
-  YamlReader lidar_yaml(manifest.lidar, manifest.manifest_path, "lidar");
-  raycast::LidarConfig lidar = raycast::load_lidar_config(lidar_yaml);
-  if (!cfg.lidar_preset.empty()) lidar = raycast::lidar_preset(cfg.lidar_preset);
-  if (cfg.azimuth_steps) lidar.azimuth_steps = *cfg.azimuth_steps;
-  lidar.validate("coopsim run --lidar/--azimuth-steps: ");
-  YamlReader conn_yaml(manifest.connectivity, manifest.manifest_path, "connectivity");
-  comm::ConnectivityConfig conn = comm::load_connectivity(conn_yaml);
-  comm::apply_overrides(conn,
-                        comm::ConnectivityOverrides{cfg.comm_range_m, cfg.loss_p, cfg.latency_steps,
-                                                    cfg.budget_bytes},
-                        "coopsim run");
-  if (cfg.budget_policy)
-    conn.budget_policy =
-        *cfg.budget_policy == "drop" ? comm::BudgetPolicy::drop : comm::BudgetPolicy::lower_ratio;
-
-  const sim_bridge::StaticWorld world =
-      sim_bridge::static_world_from_sumocfg(manifest.sumocfg_path);
-
-  AgentContext ctx;
-  ctx.model.method = core_model::method_from_name(cfg.method);
-  ctx.weights = cfg.weights;
-  ctx.connectivity = conn;
-  ctx.seed = seed;
-  ctx.planner = cfg.planner;
-  const sim_bridge::SegConfig seg_config;  // the scorer's grid: 100 m, 256 px
-  ctx.mask_grid = BevGrid::square(seg_config.extent_m, seg_config.size_px);
-  ctx.gather_timeout_ms = cfg.gather_timeout_ms;
-  const int parallel = std::max(1, std::min(cfg.threads, expected_cavs(cfg, manifest)));
-  ctx.torch_threads = std::max(1, cfg.threads / parallel);
 
   comm::ParticipantConfig dds;
   dds.domain_id = cfg.domain_id;
@@ -151,6 +129,14 @@ json run_embedded(const RunConfig& cfg, const std::atomic<bool>* stop) {
   bopts.cav_count = cfg.cavs;
   bopts.closed_loop = !cfg.open_loop;
   bopts.log_path = (out / "sumo.log").string();
+  if (cfg.external_agents && cfg.agent_processes > 0) {
+    if (!lockstep.wait_for_agents(static_cast<std::uint32_t>(cfg.agent_processes), 60000))
+      throw Error("coopsim run --external-agents",
+                  "fewer than " + std::to_string(cfg.agent_processes) +
+                      " agent processes subscribed to coopsim_world within 60 s");
+    // Let the agents' participants discover each other's feature endpoints too.
+    std::this_thread::sleep_for(std::chrono::seconds(1));
+  }
   sim_bridge::SimBridge bridge(manifest, bopts);
   AgentHost host(world, lidar, ctx, participant, cfg.threads, manifest.step_length_s);
 

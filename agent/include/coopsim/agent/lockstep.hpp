@@ -21,6 +21,8 @@ class LockstepBarrier {
  public:
   LockstepBarrier(comm::Participant& dds, int ready_timeout_ms);
 
+  // Waits until `n` readers (agent processes) subscribed to coopsim_world.
+  bool wait_for_agents(std::uint32_t n, int timeout_ms);
   void publish_world(const sim_bridge::WorldState& w);
   // The agents of `expected` that did not report ready for `step` in time.
   std::vector<std::string> wait_ready(std::int64_t step, const std::set<std::string>& expected);

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "coopsim/agent/planner.hpp"
 
@@ -36,6 +37,9 @@ struct RunConfig {
   // Distributed mode: this process is only the bridge and the scorer; the CAV agents
   // run in `coopsim agent` processes on the same DDS domain (lockstep over coopsim_ready).
   bool external_agents = false;
+  int agent_processes = 0;               // external: wait for this many to subscribe first
+  std::vector<std::string> hosted_cavs;  // `coopsim agent`: the CAVs this process runs
+  double idle_timeout_s = 30.0;          // `coopsim agent`: stop after no world this long
   PlannerConfig planner;
 
   void check() const;  // throws coopsim::UsageError naming the option

@@ -1,0 +1,43 @@
+#include "run_setup.hpp"
+
+#include <algorithm>
+
+#include "coopsim/comm/connectivity_config.hpp"
+#include "coopsim/common/yaml_config.hpp"
+
+namespace coopsim::agent {
+
+RunSetup make_run_setup(const RunConfig& cfg, int agents_in_process) {
+  RunSetup s;
+  s.manifest = sim_bridge::load_scenario(cfg.scenario);
+  s.seed = cfg.seed.value_or(s.manifest.seed);
+  YamlReader lidar_yaml(s.manifest.lidar, s.manifest.manifest_path, "lidar");
+  s.lidar = raycast::load_lidar_config(lidar_yaml);
+  if (!cfg.lidar_preset.empty()) s.lidar = raycast::lidar_preset(cfg.lidar_preset);
+  if (cfg.azimuth_steps) s.lidar.azimuth_steps = *cfg.azimuth_steps;
+  s.lidar.validate("--lidar/--azimuth-steps: ");
+  YamlReader conn_yaml(s.manifest.connectivity, s.manifest.manifest_path, "connectivity");
+  comm::ConnectivityConfig conn = comm::load_connectivity(conn_yaml);
+  comm::apply_overrides(conn,
+                        comm::ConnectivityOverrides{cfg.comm_range_m, cfg.loss_p, cfg.latency_steps,
+                                                    cfg.budget_bytes},
+                        "command line");
+  if (cfg.budget_policy)
+    conn.budget_policy =
+        *cfg.budget_policy == "drop" ? comm::BudgetPolicy::drop : comm::BudgetPolicy::lower_ratio;
+  s.world = sim_bridge::static_world_from_sumocfg(s.manifest.sumocfg_path);
+
+  AgentContext& ctx = s.ctx;
+  ctx.model.method = core_model::method_from_name(cfg.method);
+  ctx.weights = cfg.weights;
+  ctx.connectivity = conn;
+  ctx.seed = s.seed;
+  ctx.planner = cfg.planner;
+  ctx.mask_grid = BevGrid::square(s.seg.extent_m, s.seg.size_px);
+  ctx.gather_timeout_ms = cfg.gather_timeout_ms;
+  const int parallel = std::max(1, std::min(cfg.threads, agents_in_process));
+  ctx.torch_threads = std::max(1, cfg.threads / parallel);
+  return s;
+}
+
+}  // namespace coopsim::agent

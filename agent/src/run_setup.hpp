@@ -1,0 +1,31 @@
+#pragma once
+// Everything a run derives from its RunConfig before the first step, identically in
+// the embedded run, the distributed bridge and each `coopsim agent`: the manifest, the
+// lidar (manifest block, then --lidar / --azimuth-steps), the connectivity (manifest
+// block, then --comm-range / --loss / --latency / --budget / --budget-policy), the
+// static world and the agents' shared context.
+#include <cstdint>
+
+#include "coopsim/agent/agent_runtime.hpp"
+#include "coopsim/agent/run_config.hpp"
+#include "coopsim/raycast/lidar_config.hpp"
+#include "coopsim/sim_bridge/scenario_manifest.hpp"
+#include "coopsim/sim_bridge/seg_masks.hpp"
+#include "coopsim/sim_bridge/static_world.hpp"
+
+namespace coopsim::agent {
+
+struct RunSetup {
+  sim_bridge::ScenarioManifest manifest;
+  std::uint64_t seed = 0;
+  raycast::LidarConfig lidar;
+  sim_bridge::StaticWorld world;
+  sim_bridge::SegConfig seg;  // the scorer's grid (100 m, 256 px): agents report on it
+  AgentContext ctx;
+};
+
+// `agents_in_process`: how many CAVs this process runs in parallel (torch threads =
+// threads / that, at least 1, so the cores are used once).
+RunSetup make_run_setup(const RunConfig& cfg, int agents_in_process);
+
+}  // namespace coopsim::agent

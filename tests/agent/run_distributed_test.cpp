@@ -1,0 +1,150 @@
+// Distributed mode: `coopsim run --external-agents` (bridge + scorer) and one
+// `coopsim agent` process per CAV on one DDS domain give the embedded run's results for
+// the same seed; killing one agent process mid-run leaves the bridge and the other
+// agent running, the dead one reported as not ready.
+#include <gtest/gtest.h>
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <thread>
+
+#include "coopsim/agent/run.hpp"
+#include "run_test_util.hpp"
+
+namespace coopsim::agent {
+namespace {
+using namespace testing;
+
+const std::string kBin = std::string(COOPSIM_BINARY_DIR) + "/bin/coopsim";
+
+pid_t spawn(const std::vector<std::string>& args, const std::string& log) {
+  std::vector<char*> argv;
+  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    if (!std::freopen(log.c_str(), "w", stdout)) ::_exit(126);
+    ::dup2(1, 2);
+    ::execv(argv[0], argv.data());
+    ::_exit(127);
+  }
+  return pid;
+}
+
+int wait_code(pid_t pid) {
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+std::map<std::pair<int, std::string>, nlohmann::json> by_key(const std::string& path) {
+  std::map<std::pair<int, std::string>, nlohmann::json> m;
+  for (auto& j : read_jsonl(path)) m[{j["step"].get<int>(), j["agent"].get<std::string>()}] = j;
+  return m;
+}
+
+std::vector<std::string> common_args(const std::string& domain, const std::string& tag) {
+  return {"--azimuth-steps", "180", "--threads", "1", "--domain", domain, "--domain-tag", tag};
+}
+
+TEST(RunDistributed, BridgePlusAgentProcessesEqualTheEmbeddedRun) {
+  if (::access(kBin.c_str(), X_OK) != 0) GTEST_SKIP() << "coopsim binary not built: " << kBin;
+  RunConfig emb = small_run("dist_embedded", 214, 24);
+  emb.threads = 1;  // torch threads per agent equal to the agent processes' (1)
+  run_embedded(emb);
+
+  const std::string dir = fresh_dir("dist");
+  const std::string manifest = pair_manifest(dir);
+  const auto common = common_args("215", "coopsim-agent-tests-dist");
+  std::vector<pid_t> agents;
+  for (const std::string cav : {"cav0", "fill11"}) {
+    std::vector<std::string> a = {kBin,      "agent", manifest, "--cavs",        cav,
+                                  "--steps", "24",    "--out",  dir + "/" + cav, "--idle-timeout-s",
+                                  "30"};
+    a.insert(a.end(), common.begin(), common.end());
+    agents.push_back(spawn(a, dir + "/" + cav + ".log"));
+  }
+  std::vector<std::string> b = {
+      kBin,           "run", manifest, "--external-agents", "--agent-processes", "2",
+      "--steps",      "24",  "--out",  dir + "/bridge",     "--png-frames",      "0",
+      "--no-progress"};
+  b.insert(b.end(), common.begin(), common.end());
+  EXPECT_EQ(wait_code(spawn(b, dir + "/bridge.log")), 0);
+  for (pid_t p : agents) EXPECT_EQ(wait_code(p), 0);
+
+  const auto e = by_key(emb.out_dir + "/perception.jsonl");
+  const auto d = by_key(dir + "/bridge/perception.jsonl");
+  ASSERT_GT(e.size(), 24u);
+  ASSERT_EQ(e.size(), d.size());
+  int with_partner = 0;
+  for (const auto& [key, line] : e) {
+    auto it = d.find(key);
+    ASSERT_NE(it, d.end()) << "step " << key.first << " " << key.second;
+    for (const char* f : {"seg_iou", "boxes", "partners_used", "bytes_in", "bytes_out"})
+      EXPECT_EQ(line[f], it->second[f]) << f << " at step " << key.first << " " << key.second;
+    with_partner += line["partners_used"].empty() ? 0 : 1;
+  }
+  EXPECT_GT(with_partner, 0) << "no step had a partner: the equality proves little";
+}
+
+TEST(RunDistributed, KillingOneAgentProcessLeavesTheRestRunning) {
+  if (::access(kBin.c_str(), X_OK) != 0) GTEST_SKIP() << "coopsim binary not built: " << kBin;
+  const std::string dir = fresh_dir("dist_kill");
+  const std::string manifest = pair_manifest(dir);
+  const auto common = common_args("216", "coopsim-agent-tests-dist-kill");
+  std::vector<pid_t> agents;
+  for (const std::string cav : {"cav0", "fill11"}) {
+    std::vector<std::string> a = {
+        kBin, "agent", manifest,        "--cavs",           cav, "--steps",
+        "40", "--out", dir + "/" + cav, "--idle-timeout-s", "5", "--gather-timeout-ms",
+        "200"};
+    a.insert(a.end(), common.begin(), common.end());
+    agents.push_back(spawn(a, dir + "/" + cav + ".log"));
+  }
+  std::vector<std::string> b = {kBin,
+                                "run",
+                                manifest,
+                                "--external-agents",
+                                "--agent-processes",
+                                "2",
+                                "--steps",
+                                "40",
+                                "--out",
+                                dir + "/bridge",
+                                "--png-frames",
+                                "0",
+                                "--no-progress",
+                                "--ready-timeout-ms",
+                                "300"};
+  b.insert(b.end(), common.begin(), common.end());
+  const pid_t bridge = spawn(b, dir + "/bridge.log");
+  // Kill fill11's process once it has worked a few steps with its CAV present.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (read_jsonl(dir + "/fill11/perception.jsonl").size() < 3 &&
+         std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  ::kill(agents[1], SIGKILL);
+  EXPECT_EQ(wait_code(bridge), 0);
+  EXPECT_EQ(wait_code(agents[0]), 0);
+  wait_code(agents[1]);
+
+  const auto s = read_json(dir + "/bridge/summary.json");
+  EXPECT_EQ(s["steps"], 40);
+  EXPECT_GT(s["agents_not_ready"].get<int>(), 0);
+  // cav0 answered every step to the end; fill11's last answer is before the end.
+  const auto d = by_key(dir + "/bridge/perception.jsonl");
+  int cav0 = 0, fill11_last = 0;
+  for (const auto& [key, line] : d) {
+    if (key.second == "cav0") ++cav0;
+    if (key.second == "fill11") fill11_last = std::max(fill11_last, key.first);
+  }
+  EXPECT_EQ(cav0, 40);
+  EXPECT_GT(fill11_last, 0);
+  EXPECT_LT(fill11_last, 40);
+}
+
+}  // namespace
+}  // namespace coopsim::agent
