@@ -195,11 +195,27 @@ json run_embedded(const RunConfig& cfg, const std::atomic<bool>* stop) {
       // Scoring of what the agents published.
       std::map<std::string, size_t> slot;
       for (size_t i = 0; i < order.size(); ++i) slot[order[i]] = i;
-      std::vector<comm::PerceptionMsg> perceptions;
-      perception_in.take_valid(comm::ValidationContext{w.step, &cav_ids}, perceptions);
-      for (const comm::PerceptionMsg& pm : perceptions) {
+      // A ready agent has published its perception before its ready, but between
+      // processes the large perception sample may arrive after the small ready one:
+      // wait for each ready agent's perception (same deadline as the barrier).
+      std::map<std::string, comm::PerceptionMsg> this_step;
+      {
+        const std::set<std::string> late_set(late.begin(), late.end());
+        size_t want = 0;
+        for (const auto& id : cav_ids) want += late_set.count(id) ? 0 : 1;
+        const auto deadline = Clock::now() + std::chrono::milliseconds(cfg.ready_timeout_ms);
+        std::vector<comm::PerceptionMsg> got;
+        while (true) {
+          got.clear();
+          perception_in.take_valid(comm::ValidationContext{w.step, &cav_ids}, got);
+          for (auto& pm : got)
+            if (pm.step == w.step && slot.count(pm.agent)) this_step[pm.agent] = std::move(pm);
+          if (this_step.size() >= want || Clock::now() >= deadline) break;
+          perception_in.wait(std::chrono::milliseconds(20));
+        }
+      }
+      for (const auto& [agent_id, pm] : this_step) {
         auto s = slot.find(pm.agent);
-        if (s == slot.end() || pm.step != w.step) continue;
         const size_t i = s->second;
         const AgentStepResult* r = i < results.size() ? &results[i] : nullptr;
         json line = scorer.add(pm, inputs[i].sensor_pose, w, visible);

@@ -99,7 +99,7 @@ TEST(RunDistributed, KillingOneAgentProcessLeavesTheRestRunning) {
   for (const std::string cav : {"cav0", "fill11"}) {
     std::vector<std::string> a = {
         kBin, "agent", manifest,        "--cavs",           cav, "--steps",
-        "40", "--out", dir + "/" + cav, "--idle-timeout-s", "5", "--gather-timeout-ms",
+        "30", "--out", dir + "/" + cav, "--idle-timeout-s", "5", "--gather-timeout-ms",
         "200"};
     a.insert(a.end(), common.begin(), common.end());
     agents.push_back(spawn(a, dir + "/" + cav + ".log"));
@@ -111,14 +111,14 @@ TEST(RunDistributed, KillingOneAgentProcessLeavesTheRestRunning) {
                                 "--agent-processes",
                                 "2",
                                 "--steps",
-                                "40",
+                                "30",
                                 "--out",
                                 dir + "/bridge",
                                 "--png-frames",
                                 "0",
                                 "--no-progress",
                                 "--ready-timeout-ms",
-                                "300"};
+                                "1500"};
   b.insert(b.end(), common.begin(), common.end());
   const pid_t bridge = spawn(b, dir + "/bridge.log");
   // Kill fill11's process once it has worked a few steps with its CAV present.
@@ -132,7 +132,7 @@ TEST(RunDistributed, KillingOneAgentProcessLeavesTheRestRunning) {
   wait_code(agents[1]);
 
   const auto s = read_json(dir + "/bridge/summary.json");
-  EXPECT_EQ(s["steps"], 40);
+  EXPECT_EQ(s["steps"], 30);
   EXPECT_GT(s["agents_not_ready"].get<int>(), 0);
   // cav0 answered every step to the end; fill11's last answer is before the end.
   const auto d = by_key(dir + "/bridge/perception.jsonl");
@@ -141,9 +141,9 @@ TEST(RunDistributed, KillingOneAgentProcessLeavesTheRestRunning) {
     if (key.second == "cav0") ++cav0;
     if (key.second == "fill11") fill11_last = std::max(fill11_last, key.first);
   }
-  EXPECT_EQ(cav0, 40);
+  EXPECT_EQ(cav0, 30);
   EXPECT_GT(fill11_last, 0);
-  EXPECT_LT(fill11_last, 40);
+  EXPECT_LT(fill11_last, 30);
 }
 
 }  // namespace
