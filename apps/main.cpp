@@ -26,6 +26,8 @@ int main(int argc, char** argv) {
   coopsim::cli::add_gen_data_command(app);
   coopsim::cli::add_server_command(app);
   coopsim::cli::add_report_command(app);
+  coopsim::cli::add_run_command(app);
+  coopsim::cli::add_agent_command(app);
 
   try {
     app.parse(argc, argv);  // subcommand callbacks run inside parse

@@ -1,0 +1,27 @@
+#pragma once
+// `coopsim run` in one process: SUMO as a child, every CAV agent, the scorer; DDS
+// (one shared participant) carries every message between them.
+//
+// Writes as it goes into config.out_dir: perception.jsonl, connectivity.jsonl and
+// timings.jsonl (one line per agent and step, flushed per step), bev_<step>_<cav>.png,
+// and summary.json at the end - also when `stop` becomes true (SIGINT) or a part fails
+// (the summary then carries "error" and the function rethrows).
+#include <atomic>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "coopsim/agent/run_config.hpp"
+
+namespace coopsim::agent {
+
+// Returns the summary (also written to summary.json).
+nlohmann::json run_embedded(const RunConfig& config, const std::atomic<bool>* stop = nullptr);
+
+// `coopsim agent`: hosts config.hosted_cavs in this process on the DDS domain of a
+// distributed run; follows coopsim_world (lockstep with the bridge's barrier) until
+// config.steps worlds, config.idle_timeout_s without one, or `stop`. Writes the same
+// perception.jsonl / connectivity.jsonl / timings.jsonl lines (its CAVs only) and a
+// summary.json of the process.
+nlohmann::json run_agent_process(const RunConfig& config, const std::atomic<bool>* stop = nullptr);
+
+}  // namespace coopsim::agent
