@@ -19,7 +19,7 @@ AgentHost::AgentHost(const sim_bridge::StaticWorld& world, const raycast::LidarC
     : ctx_(ctx),
       dds_(dds),
       lidar_(lidar),
-      scene_(to_lidar_world(world)),
+      scene_(to_scene_input(world)),
       caster_(lidar),
       limits_(world),
       arena_(threads),
@@ -39,12 +39,12 @@ void AgentHost::cast(const sim_bridge::WorldState& w, HostStep& s) {
   scene_.set_vehicles(vehicle_instances(w, ids_));
   std::vector<raycast::SensorRequest> requests;
   for (const auto* v : s.cavs)
-    requests.push_back({v->box, raycast::sweep_seed(ctx_.seed, ids_.of(v->id), w.step)});
+    requests.push_back({v->box, raycast::sweep_seed(ctx_.seed, ids_.id_of(v->id), w.step)});
   caster_.cast(scene_, requests, s.clouds);
   s.visible.clear();
   for (const PointCloud& c : s.clouds)
     for (std::int32_t inst : c.instance)
-      if (const std::string* id = ids_.vehicle(inst)) s.visible.insert(*id);
+      if (const std::string* id = ids_.sumo_id(inst)) s.visible.insert(*id);
   s.raycast_ms = ms_since(t0);
 }
 

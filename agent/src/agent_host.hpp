@@ -13,11 +13,12 @@
 #include <oneapi/tbb/task_arena.h>
 
 #include "coopsim/agent/agent_runtime.hpp"
+#include "coopsim/agent/world_scene.hpp"
 #include "coopsim/raycast/lidar_caster.hpp"
 #include "coopsim/raycast/lidar_scene.hpp"
 #include "coopsim/sim_bridge/static_world.hpp"
 #include "coopsim/sim_bridge/world_state.hpp"
-#include "run_scene_glue.hpp"
+#include "run_world_glue.hpp"
 
 namespace coopsim::agent {
 

@@ -4,8 +4,8 @@
 // coopsim_control and coopsim_ready. Same seed, same messages -> same results as the
 // embedded run: lidar noise is seeded per instance id (numbered alike in every
 // process from the world's vehicle order) and the connectivity draws are a pure hash.
-#include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <chrono>

@@ -34,9 +34,9 @@
 #include "coopsim/sim_bridge/scenario_manifest.hpp"
 #include "coopsim/sim_bridge/sim_bridge.hpp"
 #include "run_bev_png.hpp"
-#include "run_scene_glue.hpp"
 #include "run_scoring.hpp"
 #include "run_setup.hpp"
+#include "run_world_glue.hpp"
 
 namespace coopsim::agent {
 

@@ -39,7 +39,13 @@ std::int32_t InstanceIds::id_of(const std::string& sumo_id) {
   }
   const auto id = static_cast<std::int32_t>(ids_.size());
   ids_.emplace(sumo_id, id);
+  names_.push_back(sumo_id);
   return id;
+}
+
+const std::string* InstanceIds::sumo_id(std::int32_t instance) const {
+  if (instance < 0 || static_cast<std::size_t>(instance) >= names_.size()) return nullptr;
+  return &names_[static_cast<std::size_t>(instance)];
 }
 
 std::int32_t InstanceIds::find(const std::string& sumo_id) const {

@@ -34,10 +34,13 @@ class InstanceIds {
   std::int32_t id_of(const std::string& sumo_id);
   // -1 when never seen.
   std::int32_t find(const std::string& sumo_id) const;
+  // The SUMO id of an instance id; nullptr when the id was never handed out.
+  const std::string* sumo_id(std::int32_t instance) const;
   std::size_t size() const { return ids_.size(); }
 
  private:
   std::unordered_map<std::string, std::int32_t> ids_;
+  std::vector<std::string> names_;  // instance id -> SUMO id
 };
 
 // Every vehicle of the step as a lidar-scene instance (order of world.vehicles), all
