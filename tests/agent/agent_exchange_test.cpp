@@ -41,6 +41,10 @@ TEST(AgentExchange, FusedOverDdsEqualsInProcessFuse) {
   AgentContext ctx;
   ctx.mask_grid = BevGrid::square(100.0, 256);
   ctx.gather_timeout_ms = 5000;
+  // The model is untrained (seeded random init): with the shipped 0.25 threshold it may
+  // keep no box and one seg class everywhere, and then fused == solo proves nothing.
+  // A zero threshold keeps the top boxes, whose scores depend on the fused features.
+  ctx.model.detection.score_threshold = 0.0;
   comm::ParticipantConfig pc;
   pc.domain_id = 210;
   pc.domain_tag = "coopsim-agent-tests-exchange";
@@ -79,8 +83,9 @@ TEST(AgentExchange, FusedOverDdsEqualsInProcessFuse) {
     EXPECT_DOUBLE_EQ(rb.boxes[i].yaw_rad, fused.boxes[i].yaw_rad);
     EXPECT_DOUBLE_EQ(rb.boxes[i].score, fused.boxes[i].score);
   }
-  const bool differs =
-      solo.seg_labels != fused.seg_labels || solo.boxes.size() != fused.boxes.size();
+  bool differs = solo.seg_labels != fused.seg_labels || solo.boxes.size() != fused.boxes.size();
+  for (size_t i = 0; !differs && i < fused.boxes.size(); ++i)
+    differs = solo.boxes[i].score != fused.boxes[i].score;
   EXPECT_TRUE(differs) << "fusing the partner changed nothing: the comparison proves little";
 }
 
