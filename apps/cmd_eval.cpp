@@ -1,6 +1,7 @@
 // `coopsim eval`: score a method offline on a dataset split; writes eval.json,
 // frames.jsonl, pr_curves.json and BEV PNGs (see server/eval_runner.hpp).
-// Model methods plug in here: construct their EvalMethod in make_method().
+// Model methods plug in here: construct their EvalMethod in make_method()
+// (eval_model_method.hpp); --append-to merges the summary into a shared file.
 #include <cstdio>
 #include <memory>
 
@@ -9,6 +10,9 @@
 #include "coopsim/common/geometry.hpp"
 #include "coopsim/server/eval_gt_methods.hpp"
 #include "coopsim/server/eval_runner.hpp"
+#include "eval_append.hpp"
+#include "eval_model_method.hpp"
+#include "model_options.hpp"
 
 namespace coopsim::cli {
 
@@ -16,7 +20,8 @@ namespace {
 
 struct EvalOptions {
   server::EvalConfig config;
-  std::string method, weights;
+  std::string method, weights, append_to, append_key;
+  ModelOptions model;
   bool per_frame = false;
   double eval_range_m = 51.2, eval_radius_m = 0.0;
   server::PerturbConfig perturb;
@@ -29,6 +34,8 @@ std::unique_ptr<server::EvalMethod> make_method(const EvalOptions& o, const CLI:
                                  sub.count("--fp-per-frame") >
                              0;
   if (o.method == "gt" || o.method == "gt-perturbed") {
+    if (sub.count("--ratio") + sub.count("--config") > 0)
+      throw UsageError("eval", "--ratio and --config are for model methods");
     if (!o.weights.empty())
       throw UsageError("eval --weights", "method " + o.method + " takes no weights");
     if (o.method == "gt") {
@@ -40,7 +47,19 @@ std::unique_ptr<server::EvalMethod> make_method(const EvalOptions& o, const CLI:
     p.yaw_sigma_rad = deg_to_rad(o.yaw_sigma_deg);
     return std::make_unique<server::GtPerturbedMethod>(p);
   }
-  throw UsageError("eval --method", "unknown method '" + o.method + "'");
+  if (!is_model_method(o.method))
+    throw UsageError("eval --method",
+                     "unknown method '" + o.method +
+                         "' (gt, gt-perturbed, none, early, late, fcooper, core, core_norecon)");
+  if (perturb_given) throw UsageError("eval", "perturbation options need --method gt-perturbed");
+  if (o.weights.empty())
+    throw UsageError("eval --weights", "method " + o.method + " needs --weights FILE");
+  ModelOptions mo = o.model;
+  mo.method = o.method;
+  ModelMethodConfig mc;
+  mc.model = resolve_model_config(mo, sub, "eval");
+  mc.weights = o.weights;
+  return std::make_unique<ModelEvalMethod>(mc);
 }
 
 }  // namespace
@@ -50,8 +69,17 @@ void add_eval_command(CLI::App& app) {
   auto* sub =
       app.add_subcommand("eval", "Score a method offline on a dataset split (AP, IoU, bytes)");
   sub->add_option("--data", opts->config.data_dir, "Dataset folder (OPV2V layout)")->required();
-  sub->add_option("--method", opts->method, "Method to score: gt, gt-perturbed")->required();
+  sub->add_option(
+         "--method", opts->method,
+         "Method to score: gt, gt-perturbed, none, early, late, fcooper, core, core_norecon")
+      ->required();
   sub->add_option("--weights", opts->weights, "Model weights (model methods only)");
+  add_model_options(*sub, opts->model, false);
+  sub->add_option(
+      "--append-to", opts->append_to,
+      "Also merge this method's summary into a shared JSON file (e.g. weights/eval.json)");
+  sub->add_option("--append-key", opts->append_key,
+                  "Object name in --append-to (default: the method name)");
   sub->add_option("--split", opts->config.split, "Split to score")->capture_default_str();
   sub->add_option("--out", opts->config.out_dir, "Output folder")->capture_default_str();
   sub->add_option("--eval-range-m", opts->eval_range_m,
@@ -103,6 +131,12 @@ void add_eval_command(CLI::App& app) {
         std::printf(" IoU(%s) n/a", name);
     }
     std::printf("\n-> %s\n", s.eval_json_path.c_str());
+    if (!o.append_to.empty()) {
+      AppendInfo info{o.append_key.empty() ? method->name() : o.append_key, method->settings_json(),
+                      o.config.data_dir, o.config.split, s.eval_json_path};
+      append_eval_summary(o.append_to, s, o.config.thresholds, info);
+      std::printf("-> %s [%s]\n", o.append_to.c_str(), info.key.c_str());
+    }
   });
 }
 

@@ -14,5 +14,6 @@ void add_eval_command(CLI::App& app);
 void add_world_command(CLI::App& app);
 void add_scenario_command(CLI::App& app);
 void add_bridge_command(CLI::App& app);
+void add_train_command(CLI::App& app);
 
 }  // namespace coopsim::cli

@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   coopsim::cli::add_world_command(app);
   coopsim::cli::add_scenario_command(app);
   coopsim::cli::add_bridge_command(app);
+  coopsim::cli::add_train_command(app);
 
   try {
     app.parse(argc, argv);  // subcommand callbacks run inside parse

@@ -1,0 +1,116 @@
+// `coopsim train`: core_model's trainer on a dataset in the OPV2V layout.
+//
+// FILE (--out) receives the best checkpoint (lowest validation loss); next to it go
+// FILE-stem.loss.csv and FILE-stem.loss.png. The trainer's own folder FILE.train/
+// keeps last.pt (+ Adam state) and best.pt while it runs; --resume continues from
+// FILE.train/last.pt (its epoch count, best loss and optimizer state).
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+
+#include "commands.hpp"
+#include "coopsim/common/error.hpp"
+#include "coopsim/core_model/dataset_source.hpp"
+#include "coopsim/core_model/model.hpp"
+#include "coopsim/core_model/trainer.hpp"
+#include "model_options.hpp"
+
+namespace coopsim::cli {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct TrainOptions {
+  ModelOptions model;
+  std::vector<std::string> data;
+  std::string out, split = "train", val_split = "val";
+  int epochs = 20, patience = 3;
+  bool resume = false, quiet = false;
+  std::size_t max_samples = 0, max_val_samples = 0;
+};
+
+void copy_into_place(const fs::path& from, const fs::path& to) {
+  std::error_code ec;
+  fs::copy_file(from, to, fs::copy_options::overwrite_existing, ec);
+  if (ec) throw Error(to.string(), "cannot copy " + from.string() + ": " + ec.message());
+}
+
+void run_train(const TrainOptions& o, const CLI::App& sub) {
+  core_model::CoreConfig cfg = resolve_model_config(o.model, sub, "train");
+  const fs::path out(o.out);
+  if (out.filename().empty())
+    throw UsageError("train --out", "needs a file name, got '" + o.out + "'");
+  const fs::path work = fs::path(o.out + ".train");
+  cfg.train.epochs = o.epochs;
+  cfg.train.patience = o.patience;
+  cfg.train.out_dir = work.string();
+  cfg.train.progress = !o.quiet;
+  if (o.resume) {
+    const fs::path last = work / "last.pt";
+    if (!fs::is_regular_file(last))
+      throw Error(last.string(), "--resume: no checkpoint to continue from");
+    cfg.train.resume_from = last.string();
+  }
+
+  core_model::DatasetSourceConfig train_src;
+  train_src.roots = o.data;
+  train_src.split = o.split;
+  train_src.max_samples = o.max_samples;
+  core_model::DatasetSourceConfig val_src = train_src;
+  val_src.split = o.val_split;
+  val_src.max_samples = o.max_val_samples;
+  const core_model::DatasetSampleSource train_set(train_src, cfg.bev.grid);
+  const core_model::DatasetSampleSource val_set(val_src, cfg.bev.grid);
+  std::printf("train %s: %zu training samples (%s), %zu validation samples (%s)\n",
+              core_model::method_name(cfg.method).c_str(), train_set.size(), o.split.c_str(),
+              val_set.size(), o.val_split.c_str());
+  std::fflush(stdout);
+
+  core_model::CoreModel model(cfg);
+  const core_model::TrainResult r = core_model::train(model, train_set, val_set, cfg.train);
+
+  if (!out.parent_path().empty()) fs::create_directories(out.parent_path());
+  copy_into_place(r.best_checkpoint, out);
+  const fs::path stem = out.parent_path() / out.stem();
+  copy_into_place(work / "loss.csv", stem.string() + ".loss.csv");
+  copy_into_place(work / "loss.png", stem.string() + ".loss.png");
+  const auto& last = r.history.back();
+  std::printf(
+      "epochs %zu%s, best epoch %d val loss %.5f (last: train %.5f val %.5f, %.2f samples/s)\n",
+      r.history.size(), r.stopped_early ? " (stopped early)" : "", r.best_epoch, r.best_val_loss,
+      last.train_loss, last.val_loss, last.samples_per_s);
+  std::printf("-> %s\n", out.string().c_str());
+}
+
+}  // namespace
+
+void add_train_command(CLI::App& app) {
+  auto opts = std::make_shared<TrainOptions>();
+  auto* sub = app.add_subcommand("train", "Train a fusion method on a dataset (OPV2V layout)");
+  sub->add_option("--data", opts->data, "Dataset folder(s); repeat to train on several")
+      ->required();
+  sub->add_option("--method", opts->model.method,
+                  "none, early, late (trains the single-agent model), fcooper, core, core_norecon")
+      ->required();
+  sub->add_option("--out", opts->out, "Checkpoint file to write (best validation loss)")
+      ->required();
+  sub->add_option("--epochs", opts->epochs, "Epochs at most")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
+  sub->add_option("--patience", opts->patience, "Early stopping: epochs without improvement")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
+  sub->add_option("--split", opts->split, "Training split")->capture_default_str();
+  sub->add_option("--val-split", opts->val_split, "Validation split")->capture_default_str();
+  sub->add_option("--max-samples", opts->max_samples,
+                  "Train on an evenly strided subset of this many samples (0: all)");
+  sub->add_option("--max-val-samples", opts->max_val_samples,
+                  "Validate on an evenly strided subset of this many samples (0: all)");
+  sub->add_flag("--resume", opts->resume, "Continue from OUT.train/last.pt");
+  sub->add_flag("--quiet", opts->quiet, "No progress line");
+  add_model_options(*sub, opts->model, true);
+  sub->callback([opts, sub] { run_train(*opts, *sub); });
+}
+
+}  // namespace coopsim::cli
