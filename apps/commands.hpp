@@ -20,5 +20,6 @@ void add_server_command(CLI::App& app);
 void add_report_command(CLI::App& app);
 void add_run_command(CLI::App& app);
 void add_agent_command(CLI::App& app);
+void add_train_command(CLI::App& app);
 
 }  // namespace coopsim::cli

@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
   coopsim::cli::add_report_command(app);
   coopsim::cli::add_run_command(app);
   coopsim::cli::add_agent_command(app);
+  coopsim::cli::add_train_command(app);
 
   try {
     app.parse(argc, argv);  // subcommand callbacks run inside parse
