@@ -11,6 +11,7 @@
 
 #include "commands.hpp"
 #include "coopsim/agent/run.hpp"
+#include "default_weights.hpp"
 
 namespace coopsim::cli {
 
@@ -28,6 +29,7 @@ struct AgentArgs {
 };
 
 void agent_command(AgentArgs& a) {
+  a.config.weights = resolve_weights(a.config.weights, a.config.method);
   std::stringstream ss(a.cavs);
   for (std::string id; std::getline(ss, id, ',');)
     if (!id.empty()) a.config.hosted_cavs.push_back(id);
@@ -74,7 +76,8 @@ void add_agent_command(CLI::App& app) {
       ->check(CLI::IsMember({"drop", "lower_ratio"}));
   sub->add_option("--seed", c.seed, "run seed (as given to the bridge)");
   sub->add_option("--out", c.out_dir, "output directory")->capture_default_str();
-  sub->add_option("--weights", c.weights, "CORE checkpoint (default: seeded random init)");
+  sub->add_option("--weights", c.weights,
+                  "checkpoint (default: weights/<method>.pt if shipped; \"random\": untrained)");
   sub->add_option("--threads", c.threads, "worker threads")->capture_default_str();
   sub->add_option("--domain", c.domain_id, "DDS domain id (0..232)");
   sub->add_option("--domain-tag", c.domain_tag, "DDS discovery tag");

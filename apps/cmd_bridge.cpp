@@ -148,7 +148,8 @@ void run_bridge(const BridgeArgs& a) {
   write_summary(a.out, summary);
   std::printf(
       "bridge summary: steps %d, sim time %.1f s, vehicles seen %lld, max concurrent %lld, "
-      "collisions %lld, CAVs %lld, %.1f steps/s, TraCI %.2f s (incl. connect), stepping loop %.2f s%s\n",
+      "collisions %lld, CAVs %lld, %.1f steps/s, TraCI %.2f s (incl. connect), stepping loop %.2f "
+      "s%s\n",
       done, bridge.world().sim_time_s, static_cast<long long>(s.vehicles_seen),
       static_cast<long long>(s.max_concurrent), static_cast<long long>(s.collisions),
       static_cast<long long>(s.cavs), wall_s > 0.0 ? done / wall_s : 0.0, s.traci_time_s, wall_s,

@@ -10,6 +10,7 @@
 
 #include "commands.hpp"
 #include "coopsim/agent/run.hpp"
+#include "default_weights.hpp"
 
 namespace coopsim::cli {
 
@@ -79,7 +80,8 @@ void add_run_command(CLI::App& app) {
       ->check(CLI::IsMember({"drop", "lower_ratio"}));
   sub->add_option("--seed", c->seed, "run seed (SUMO, lidar noise, loss)");
   sub->add_option("--out", c->out_dir, "output directory")->capture_default_str();
-  sub->add_option("--weights", c->weights, "CORE checkpoint (default: seeded random init)");
+  sub->add_option("--weights", c->weights,
+                  "checkpoint (default: weights/<method>.pt if shipped; \"random\": untrained)");
   sub->add_option("--threads", c->threads, "worker threads (agents x torch)")
       ->capture_default_str();
   sub->add_flag("--open-loop", c->open_loop, "keep SUMO's control of the CAVs");
@@ -95,7 +97,10 @@ void add_run_command(CLI::App& app) {
                 "distributed: be the bridge + scorer; agents run in `coopsim agent` processes");
   sub->add_option("--agent-processes", c->agent_processes,
                   "distributed: wait for this many agent processes before stepping");
-  sub->callback([c] { run_command(*c); });
+  sub->callback([c] {
+    c->weights = resolve_weights(c->weights, c->method);
+    run_command(*c);
+  });
 }
 
 }  // namespace coopsim::cli

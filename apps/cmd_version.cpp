@@ -13,8 +13,8 @@ void add_version_command(CLI::App& app) {
   auto* sub = app.add_subcommand("version", "Print the coopsim version and library versions");
   sub->callback([] {
     std::cout << "coopsim " << COOPSIM_VERSION << "\n"
-              << "spdlog " << SPDLOG_VER_MAJOR << "." << SPDLOG_VER_MINOR << "."
-              << SPDLOG_VER_PATCH << "\n";
+              << "spdlog " << SPDLOG_VER_MAJOR << "." << SPDLOG_VER_MINOR << "." << SPDLOG_VER_PATCH
+              << "\n";
   });
 }
 

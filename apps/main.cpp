@@ -5,8 +5,8 @@
 #include <cstdio>
 #include <exception>
 
-#include "coopsim/common/error.hpp"
 #include "commands.hpp"
+#include "coopsim/common/error.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"coopsim: closed-loop cooperative perception (CORE) on SUMO traffic"};
