@@ -1,6 +1,6 @@
 #pragma once
 // Which checkpoint a run uses when --weights is not given: the shipped weights of the
-// method (weights/<method>.pt, `late` shares the single-agent `none` model), looked up
+// method (weights/<method>.pt; `late`'s is the single-agent model), looked up
 // in the working directory, then next to the source tree the binary was built from.
 // "random" asks for the seeded random init explicitly.
 #include <spdlog/spdlog.h>
@@ -13,7 +13,7 @@ namespace coopsim::cli {
 inline std::string resolve_weights(const std::string& given, const std::string& method) {
   if (given == "random") return "";
   if (!given.empty()) return given;
-  const std::string file = (method == "late" ? std::string("none") : method) + ".pt";
+  const std::string file = method + ".pt";
   for (const std::filesystem::path& dir :
        {std::filesystem::path("weights"), std::filesystem::path(COOPSIM_SOURCE_DIR) / "weights"}) {
     if (std::filesystem::exists(dir / file)) {
