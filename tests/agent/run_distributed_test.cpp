@@ -47,7 +47,10 @@ std::map<std::pair<int, std::string>, nlohmann::json> by_key(const std::string& 
 }
 
 std::vector<std::string> common_args(const std::string& domain, const std::string& tag) {
-  return {"--azimuth-steps", "180", "--threads", "1", "--domain", domain, "--domain-tag", tag};
+  // The in-process embedded run below uses the seeded random init (RunConfig default),
+  // so the agent processes must not pick up the shipped weights.
+  return {"--azimuth-steps", "180", "--threads", "1",     "--domain", domain,
+          "--domain-tag",    tag,   "--weights", "random"};
 }
 
 TEST(RunDistributed, BridgePlusAgentProcessesEqualTheEmbeddedRun) {
