@@ -36,14 +36,8 @@ json run_agent_process(const RunConfig& cfg, const std::atomic<bool>* stop) {
   if (cfg.hosted_cavs.empty()) throw UsageError("--cavs", "name the CAV ids this agent runs");
   const RunSetup setup = make_run_setup(cfg, static_cast<int>(cfg.hosted_cavs.size()));
   const fs::path out(cfg.out_dir);
-  std::error_code ec;
-  fs::create_directories(out, ec);
-  if (ec) throw Error(cfg.out_dir, "cannot create the output directory: " + ec.message());
-
-  comm::ParticipantConfig dds;
-  dds.domain_id = cfg.domain_id;
-  dds.domain_tag = cfg.domain_tag;
-  comm::Participant participant(dds);
+  create_output_dir(cfg.out_dir);
+  comm::Participant participant(participant_config(cfg));
   AgentHost host(setup.world, setup.lidar, setup.ctx, participant, cfg.threads,
                  setup.manifest.step_length_s);
   host.prepare(cfg.hosted_cavs);

@@ -113,14 +113,8 @@ json run_embedded(const RunConfig& cfg, const std::atomic<bool>* stop) {
   const AgentContext& ctx = setup.ctx;
   const sim_bridge::SegConfig& seg_config = setup.seg;
   const fs::path out(cfg.out_dir);
-  std::error_code ec;
-  fs::create_directories(out, ec);
-  if (ec) throw Error(cfg.out_dir, "cannot create the output directory: " + ec.message());
-
-  comm::ParticipantConfig dds;
-  dds.domain_id = cfg.domain_id;
-  dds.domain_tag = cfg.domain_tag;
-  comm::Participant participant(dds);
+  create_output_dir(cfg.out_dir);
+  comm::Participant participant(participant_config(cfg));
   LockstepBarrier lockstep(participant, cfg.ready_timeout_ms);
   comm::Inbox<comm::PerceptionMsg> perception_in(participant, {}, "scorer");
 

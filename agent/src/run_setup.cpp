@@ -1,5 +1,7 @@
 #include "run_setup.hpp"
 
+#include <filesystem>
+
 #include <algorithm>
 
 #include "coopsim/comm/connectivity_config.hpp"
@@ -38,6 +40,19 @@ RunSetup make_run_setup(const RunConfig& cfg, int agents_in_process) {
   const int parallel = std::max(1, std::min(cfg.threads, agents_in_process));
   ctx.torch_threads = std::max(1, cfg.threads / parallel);
   return s;
+}
+
+void create_output_dir(const std::string& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw Error(dir, "cannot create the output directory: " + ec.message());
+}
+
+comm::ParticipantConfig participant_config(const RunConfig& cfg) {
+  comm::ParticipantConfig dds;
+  dds.domain_id = cfg.domain_id;
+  dds.domain_tag = cfg.domain_tag;
+  return dds;
 }
 
 }  // namespace coopsim::agent

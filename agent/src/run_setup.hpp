@@ -8,6 +8,7 @@
 
 #include "coopsim/agent/agent_runtime.hpp"
 #include "coopsim/agent/run_config.hpp"
+#include "coopsim/comm/participant.hpp"
 #include "coopsim/raycast/lidar_config.hpp"
 #include "coopsim/sim_bridge/scenario_manifest.hpp"
 #include "coopsim/sim_bridge/seg_masks.hpp"
@@ -27,5 +28,10 @@ struct RunSetup {
 // `agents_in_process`: how many CAVs this process runs in parallel (torch threads =
 // threads / that, at least 1, so the cores are used once).
 RunSetup make_run_setup(const RunConfig& cfg, int agents_in_process);
+
+// The run's output folder, created (coopsim::Error naming it when that fails).
+void create_output_dir(const std::string& dir);
+// The DDS participant settings of a run (domain id and discovery tag from the CLI).
+comm::ParticipantConfig participant_config(const RunConfig& cfg);
 
 }  // namespace coopsim::agent
