@@ -49,3 +49,23 @@ function(coopsim_add_test_suite)
   gtest_discover_tests(${target} DISCOVERY_TIMEOUT 120
     PROPERTIES TIMEOUT ${ARG_TIMEOUT} LABELS ${ARG_NAME})
 endfunction()
+
+# coopsim_add_benchmark(NAME target SOURCES ... LIBS ...): one benchmark program, built
+# like the rest (warnings, COOPSIM_SOURCE_DIR for scenario paths).
+function(coopsim_add_benchmark)
+  cmake_parse_arguments(ARG "" "NAME" "SOURCES;LIBS" ${ARGN})
+  add_executable(${ARG_NAME} ${ARG_SOURCES})
+  target_compile_options(${ARG_NAME} PRIVATE ${COOPSIM_WARNINGS})
+  target_compile_definitions(${ARG_NAME} PRIVATE COOPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_link_libraries(${ARG_NAME} PRIVATE ${ARG_LIBS})
+endfunction()
+
+# coopsim_add_benchmarks(LIBS ...): bench_<name> for every *_bench.cpp in this folder.
+function(coopsim_add_benchmarks)
+  cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
+  file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
+  foreach(src ${srcs})
+    get_filename_component(name ${src} NAME_WE)
+    coopsim_add_benchmark(NAME bench_${name} SOURCES ${src} LIBS ${ARG_LIBS})
+  endforeach()
+endfunction()

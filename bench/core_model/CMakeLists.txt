@@ -1,3 +1,2 @@
-add_executable(bench_core_model stages_bench.cpp)
-target_compile_options(bench_core_model PRIVATE ${COOPSIM_WARNINGS})
-target_link_libraries(bench_core_model PRIVATE coopsim_core_model)
+# ms per agent per frame for each CORE stage.
+coopsim_add_benchmark(NAME bench_core_model SOURCES stages_bench.cpp LIBS coopsim_core_model)
