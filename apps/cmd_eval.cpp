@@ -21,6 +21,7 @@ namespace {
 struct EvalOptions {
   server::EvalConfig config;
   std::string method, weights, append_to, append_key;
+  std::string egos = "first";
   ModelOptions model;
   bool per_frame = false;
   double eval_range_m = 51.2, eval_radius_m = 0.0;
@@ -94,6 +95,12 @@ void add_eval_command(CLI::App& app) {
   sub->add_option("--png-frames", opts->config.png_frames, "BEV PNGs of the first N frames")
       ->check(CLI::Range(0, 100000))
       ->capture_default_str();
+  sub->add_option("--egos", opts->egos,
+                  "Evaluating CAVs: first (OpenCOOD's rule) or all (every CAV in turn)")
+      ->check(CLI::IsMember({"first", "all"}))
+      ->capture_default_str();
+  sub->add_option("--max-frames", opts->config.max_frames,
+                  "Score an evenly strided subset of this many frames (0: all)");
   sub->add_option("--seed", opts->perturb.seed, "gt-perturbed: random seed");
   sub->add_option("--drop-fraction", opts->perturb.drop_fraction,
                   "gt-perturbed: fraction of visible GT boxes dropped per frame")
@@ -108,6 +115,7 @@ void add_eval_command(CLI::App& app) {
       ->check(CLI::Range(0, 1000));
   sub->callback([opts, sub] {
     EvalOptions& o = *opts;
+    o.config.egos = o.egos == "all" ? server::EgoRule::kAll : server::EgoRule::kFirst;
     o.config.sorting = o.per_frame ? server::ApSorting::kPerFrame : server::ApSorting::kGlobal;
     o.config.area = o.eval_radius_m > 0.0 ? server::EvalArea::disc(o.eval_radius_m)
                                           : server::EvalArea::square(o.eval_range_m);

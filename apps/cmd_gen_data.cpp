@@ -38,6 +38,8 @@ void add_gen_data_command(CLI::App& app) {
   sub->add_option("--every", c->every_steps, "sample every K simulation steps")
       ->check(CLI::Range(1, agent::GenDataConfig::Limits::kMaxEvery));
   sub->add_option("--seed", c->seed, "SUMO and lidar noise seed (default: the manifest's)");
+  sub->add_option("--cav-rate", c->cav_rate,
+                  "CAV penetration rate in (0, 1], overrides the manifest's CAV list");
   sub->add_option("--gt-range", c->gt_range_m, "ground-truth radius around each CAV, m")
       ->check(CLI::Range(1e-3, agent::GenDataConfig::Limits::kMaxRangeM));
   sub->add_option("--mask-extent", c->mask_extent_m, "BEV mask square side, m (default 102.4)")

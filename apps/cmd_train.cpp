@@ -28,6 +28,8 @@ struct TrainOptions {
   int epochs = 20, patience = 3;
   bool resume = false, quiet = false;
   std::size_t max_samples = 0, max_val_samples = 0;
+  int max_partners = 7;
+  double comm_range_m = 70.0;
 };
 
 void copy_into_place(const fs::path& from, const fs::path& to) {
@@ -57,6 +59,8 @@ void run_train(const TrainOptions& o, const CLI::App& sub) {
   train_src.roots = o.data;
   train_src.split = o.split;
   train_src.max_samples = o.max_samples;
+  train_src.max_partners = o.max_partners;
+  train_src.comm_range_m = o.comm_range_m;
   core_model::DatasetSourceConfig val_src = train_src;
   val_src.split = o.val_split;
   val_src.max_samples = o.max_val_samples;
@@ -107,6 +111,13 @@ void add_train_command(CLI::App& app) {
                   "Train on an evenly strided subset of this many samples (0: all)");
   sub->add_option("--max-val-samples", opts->max_val_samples,
                   "Validate on an evenly strided subset of this many samples (0: all)");
+  sub->add_option("--max-partners", opts->max_partners,
+                  "Partners per training sample at most, nearest first (each costs an encode)")
+      ->check(CLI::Range(0, 64))
+      ->capture_default_str();
+  sub->add_option("--comm-range", opts->comm_range_m, "Partners within this range, m")
+      ->check(CLI::Range(1.0, 1000.0))
+      ->capture_default_str();
   sub->add_flag("--resume", opts->resume, "Continue from OUT.train/last.pt");
   sub->add_flag("--quiet", opts->quiet, "No progress line");
   add_model_options(*sub, opts->model, true);

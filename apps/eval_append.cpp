@@ -11,11 +11,11 @@ namespace coopsim::cli {
 
 namespace {
 
-nlohmann::json ap_at(const server::EvalSummary& s, const std::vector<double>& thresholds,
+nlohmann::json ap_at(const std::vector<server::ApResult>& ap, const std::vector<double>& thresholds,
                      double t) {
-  for (std::size_t k = 0; k < thresholds.size() && k < s.ap.size(); ++k)
+  for (std::size_t k = 0; k < thresholds.size() && k < ap.size(); ++k)
     if (std::abs(thresholds[k] - t) < 1e-9)
-      return s.ap[k].defined ? nlohmann::json(s.ap[k].value) : nlohmann::json(nullptr);
+      return ap[k].defined ? nlohmann::json(ap[k].value) : nlohmann::json(nullptr);
   throw Error("eval --append-to", "IoU threshold " + std::to_string(t) + " was not scored");
 }
 
@@ -39,8 +39,14 @@ void append_eval_summary(const std::string& path, const server::EvalSummary& s,
     if (!all.is_object()) throw Error(path, "--append-to: not a JSON object");
   }
   nlohmann::json m;
-  m["ap50"] = ap_at(s, thresholds, 0.5);
-  m["ap70"] = ap_at(s, thresholds, 0.7);
+  m["ap50"] = ap_at(s.ap, thresholds, 0.5);
+  m["ap70"] = ap_at(s.ap, thresholds, 0.7);
+  // The same frames split by partners heard, so fusion is judged where it can act.
+  for (const auto& [bucket, b] : s.by_partners) {
+    m["by_partners"][bucket] = {{"frames", b.frames},
+                                {"ap50", ap_at(b.ap, thresholds, 0.5)},
+                                {"ap70", ap_at(b.ap, thresholds, 0.7)}};
+  }
   m["iou_vehicle"] = iou_of(s, server::SegClass::kVehicle);
   m["iou_road"] = iou_of(s, server::SegClass::kRoad);
   m["iou_lane"] = iou_of(s, server::SegClass::kLane);

@@ -41,6 +41,8 @@ void GenDataConfig::validate() const {
   if (mask_size_px < 1 || mask_size_px > L::kMaxMaskPx)
     throw UsageError("--mask-size", "must be in [1, 4096] px");
   parse_vehicle_shape(vehicle_shape, "--vehicle-shape");
+  if (cav_rate && !(*cav_rate > 0.0 && *cav_rate <= 1.0))
+    throw UsageError("--cav-rate", "must be in (0, 1]");
 }
 
 std::string gen_config_json(const GenDataConfig& c, std::uint64_t seed,
@@ -59,6 +61,7 @@ std::string gen_config_json(const GenDataConfig& c, std::uint64_t seed,
         {"lane_width_m", c.mask_lane_width_m}}},
       {"lidar", nlohmann::json::parse(lidar_json)},
       {"vehicle_shape", c.vehicle_shape},
+      {"cav_rate", c.cav_rate ? nlohmann::json(*c.cav_rate) : nlohmann::json("manifest")},
       {"frame_numbering", "simulation step"},
       {"cav_id", "instance id: first-seen index of the SUMO vehicle id"},
   };
@@ -68,7 +71,11 @@ std::string gen_config_json(const GenDataConfig& c, std::uint64_t seed,
 GenDataStats generate_dataset(const GenDataConfig& config) {
   config.validate();
   const auto wall0 = Clock::now();
-  const sim_bridge::ScenarioManifest manifest = sim_bridge::load_scenario(config.scenario_path);
+  sim_bridge::ScenarioManifest manifest = sim_bridge::load_scenario(config.scenario_path);
+  if (config.cav_rate) {
+    manifest.cavs.mode = sim_bridge::CavMode::kRate;
+    manifest.cavs.rate = *config.cav_rate;
+  }
   YamlReader lidar_yaml(
       manifest.lidar,
       manifest.manifest_path.empty() ? config.scenario_path : manifest.manifest_path, "lidar");

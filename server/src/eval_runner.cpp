@@ -89,18 +89,31 @@ EvalSummary run_eval(const EvalConfig& cfg, EvalMethod& method) {
     const auto cavs = reader.cavs(cfg.split, scenario);
     if (cavs.empty()) continue;
     grids[scenario] = reader.protocol(cfg.split, scenario).mask_grid;
-    for (const int frame : reader.frames(cfg.split, scenario, cavs[0])) {
-      WorkItem w{scenario, cavs[0], {}, frame};
-      for (std::size_t k = 1; k < cavs.size(); ++k) {
-        if (dataset::is_frame_complete(cfg.data_dir, cfg.split, scenario, cavs[k], frame))
-          w.others.push_back(cavs[k]);
+    const std::size_t n_egos = cfg.egos == EgoRule::kAll ? cavs.size() : 1;
+    for (std::size_t e = 0; e < n_egos; ++e) {
+      for (const int frame : reader.frames(cfg.split, scenario, cavs[e])) {
+        WorkItem w{scenario, cavs[e], {}, frame};
+        for (std::size_t k = 0; k < cavs.size(); ++k) {
+          if (k != e &&
+              dataset::is_frame_complete(cfg.data_dir, cfg.split, scenario, cavs[k], frame))
+            w.others.push_back(cavs[k]);
+        }
+        work.push_back(w);
       }
-      work.push_back(w);
     }
+  }
+  if (cfg.max_frames > 0 && work.size() > cfg.max_frames) {
+    std::vector<WorkItem> strided;
+    for (std::size_t k = 0; k < cfg.max_frames; ++k)
+      strided.push_back(work[k * work.size() / cfg.max_frames]);
+    work = std::move(strided);
   }
   if (work.empty()) throw Error(split_dir.string(), "no complete frames to evaluate");
 
   DetectionAccumulator det(cfg.area, cfg.thresholds);
+  // The same frames split by partners in range: "0" (alone), "1+" (something to fuse).
+  std::map<std::string, DetectionAccumulator> det_by_partners;
+  std::map<std::string, std::size_t> frames_by_partners;
   SegIouAccumulator seg;
   ByteStats bytes;
   EvalSummary summary;
@@ -153,6 +166,16 @@ EvalSummary run_eval(const EvalConfig& cfg, EvalMethod& method) {
         throw Error("eval " + method.name() + " " + where, e.what());
       }
     }
+    std::size_t in_range = 0;
+    for (const auto& o : f.others) {
+      const double dx = o.lidar_pose.x_m - f.ego.lidar_pose.x_m,
+                   dy = o.lidar_pose.y_m - f.ego.lidar_pose.y_m;
+      if (dx * dx + dy * dy <= cfg.partner_range_m * cfg.partner_range_m) ++in_range;
+    }
+    const std::string bucket = in_range == 0 ? "0" : "1+";
+    det_by_partners.try_emplace(bucket, cfg.area, cfg.thresholds)
+        .first->second.add_frame(out.boxes, f.gt);
+    ++frames_by_partners[bucket];
     std::uint64_t frame_bytes = 0;
     for (const auto& m : out.messages) {
       bytes.add_message(m.link, static_cast<std::int64_t>(i), m.bytes);
@@ -163,6 +186,7 @@ EvalSummary run_eval(const EvalConfig& cfg, EvalMethod& method) {
                         {"frame", w.frame},
                         {"ego", w.ego},
                         {"partners", w.others.size()},
+                        {"partners_in_range", in_range},
                         {"predictions", counts.predictions},
                         {"gt_visible", counts.gt_visible},
                         {"gt_invisible", counts.gt_invisible},
@@ -193,7 +217,18 @@ EvalSummary run_eval(const EvalConfig& cfg, EvalMethod& method) {
   j["data"] = cfg.data_dir;
   j["split"] = cfg.split;
   j["frames"] = work.size();
-  j["ego_rule"] = "first CAV (numeric order) of each scenario";
+  j["ego_rule"] = cfg.egos == EgoRule::kAll ? "every CAV in turn"
+                                            : "first CAV (numeric order) of each scenario";
+  for (const auto& [bucket, acc] : det_by_partners) {
+    nlohmann::json b{{"frames", frames_by_partners[bucket]}};
+    EvalSummary::Bucket& sb = summary.by_partners[bucket];
+    sb.frames = frames_by_partners[bucket];
+    for (const double t : cfg.thresholds) {
+      sb.ap.push_back(acc.ap(t, cfg.sorting));
+      b["ap"][threshold_key(t)] = to_json(sb.ap.back());
+    }
+    j["ap_by_partners"][bucket] = b;
+  }
   j["eval_area"] = to_json(cfg.area);
   j["ap_sorting"] = cfg.sorting == ApSorting::kGlobal ? "global" : "per_frame";
   nlohmann::json curves;

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <set>
 
 #include "coopsim/common/error.hpp"
 #include "coopsim/dataset/synthetic.hpp"
@@ -92,5 +93,46 @@ TEST(EvalRunner, PluggedMethodGetsBytesAndApScored) {
     EXPECT_NE(std::string(e.what()).find("wrong-grid synthetic/000000"), std::string::npos)
         << e.what();
   }
+  fs::remove_all(root);
+}
+
+// Every CAV as the ego in turn, the strided subset, and the by-partners buckets.
+TEST(EvalRunner, AllEgosStridedSubsetAndPartnerBuckets) {
+  const fs::path root =
+      fs::temp_directory_path() / ("coopsim_eval_all_egos_" + std::to_string(::getpid()));
+  fs::remove_all(root);
+  dataset::SyntheticSpec spec;
+  spec.num_frames = 4;
+  dataset::write_synthetic_dataset((root / "data").string(), spec);
+  EvalConfig cfg;
+  cfg.data_dir = (root / "data").string();
+  cfg.out_dir = (root / "out").string();
+  cfg.png_frames = 0;
+  ShiftedMethod method;
+
+  cfg.egos = EgoRule::kAll;
+  cfg.partner_range_m = 1e6;  // every other CAV counts as in range
+  const EvalSummary all = run_eval(cfg, method);
+  EXPECT_EQ(all.frames, 4u * spec.num_cavs);
+  ASSERT_EQ(all.by_partners.count("1+"), 1u);
+  EXPECT_EQ(all.by_partners.count("0"), 0u);
+  EXPECT_EQ(all.by_partners.at("1+").frames, all.frames);
+  EXPECT_DOUBLE_EQ(all.by_partners.at("1+").ap[1].value, 1.0);
+  std::ifstream in(root / "out" / "eval.json");
+  const auto j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["ego_rule"], "every CAV in turn");
+  EXPECT_EQ(j["ap_by_partners"]["1+"]["frames"], all.frames);
+
+  cfg.partner_range_m = 1e-6;  // nobody is in range: every frame is alone
+  cfg.max_frames = 3;
+  const EvalSummary few = run_eval(cfg, method);
+  EXPECT_EQ(few.frames, 3u);
+  ASSERT_EQ(few.by_partners.count("0"), 1u);
+  EXPECT_EQ(few.by_partners.at("0").frames, 3u);
+  std::ifstream lines(root / "out" / "frames.jsonl");
+  std::string line;
+  std::set<std::int64_t> egos;
+  while (std::getline(lines, line)) egos.insert(nlohmann::json::parse(line)["ego"].get<int>());
+  EXPECT_EQ(egos.size(), 2u) << "the strided subset keeps both egos";
   fs::remove_all(root);
 }

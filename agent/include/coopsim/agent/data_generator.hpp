@@ -29,7 +29,11 @@ struct GenDataConfig {
   int max_frames = 0;   // sampled steps with CAVs to produce; 0 = to the scenario's end
   int every_steps = 5;  // sample every K simulation steps (K = 5: 2 Hz at 0.1 s)
   std::optional<std::uint64_t> seed;  // SUMO --seed and lidar noise; default: manifest
-  double gt_range_m = 120.0;          // ground-truth radius around each CAV
+  // Overrides the manifest's CAV selection with a penetration rate in (0, 1] (seeded
+  // by vehicle id, so it is the same set every run): training data wants more CAVs
+  // near each other than a scenario's few named ones, or fusion has little to learn.
+  std::optional<double> cav_rate;
+  double gt_range_m = 120.0;  // ground-truth radius around each CAV
   // The BEV mask grid: by default the model's input grid (BevGrid{}: 256 px over
   // 102.4 m), so the segmentation head trains on the grid it sees.
   double mask_extent_m = 102.4;

@@ -1,8 +1,14 @@
 #pragma once
 // Offline scoring of a method on a dataset split (`coopsim eval`).
 //
-// Protocol (OpenCOOD's): in each scenario the first CAV in numeric order is the ego;
-// every complete frame of the ego is one evaluation frame. The GT is the union, by
+// Protocol (OpenCOOD's, the default): in each scenario the first CAV in numeric order
+// is the ego; every complete frame of the ego is one evaluation frame. EgoRule::kAll
+// makes every CAV the ego in turn (every complete CAV-frame is an evaluation frame):
+// with CAVs that drive apart, the first CAV alone meets few partners, and fusion is
+// only measured where there is someone to fuse with. AP is also reported per bucket of
+// partners in range (other CAVs within partner_range_m of the ego, the model methods'
+// rule: "0" and "1+"), the same buckets for every method, so the gain of fusion is
+// visible where it can exist. The GT is the union, by
 // vehicle id, of the vehicles listed by the ego and by every other CAV with that frame
 // complete (the ego itself excluded), in the ego's lidar frame; a box is visible when
 // any record gives it visible_points != 0. Boxes are scored by DetectionAccumulator,
@@ -13,6 +19,7 @@
 // then eval.json (summary), pr_curves.json (precision/recall per threshold) and
 // bev_<scenario>_<frame>.png for the first png_frames frames (GT green, invisible GT
 // grey, predictions red, evaluation area blue, over the GT road/lane masks).
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -24,6 +31,8 @@
 
 namespace coopsim::server {
 
+enum class EgoRule { kFirst, kAll };
+
 struct EvalConfig {
   std::string data_dir;
   std::string split = "test";
@@ -32,12 +41,22 @@ struct EvalConfig {
   ApSorting sorting = ApSorting::kGlobal;
   std::vector<double> thresholds = {0.3, 0.5, 0.7};
   int png_frames = 2;  // >= 0
+  EgoRule egos = EgoRule::kFirst;
+  double partner_range_m = 70.0;  // for the by-partners buckets only
+  // 0: every evaluation frame; else an evenly strided subset of this many (deterministic).
+  std::size_t max_frames = 0;
 };
 
 struct EvalSummary {
   std::size_t frames = 0;
   std::vector<ApResult> ap;  // [threshold], the configured sorting
   SegIouResult seg[kNumSegClasses];
+  // Per bucket of partners in range ("0", "1+"): frames and AP per threshold.
+  struct Bucket {
+    std::size_t frames = 0;
+    std::vector<ApResult> ap;
+  };
+  std::map<std::string, Bucket> by_partners;
   std::optional<StatsSummary> bytes_per_message;  // empty when the method sent nothing
   std::string eval_json_path;
   std::vector<std::string> png_paths;
