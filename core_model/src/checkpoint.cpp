@@ -55,10 +55,19 @@ std::string load_checkpoint(CoreModel::Impl& m, const std::string& path) {
                           std::to_string(meta.value("format_version", -1)) + ", this build reads " +
                           std::to_string(kCheckpointFormatVersion));
   const nlohmann::json want = nlohmann::json::parse(shape_json(m.config));
+  // `late` is not a network of its own: it runs the single-agent network of `none` on
+  // every CAV and exchanges boxes, so either method's checkpoint serves the other
+  // (one training instead of two identical ones).
+  const auto network_of = [](const nlohmann::json& method) {
+    return method == "late" ? nlohmann::json("none") : method;
+  };
   std::string diff;
   for (auto it = want.begin(); it != want.end(); ++it) {
     const auto have = meta["shape"].find(it.key());
-    if (have == meta["shape"].end() || *have != it.value())
+    const bool same =
+        have != meta["shape"].end() &&
+        (it.key() == "method" ? network_of(*have) == network_of(it.value()) : *have == it.value());
+    if (!same)
       diff += " " + it.key() + " (checkpoint " +
               (have == meta["shape"].end() ? std::string("absent") : have->dump()) + ", config " +
               it.value().dump() + ");";

@@ -163,4 +163,16 @@ TEST(Model, CheckpointRoundTripAndRefusal) {
   CoreModel other(small_config(Method::kFCooper));
   EXPECT_THROW(other.load(path), Error);
   EXPECT_THROW(a.load(dir + "/missing.pt"), Error);
+
+  // late runs none's single-agent network: a none checkpoint loads into late (and back),
+  // while a fusion method's checkpoint still does not.
+  CoreModel single(small_config(Method::kNone));
+  single.save(path);
+  CoreModel late(small_config(Method::kLate));
+  late.load(path);
+  EXPECT_TRUE(torch::equal(single.encode(cloud, Pose{}).features->features,
+                           late.encode(cloud, Pose{}).features->features));
+  late.save(path);
+  single.load(path);
+  EXPECT_THROW(other.load(path), Error);
 }
