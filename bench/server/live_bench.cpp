@@ -1,5 +1,6 @@
 // Live scoring cost per step, side by side: LiveScorer::ingest() after 100 / 1000 /
-// 3000 steps, AP refreshed every step or every 10th (AP re-sorts all predictions), the
+// 3000 steps, AP refreshed every step or every 10th (a refresh merges the new
+// predictions into each touched bucket's sorted list and walks it: live_ap.hpp), the
 // replay of a stored run (resume), and
 // the store's one-transaction-per-step append (WAL, synchronous=NORMAL) on a temp file.
 // Frames: 7 CAVs, 20 GT boxes and 25 predictions each.
@@ -47,6 +48,8 @@ void BM_LiveIngestAfterSteps(benchmark::State& state) {
   LiveScorer scorer(static_cast<int>(state.range(1)));
   std::int64_t step = 0;
   for (; step < state.range(0); ++step) scorer.replay(busy_step(step, rng));
+  // The one-time refresh after a replay (resume pays it once) is not the per-step cost.
+  scorer.refresh();
   std::vector<StepRecord> next;
   for (int i = 0; i < 64; ++i) next.push_back(busy_step(step + i, rng));
   std::size_t i = 0;
@@ -63,6 +66,7 @@ BENCHMARK(BM_LiveIngestAfterSteps)
     ->Args({100, 1})
     ->Args({1000, 1})
     ->Args({1000, 10})
+    ->Args({3000, 1})
     ->Args({3000, 10})
     ->Unit(benchmark::kMillisecond);
 

@@ -78,37 +78,44 @@ DetectionAccumulator::DetectionAccumulator(EvalArea area, std::vector<double> th
     throw Error("DetectionAccumulator", "negative evaluation area");
 }
 
-FrameCounts DetectionAccumulator::add_frame(const std::vector<BevBox>& preds,
-                                            const std::vector<GtBox>& gts) {
+AreaMatch match_in_area(const std::vector<BevBox>& preds, const std::vector<GtBox>& gts,
+                        const EvalArea& area, const std::vector<double>& thresholds) {
   std::vector<BevBox> p;
   std::vector<GtBox> g;
   for (const auto& b : preds) {
     if (!std::isfinite(b.x_m) || !std::isfinite(b.y_m) || !std::isfinite(b.score))
       throw Error("DetectionAccumulator::add_frame", "prediction with a non-finite value");
-    if (area_.contains(b.x_m, b.y_m)) p.push_back(b);
+    if (area.contains(b.x_m, b.y_m)) p.push_back(b);
   }
-  std::size_t visible = 0;
+  AreaMatch m;
   for (const auto& b : gts) {
-    if (!area_.contains(b.box.x_m, b.box.y_m)) continue;
+    if (!area.contains(b.box.x_m, b.box.y_m)) continue;
     g.push_back(b);
-    visible += b.visible ? 1 : 0;
+    (b.visible ? m.gt_visible : m.gt_invisible) += 1;
   }
+  for (const auto& b : p) m.scores.push_back(b.score);
+  for (const double t : thresholds) m.outcome.push_back(match_frame(p, g, t));
+  return m;
+}
+
+FrameCounts DetectionAccumulator::add_frame(const std::vector<BevBox>& preds,
+                                            const std::vector<GtBox>& gts) {
+  const AreaMatch m = match_in_area(preds, gts, area_, thresholds_);
   FrameCounts counts;
-  counts.predictions = p.size();
-  counts.gt_visible = visible;
-  counts.gt_invisible = g.size() - visible;
+  counts.predictions = m.scores.size();
+  counts.gt_visible = m.gt_visible;
+  counts.gt_invisible = m.gt_invisible;
   for (std::size_t t = 0; t < thresholds_.size(); ++t) {
-    const auto outcome = match_frame(p, g, thresholds_[t]);
     std::size_t n[3] = {0, 0, 0};  // indexed by MatchOutcome
-    for (std::size_t i = 0; i < p.size(); ++i) {
-      scored_[t].push_back({p[i].score, frames_, outcome[i]});
-      ++n[static_cast<int>(outcome[i])];
+    for (std::size_t i = 0; i < m.scores.size(); ++i) {
+      scored_[t].push_back({m.scores[i], frames_, m.outcome[t][i]});
+      ++n[static_cast<int>(m.outcome[t][i])];
     }
     counts.tp.push_back(n[static_cast<int>(MatchOutcome::kTruePositive)]);
     counts.fp.push_back(n[static_cast<int>(MatchOutcome::kFalsePositive)]);
     counts.ignored.push_back(n[static_cast<int>(MatchOutcome::kIgnored)]);
   }
-  gt_per_frame_.push_back(visible);
+  gt_per_frame_.push_back(m.gt_visible);
   ++frames_;
   return counts;
 }

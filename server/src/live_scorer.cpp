@@ -6,6 +6,7 @@
 #include "coopsim/common/error.hpp"
 #include "coopsim/server/ap_accumulator.hpp"
 #include "coopsim/server/comm_stats.hpp"
+#include "coopsim/server/live_ap.hpp"
 #include "live_scorer_png.hpp"
 
 namespace coopsim::server {
@@ -22,7 +23,7 @@ struct SegSums {
 };
 
 struct Bucket {
-  DetectionAccumulator det{EvalArea{}, {0.5, 0.7}};
+  IncrementalAp det{{0.5, 0.7}};
   SegSums seg;
   std::uint64_t cav_steps = 0, messages = 0, drops = 0, bytes = 0, partners = 0;
 };
@@ -112,9 +113,11 @@ StepMetrics LiveScorer::add(const StepRecord& r, bool score) {
     for (const auto& [reason, n] : c.drops) s.drops[reason] += n, cav_drops += n;
     for (const auto& [stage, ms] : c.timings_ms) s.timings[stage].add(ms);
     s.partners.add(c.condition.partners_heard);
+    // Matched once per CAV-step; every bucket it lands in only appends the outcomes.
+    const AreaMatch match = match_in_area(c.boxes, c.gt, EvalArea{}, {0.5, 0.7});
     for (const BucketKey& key : buckets_of(c.condition)) {
       Bucket& b = s.buckets[key];
-      b.det.add_frame(c.boxes, c.gt);
+      b.det.add(match);
       if (c.has_seg) b.seg.add(c.seg);
       b.cav_steps += 1;
       b.messages += c.sent.size(), b.bytes += cav_bytes, b.drops += cav_drops;
@@ -130,8 +133,9 @@ StepMetrics LiveScorer::add(const StepRecord& r, bool score) {
   m.bytes_out = step_bytes;
   m.kb_per_message = m.messages ? step_bytes / 1000.0 / m.messages : 0.0;
   m.partners_mean = r.cavs.empty() ? 0.0 : static_cast<double>(partners) / r.cavs.size();
-  // AP re-sorts every prediction so far: only every ap_every_steps-th step (and never
-  // while replaying); rows in between carry the last refresh's scores.
+  // AP rows every ap_every_steps-th step (never while replaying); rows in between carry
+  // the last refresh's scores. A refresh merges the new predictions into each touched
+  // bucket's sorted list and walks it once (live_ap.hpp).
   if (score && ++s.since_refresh >= static_cast<std::uint64_t>(s.ap_every_steps)) refresh();
   m.ap50 = s.last_scores.ap50, m.ap70 = s.last_scores.ap70;
   m.iou_vehicle = s.last_scores.iou_vehicle, m.iou_road = s.last_scores.iou_road;

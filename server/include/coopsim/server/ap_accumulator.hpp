@@ -71,6 +71,17 @@ std::vector<MatchOutcome> match_frame(const std::vector<BevBox>& preds,
 // VOC 2010 all-point interpolated AP of a recall/precision sequence (recall ascending).
 double voc_ap(const std::vector<double>& recall, const std::vector<double>& precision);
 
+// One frame matched at every threshold after the area filter: what add_frame() and the
+// live server's IncrementalAp (live_ap.hpp) both build on, so both match alike.
+// Throws coopsim::Error on a prediction with a non-finite position or score.
+struct AreaMatch {
+  std::vector<double> scores;                      // predictions in the area, input order
+  std::vector<std::vector<MatchOutcome>> outcome;  // [threshold][prediction]
+  std::size_t gt_visible = 0, gt_invisible = 0;
+};
+AreaMatch match_in_area(const std::vector<BevBox>& preds, const std::vector<GtBox>& gts,
+                        const EvalArea& area, const std::vector<double>& thresholds);
+
 // What add_frame() decided for one frame (after the area filter), per threshold.
 struct FrameCounts {
   std::size_t predictions = 0, gt_visible = 0, gt_invisible = 0;

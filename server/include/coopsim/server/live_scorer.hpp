@@ -3,14 +3,15 @@
 // connectivity bucket (bucket.hpp), bytes per message and per link, partners, drops by
 // reason, per-stage timings and safety. Single-threaded: the owner serialises calls.
 //
-// Cost (bench_server_live, 7 CAVs x 25 boxes per step, loaded 2-core box, CPU time):
-// each CAV-step is matched once per bucket it lands in (6), and a refresh re-sorts
-// every prediction of every touched bucket: ~0.57 s after 1000 steps, so AP/IoU
-// columns and bucket rows are refreshed every `ap_every_steps`-th ingest() (1: every
-// step, exact, what tests use; `coopsim server --ap-every`, default 50), rows in
-// between carry the last refresh's values, and refresh() makes everything exact
-// (finish, resume). A cheaper design (match once per CAV-step, per-bucket score
-// histograms) is future work.
+// Cost: each CAV-step is matched once (match_in_area) and its outcomes appended to the
+// buckets it lands in (6); a refresh merges the new predictions into each touched
+// bucket's sorted (score, TP) list and walks it once (live_ap.hpp), exact, no
+// re-matching. bench_server_live (7 CAVs x 25 boxes per step, loaded 2-core box): an
+// ingest with refresh ~15 ms after 1000 steps, ~45 ms after 3000 (was 0.54 s / 2.2 s
+// when every refresh re-sorted all predictions). AP/IoU columns and bucket rows are
+// refreshed every `ap_every_steps`-th ingest() (1: every step, `coopsim server
+// --ap-every` default); rows in between carry the last refresh's values, and refresh()
+// makes everything exact (finish, resume).
 #include <cstdint>
 #include <map>
 #include <memory>
