@@ -65,6 +65,9 @@ void to_c(const WorldMsg& m, coopsim_dds_World& c, Scratch& s) {
                                              v.is_cav});
   }
   borrow(c.vehicles, s.vehicles);
+  c.scenario = borrow(m.scenario);
+  c.method = borrow(m.method);
+  c.seed = m.seed;
 }
 
 void from_c(const coopsim_dds_World& c, WorldMsg& m) {
@@ -77,6 +80,9 @@ void from_c(const coopsim_dds_World& c, WorldMsg& m) {
     m.vehicles.push_back(VehicleState{str(v.id), str(v.type), pose_cpp(v.pose), v.speed_mps,
                                       v.length_m, v.width_m, v.height_m, v.is_cav});
   }
+  m.scenario = str(c.scenario);
+  m.method = str(c.method);
+  m.seed = c.seed;
 }
 
 void to_c(const FeatureMsg& m, coopsim_dds_Features& c, Scratch&) {
@@ -137,6 +143,10 @@ void to_c(const PerceptionMsg& m, coopsim_dds_Perception& c, Scratch& s) {
   for (const auto& t : m.timings)
     s.timings.push_back(coopsim_dds_StageTiming{borrow(t.stage), t.ms});
   borrow(c.timings, s.timings);
+  c.sensor_pose = pose_c(m.sensor_pose);
+  s.strings2.clear();
+  for (const auto& id : m.visible_ids) s.strings2.push_back(borrow(id));
+  borrow(c.visible_ids, s.strings2);
 }
 
 void from_c(const coopsim_dds_Perception& c, PerceptionMsg& m) {
@@ -159,6 +169,10 @@ void from_c(const coopsim_dds_Perception& c, PerceptionMsg& m) {
   for (uint32_t i = 0; i < c.timings._length; ++i) {
     m.timings.push_back(StageTiming{str(c.timings._buffer[i].stage), c.timings._buffer[i].ms});
   }
+  m.sensor_pose = pose_cpp(c.sensor_pose);
+  m.visible_ids.clear();
+  for (uint32_t i = 0; i < c.visible_ids._length; ++i)
+    m.visible_ids.push_back(str(c.visible_ids._buffer[i]));
 }
 
 void to_c(const ControlMsg& m, coopsim_dds_Control& c, Scratch&) {

@@ -14,7 +14,7 @@ struct Scratch {
   std::vector<coopsim_dds_Vehicle> vehicles;
   std::vector<coopsim_dds_Box> boxes;
   std::vector<coopsim_dds_SegClass> seg;
-  std::vector<char*> strings;
+  std::vector<char*> strings, strings2;
   std::vector<coopsim_dds_StageTiming> timings;
 };
 

@@ -162,6 +162,7 @@ Result validate(const WorldMsg& m, const ValidationContext& ctx, const Validatio
   // The world drives the step: only an older-than-window world is suspicious.
   if (m.step < ctx.current_step - l.max_age_steps) return DropReason::stale_step;
   if (!std::isfinite(m.sim_time_s)) return DropReason::non_finite;
+  if (m.scenario.size() > kMaxIdChars || m.method.size() > kMaxIdChars) return DropReason::bad_id;
   for (const auto& v : m.vehicles) {
     if (bad_id(v.id)) return DropReason::bad_id;
     if (!finite_pose(v.pose) || !std::isfinite(v.speed_mps) || !std::isfinite(v.length_m) ||
@@ -185,6 +186,10 @@ Result validate(const PerceptionMsg& m, const ValidationContext& ctx, const Vali
   }
   for (const auto& t : m.timings) {
     if (!std::isfinite(t.ms)) return DropReason::non_finite;
+  }
+  if (!finite_pose(m.sensor_pose)) return DropReason::non_finite;
+  for (const auto& id : m.visible_ids) {
+    if (bad_id(id)) return DropReason::bad_id;
   }
   return std::nullopt;
 }

@@ -17,6 +17,7 @@ size_t wire_bytes(const WorldMsg& m) {
   CdrSize s;
   s.prim(8).prim(8).prim(4);
   for (const auto& v : m.vehicles) s.str(v.id).str(v.type).pose().prim(8, 4).prim(1);
+  s.str(m.scenario).str(m.method).prim(8);
   return s.bytes();
 }
 
@@ -29,6 +30,8 @@ size_t wire_bytes(const PerceptionMsg& m) {
   for (const auto& p : m.partners_used) s.str(p);
   s.prim(8, 2).prim(4);
   for (const auto& t : m.timings) s.str(t.stage).prim(8);
+  s.pose().prim(4);
+  for (const auto& id : m.visible_ids) s.str(id);
   return s.bytes();
 }
 

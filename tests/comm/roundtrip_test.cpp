@@ -50,7 +50,13 @@ TEST(CommRoundTrip, World) {
   sent.sim_time_s = 7.7;
   sent.vehicles.push_back({"veh_0", "passenger", {1, 2, 3, 0.5, 0.01}, 13.9, 4.5, 1.8, 1.5, true});
   sent.vehicles.push_back({"bus_12", "bus", {-100.25, 40, 0, -3.0, 0}, 8.0, 12, 2.5, 3.2, false});
+  sent.scenario = "urban_grid";
+  sent.method = "fcooper";
+  sent.seed = 1234567890123ull;
   const WorldMsg got = round_trip(a, b, sent);
+  EXPECT_EQ(got.scenario, "urban_grid");
+  EXPECT_EQ(got.method, "fcooper");
+  EXPECT_EQ(got.seed, 1234567890123ull);
   EXPECT_EQ(got.step, 77);
   EXPECT_EQ(got.sim_time_s, 7.7);
   ASSERT_EQ(got.vehicles.size(), 2u);
@@ -79,7 +85,11 @@ TEST(CommRoundTrip, PerceptionControlReady) {
   p.bytes_in = 123456789012ull;
   p.bytes_out = 42;
   p.timings = {{"lidar", 3.5}, {"encoder", 20.25}};
+  p.sensor_pose = {10.5, -3, 1.9, 0.25, 0};
+  p.visible_ids = {"veh_3", "cav_2"};
   const PerceptionMsg g = round_trip(a, b, p);
+  expect_pose_eq(g.sensor_pose, p.sensor_pose);
+  EXPECT_EQ(g.visible_ids, p.visible_ids);
   EXPECT_EQ(g.agent, p.agent);
   EXPECT_EQ(g.step, p.step);
   ASSERT_EQ(g.boxes.size(), 2u);

@@ -63,11 +63,18 @@ TEST(CommWireSize, MatchesCycloneSerializer) {
   WorldMsg w;
   w.vehicles = {{"v1", "car", {}, 1, 4, 2, 1.5, true}, {"veh_22", "bus", {}, 1, 12, 2, 3, false}};
   EXPECT_EQ(serialized_size(118, w), wire_bytes(w));
+  w.scenario = "urban_grid";  // the run fields (3 chars of padding after "core")
+  w.method = "core";
+  w.seed = 7;
+  EXPECT_EQ(serialized_size(118, w), wire_bytes(w));
   PerceptionMsg p;
   p.agent = "cav_1";
   p.boxes.resize(3);
   p.segmentation = {{1, 2, 2, {1, 3}}};
   p.partners_used = {"a", "bcd"};
   p.timings = {{"lidar", 1.0}};
+  EXPECT_EQ(serialized_size(119, p), wire_bytes(p));
+  p.visible_ids = {"veh_1", "cav_22", "x"};  // the scorer's fields
+  p.sensor_pose = {1, 2, 3, 0.5, 0};
   EXPECT_EQ(serialized_size(119, p), wire_bytes(p));
 }

@@ -22,11 +22,14 @@ struct VehicleState {
   bool is_cav = false;
 };
 
-// coopsim_world
+// coopsim_world. scenario / method / seed describe the run, so a server that only
+// listens to the domain can name what it records (empty / 0 when the bridge does not know).
 struct WorldMsg {
   int64_t step = 0;
   double sim_time_s = 0.0;
   std::vector<VehicleState> vehicles;
+  std::string scenario, method;
+  uint64_t seed = 0;
 };
 
 enum class Quantization : uint8_t { fp16 = 0, int8 = 1 };
@@ -79,6 +82,11 @@ struct PerceptionMsg {
   std::vector<std::string> partners_used;
   uint64_t bytes_in = 0, bytes_out = 0;
   std::vector<StageTiming> timings;
+  // The scorer's inputs that only the agent knows: the lidar pose the boxes are relative
+  // to, and the vehicles its own lidar hit this step (a GT vehicle counts as visible when
+  // any CAV's lidar hit it: the union over the step's perception messages).
+  WirePose sensor_pose;
+  std::vector<std::string> visible_ids;
 };
 
 // coopsim_control
