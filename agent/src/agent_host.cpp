@@ -42,9 +42,14 @@ void AgentHost::cast(const sim_bridge::WorldState& w, HostStep& s) {
     requests.push_back({v->box, raycast::sweep_seed(ctx_.seed, ids_.id_of(v->id), w.step)});
   caster_.cast(scene_, requests, s.clouds);
   s.visible.clear();
-  for (const PointCloud& c : s.clouds)
-    for (std::int32_t inst : c.instance)
-      if (const std::string* id = ids_.sumo_id(inst)) s.visible.insert(*id);
+  s.visible_by_cav.assign(s.clouds.size(), {});
+  for (size_t i = 0; i < s.clouds.size(); ++i) {
+    std::set<std::string> own;
+    for (std::int32_t inst : s.clouds[i].instance)
+      if (const std::string* id = ids_.sumo_id(inst)) own.insert(*id);
+    s.visible.insert(own.begin(), own.end());
+    s.visible_by_cav[i].assign(own.begin(), own.end());
+  }
   s.raycast_ms = ms_since(t0);
 }
 
@@ -72,6 +77,7 @@ void AgentHost::run(const sim_bridge::WorldState& w, const std::set<std::string>
     in.front_offset_m = 0.5 * v->box.length_m - lidar_.mount_x_m;
     in.cloud = &s.clouds[i];
     in.cavs = all_cavs;
+    in.visible_ids = s.visible_by_cav[i];
   }
   s.results.assign(order.size(), AgentStepResult{});
   const int n = static_cast<int>(order.size());

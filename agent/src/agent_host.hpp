@@ -23,11 +23,12 @@
 namespace coopsim::agent {
 
 struct HostStep {
-  std::vector<const sim_bridge::VehicleState*> cavs;  // hosted CAVs present this step
-  std::vector<PointCloud> clouds;                     // [cav]
-  std::vector<AgentStepInput> inputs;                 // [cav]
-  std::vector<AgentStepResult> results;               // [cav]
-  std::set<std::string> visible;                      // vehicles any cloud hit
+  std::vector<const sim_bridge::VehicleState*> cavs;     // hosted CAVs present this step
+  std::vector<PointCloud> clouds;                        // [cav]
+  std::vector<AgentStepInput> inputs;                    // [cav]
+  std::vector<AgentStepResult> results;                  // [cav]
+  std::set<std::string> visible;                         // vehicles any cloud hit
+  std::vector<std::vector<std::string>> visible_by_cav;  // [cav] vehicles its cloud hit
   double raycast_ms = 0.0;
 };
 

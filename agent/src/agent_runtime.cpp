@@ -268,6 +268,8 @@ AgentStepResult CavAgent::collaborate(const AgentStepInput& in) {
   pm.bytes_in = r.bytes_in;
   pm.bytes_out = r.bytes_out;
   for (const auto& [stage, ms] : r.timings_ms) pm.timings.push_back(comm::StageTiming{stage, ms});
+  pm.sensor_pose = to_wire(in.sensor_pose);
+  pm.visible_ids = in.visible_ids;
   perception_out_.write(pm);
   control_out_.write(comm::ControlMsg{id_, in.step, r.plan.speed_mps});
   ready_out_.write(comm::ReadyMsg{id_, in.step});

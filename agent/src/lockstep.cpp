@@ -29,8 +29,8 @@ bool LockstepBarrier::wait_for_agents(std::uint32_t n, int timeout_ms) {
   return world_out_.wait_for_readers(n, std::chrono::milliseconds(timeout_ms));
 }
 
-void LockstepBarrier::publish_world(const sim_bridge::WorldState& w) {
-  world_out_.write(to_world_msg(w));
+void LockstepBarrier::publish_world(const comm::WorldMsg& w) {
+  world_out_.write(w);
 }
 
 std::vector<std::string> LockstepBarrier::wait_ready(std::int64_t step,

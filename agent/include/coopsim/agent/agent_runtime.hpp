@@ -43,6 +43,9 @@ struct AgentStepInput {
   double speed_mps = 0.0, target_speed_mps = 13.89, front_offset_m = 2.0;
   const PointCloud* cloud = nullptr;
   std::set<std::string> cavs;  // live CAVs of this step (known senders)
+  // Vehicles this CAV's own lidar hit: sent with the perception, so a server that only
+  // hears the domain applies the scorer's visibility rule (union over the step's CAVs).
+  std::vector<std::string> visible_ids;
 };
 
 struct LinkRecord {

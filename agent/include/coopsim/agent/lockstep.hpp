@@ -23,7 +23,7 @@ class LockstepBarrier {
 
   // Waits until `n` readers (agent processes) subscribed to coopsim_world.
   bool wait_for_agents(std::uint32_t n, int timeout_ms);
-  void publish_world(const sim_bridge::WorldState& w);
+  void publish_world(const comm::WorldMsg& w);  // to_world_msg() plus the run fields
   // The agents of `expected` that did not report ready for `step` in time.
   std::vector<std::string> wait_ready(std::int64_t step, const std::set<std::string>& expected);
   // The valid control messages of `step` from `agents` (last one per agent wins).
