@@ -1,6 +1,7 @@
 // `coopsim server`: the scoring server on its own: run store + HTTP API + dashboard.
-// Runs until SIGINT/SIGTERM. Ingestion is over POST /api/... when --allow-writes is
-// given (the DDS adapter is wired by `coopsim run` / a later --domain option).
+// Runs until SIGINT/SIGTERM. Ingestion: with --domain ID it listens to the world and
+// perception topics of that DDS domain (one run per bridge run, server/dds_ingest.hpp);
+// over POST /api/... when --allow-writes is given.
 #include <signal.h>
 
 #include <atomic>
@@ -8,10 +9,13 @@
 #include <csignal>
 
 #include <cstdio>
+#include <memory>
+#include <optional>
 #include <thread>
 
 #include "commands.hpp"
 #include "coopsim/common/error.hpp"
+#include "coopsim/server/dds_ingest.hpp"
 #include "coopsim/server/http_server.hpp"
 #include "coopsim/server/live_scorer_runs.hpp"
 
@@ -23,8 +27,13 @@ struct ServerArgs {
   std::string http = "127.0.0.1:8080";
   std::string db = "coopsim_runs.db";
   bool allow_writes = false;
-  int ap_every_steps =
-      50;  // bench_server_live: a refresh after 3000 steps of 7 CAVs costs ~1.6 s CPU
+  // bench_server_live: with the incremental AP a refresh after 3000 steps of 7 CAVs
+  // costs a few ms, so every step by default.
+  int ap_every_steps = 1;
+  std::optional<std::uint32_t> domain;  // listen to this DDS domain
+  std::string domain_tag;
+  int step_deadline_ms = 3000;
+  double run_idle_s = 10.0;
 };
 
 volatile std::sig_atomic_t g_stop_signal = 0;
@@ -45,8 +54,22 @@ void run_server(const ServerArgs& a) {
   server::LiveRuns runs(a.db, a.ap_every_steps);
   server::HttpServer http(runs, options);
   const int port = http.bind();
-  std::printf("coopsim server: http://%s:%d/ (db %s, writes %s)\n", options.host.c_str(), port,
-              a.db.c_str(), a.allow_writes ? "allowed" : "off");
+  std::unique_ptr<server::DdsIngest> dds;
+  if (a.domain) {
+    server::DdsIngestOptions o;
+    o.dds.domain_id = *a.domain;
+    o.dds.domain_tag = a.domain_tag;
+    o.step_deadline_ms = a.step_deadline_ms;
+    o.run_idle_s = a.run_idle_s;
+    dds = std::make_unique<server::DdsIngest>(runs, o);
+    dds->start();
+  }
+  std::printf("coopsim server: http://%s:%d/ (db %s, writes %s, dds %s)\n", options.host.c_str(),
+              port, a.db.c_str(), a.allow_writes ? "allowed" : "off",
+              a.domain ? ("domain " + std::to_string(*a.domain) +
+                          (a.domain_tag.empty() ? "" : " tag " + a.domain_tag))
+                             .c_str()
+                       : "off");
   std::fflush(stdout);
   std::atomic<bool> served{false};
   std::thread waiter([&] {
@@ -58,6 +81,18 @@ void run_server(const ServerArgs& a) {
   http.serve();
   served = true;  // serve() also returns if the listener fails: let the waiter finish
   waiter.join();
+  if (dds) {
+    dds->stop();  // scores what is pending and finishes the live run
+    const server::DdsIngestStats st = dds->stats();
+    std::printf(
+        "coopsim server: dds: %llu runs, %llu steps, %llu worlds, %llu perceptions, "
+        "%llu late, dropped %llu world + %llu perception samples\n",
+        static_cast<unsigned long long>(st.runs), static_cast<unsigned long long>(st.steps),
+        static_cast<unsigned long long>(st.worlds), static_cast<unsigned long long>(st.perceptions),
+        static_cast<unsigned long long>(st.late_perceptions),
+        static_cast<unsigned long long>(st.world_drops.total()),
+        static_cast<unsigned long long>(st.perception_drops.total()));
+  }
 }
 
 }  // namespace
@@ -72,10 +107,25 @@ void add_server_command(CLI::App& app) {
   sub->add_flag("--allow-writes", args->allow_writes,
                 "Enable the POST endpoints (create runs, ingest steps, finish, resume)");
   sub->add_option("--ap-every", args->ap_every_steps,
-                  "Refresh the live AP/bucket rows every N steps (AP re-sorts all predictions "
-                  "so far; finish and resume are always exact)")
+                  "Refresh the live AP/bucket rows every N steps (a refresh merges the new "
+                  "predictions and walks each touched bucket once; finish and resume are "
+                  "always exact)")
       ->capture_default_str()
       ->check(CLI::Range(1, 100000));
+  sub->add_option("--domain", args->domain,
+                  "Listen to the world and perception topics of this DDS domain (0..232): "
+                  "one stored run per bridge run")
+      ->check(CLI::Range(0, 232));
+  sub->add_option("--domain-tag", args->domain_tag,
+                  "DDS discovery tag of the run to listen to (as `coopsim run --domain-tag`)");
+  sub->add_option("--step-deadline-ms", args->step_deadline_ms,
+                  "Score a step with the perceptions that came this long after its world")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 600000));
+  sub->add_option("--run-idle-s", args->run_idle_s,
+                  "Finish a DDS run when no world arrived for this long")
+      ->capture_default_str()
+      ->check(CLI::Range(0.1, 86400.0));
   sub->callback([args] { run_server(*args); });
 }
 

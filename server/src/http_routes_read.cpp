@@ -64,6 +64,14 @@ void install_read_routes(httplib::Server& http, LiveRuns& runs) {
     if (!parse_run_id(req.matches[1], res, id) || !find_run(runs, id, res, store)) return;
     json j = to_json(*store->run(id));
     j["live"] = runs.is_live(id);
+    // The run's headline scores: its all/all bucket row (as of the last refresh).
+    for (const BucketMetrics& b : store->buckets(id)) {
+      if (b.key.dimension != "all") continue;
+      j["ap50"] = b.ap50, j["ap70"] = b.ap70;
+      j["ap50_defined"] = b.ap50_defined, j["ap70_defined"] = b.ap70_defined;
+      j["num_gt"] = b.num_gt;
+      j["cav_steps"] = b.cav_steps;
+    }
     send_json(res, 200, j.dump());
   });
   http.Get(R"(/api/runs/([^/]+)/metrics)",

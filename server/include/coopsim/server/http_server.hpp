@@ -3,7 +3,8 @@
 //
 //   GET  /                              the dashboard (HTML+JS+CSS in the binary)
 //   GET  /api/runs                      {"runs": [run, ...]} newest first
-//   GET  /api/runs/<id>                 run: scenario, method, status, steps, totals
+//   GET  /api/runs/<id>                 run: scenario, method, status, steps, totals, and
+//                                       ap50/ap70 (+ _defined, num_gt) of its all/all row
 //   GET  /api/runs/<id>/metrics?from=&to=   {"run_id", "metrics": [step rows]}
 //   GET  /api/runs/<id>/buckets         {"run_id", "buckets": {dimension: [rows]}}
 //   GET  /api/runs/<id>/frame.png       the latest BEV frame (GT vs predicted, first CAV)

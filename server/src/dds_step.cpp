@@ -1,0 +1,96 @@
+// assemble_step(): the conversion from the wire (comm/ messages) to the server's
+// StepRecord, with the same ground-truth rule as the embedded run's scorer
+// (agent/src/run_scoring.cpp): every other vehicle of the world as a box in the CAV's
+// sensor frame, z at the box centre above the sensor, visible when a lidar hit it.
+#include <algorithm>
+#include <map>
+
+#include <nlohmann/json.hpp>
+
+#include "coopsim/common/bev_grid.hpp"
+#include "coopsim/server/dds_ingest.hpp"
+
+namespace coopsim::server {
+
+namespace {
+
+Pose pose_of(const comm::WirePose& p) {
+  Pose out;
+  out.x_m = p.x_m, out.y_m = p.y_m, out.z_m = p.z_m;
+  out.yaw_rad = p.yaw_rad, out.pitch_rad = p.pitch_rad;
+  return out;
+}
+
+BevBox ego_box(const comm::VehicleState& v, const Pose& sensor) {
+  const Vec2 c = world_to_ego(sensor, v.pose.x_m, v.pose.y_m);
+  BevBox b;
+  b.x_m = c.x;
+  b.y_m = c.y;
+  b.z_m = v.pose.z_m + 0.5 * v.height_m - sensor.z_m;
+  b.length_m = v.length_m;
+  b.width_m = v.width_m;
+  b.height_m = v.height_m;
+  b.yaw_rad = wrap_angle_rad(v.pose.yaw_rad - sensor.yaw_rad);
+  return b;
+}
+
+BevBox box_of(const comm::WireBox& w) {
+  BevBox b;
+  b.x_m = w.x_m, b.y_m = w.y_m, b.z_m = w.z_m;
+  b.length_m = w.l_m, b.width_m = w.w_m, b.height_m = w.h_m;
+  b.yaw_rad = w.yaw_rad;
+  b.score = w.score;
+  return b;
+}
+
+}  // namespace
+
+StepRecord assemble_step(const comm::WorldMsg& world,
+                         const std::vector<comm::PerceptionMsg>& perceptions,
+                         const std::set<std::string>* visible) {
+  std::set<std::string> hit;
+  if (!visible) {
+    for (const auto& p : perceptions) hit.insert(p.visible_ids.begin(), p.visible_ids.end());
+    visible = &hit;
+  }
+  std::map<std::string, const comm::VehicleState*> by_id;
+  for (const auto& v : world.vehicles) by_id[v.id] = &v;
+  std::map<std::string, const comm::PerceptionMsg*> by_agent;  // agent-id order
+  for (const auto& p : perceptions)
+    if (by_id.count(p.agent)) by_agent[p.agent] = &p;
+
+  StepRecord r;
+  r.step = world.step;
+  r.sim_time_s = world.sim_time_s;
+  for (const auto& [agent, p] : by_agent) {
+    CavStep c;
+    c.cav_id = agent;
+    c.pose = pose_of(by_id.at(agent)->pose);
+    const Pose sensor = pose_of(p->sensor_pose);
+    for (const auto& v : world.vehicles) {
+      if (v.id == agent) continue;
+      c.gt.push_back(GtBox{ego_box(v, sensor), visible->count(v.id) != 0});
+    }
+    for (const auto& b : p->boxes) c.boxes.push_back(box_of(b));
+    c.partners_used = p->partners_used;
+    c.condition.partners_heard = static_cast<int>(p->partners_used.size());
+    c.bytes_in = p->bytes_in;
+    c.bytes_out = p->bytes_out;
+    // Features are one broadcast sample per step on DDS: one message of bytes_out.
+    if (p->bytes_out > 0) c.sent.push_back(WireMessage{"all", p->bytes_out});
+    for (const auto& t : p->timings) c.timings_ms[t.stage] = t.ms;
+    r.cavs.push_back(std::move(c));
+  }
+  return r;
+}
+
+RunInfo run_info_of(const comm::WorldMsg& world, const std::string& source) {
+  RunInfo info;
+  info.scenario = world.scenario.empty() ? "unknown" : world.scenario;
+  info.method = world.method.empty() ? "unknown" : world.method;
+  info.config_json =
+      nlohmann::json{{"seed", world.seed}, {"first_step", world.step}, {"source", source}}.dump();
+  return info;
+}
+
+}  // namespace coopsim::server
