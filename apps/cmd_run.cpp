@@ -97,6 +97,11 @@ void add_run_command(CLI::App& app) {
                 "distributed: be the bridge + scorer; agents run in `coopsim agent` processes");
   sub->add_option("--agent-processes", c->agent_processes,
                   "distributed: wait for this many agent processes before stepping");
+  sub->add_option("--db", c->live_db,
+                  "live scoring: record the run in this SQLite run store as it goes");
+  sub->add_option(
+      "--http", c->live_http,
+      "live scoring: serve the API + dashboard on HOST:PORT while running (needs --db)");
   sub->callback([c] {
     c->weights = resolve_weights(c->weights, c->method);
     run_command(*c);

@@ -31,6 +31,8 @@ void RunConfig::check() const {
     throw UsageError("--agent-processes", "must be in [0, 64]");
   if (!(idle_timeout_s > 0.0) || idle_timeout_s > 3600.0)
     throw UsageError("--idle-timeout-s", "must be in (0, 3600]");
+  if (!live_http.empty() && live_db.empty())
+    throw UsageError("--http", "the live server needs a run store: give --db FILE too");
   planner.validate();
 }
 

@@ -34,6 +34,7 @@
 #include "coopsim/sim_bridge/scenario_manifest.hpp"
 #include "coopsim/sim_bridge/sim_bridge.hpp"
 #include "run_bev_png.hpp"
+#include "run_live.hpp"
 #include "run_scoring.hpp"
 #include "run_setup.hpp"
 #include "run_world_glue.hpp"
@@ -117,6 +118,7 @@ json run_embedded(const RunConfig& cfg, const std::atomic<bool>* stop) {
   comm::Participant participant(participant_config(cfg));
   LockstepBarrier lockstep(participant, cfg.ready_timeout_ms);
   comm::Inbox<comm::PerceptionMsg> perception_in(participant, {}, "scorer");
+  RunLive live(cfg, manifest.name, seed);  // before SUMO: a bad --http fails early
 
   sim_bridge::SimBridgeOptions bopts;
   bopts.seed = seed;
@@ -151,7 +153,11 @@ json run_embedded(const RunConfig& cfg, const std::atomic<bool>* stop) {
       const sim_bridge::WorldState& w = bridge.step();
       if (bridge.ended()) break;
       sim_time_s = w.sim_time_s;
-      lockstep.publish_world(w);
+      comm::WorldMsg world_msg = to_world_msg(w);
+      world_msg.scenario = manifest.name;  // so a `coopsim server --domain` can name the run
+      world_msg.method = cfg.method;
+      world_msg.seed = seed;
+      lockstep.publish_world(world_msg);
 
       // Every CAV's lidar in one parallel cast, then the agents (unless they run in
       // other processes: then this is the bridge and scorer of a distributed run).
@@ -208,11 +214,13 @@ json run_embedded(const RunConfig& cfg, const std::atomic<bool>* stop) {
           perception_in.wait(std::chrono::milliseconds(20));
         }
       }
+      std::map<std::string, server::SegCounts> seg_counts;
       for (const auto& [agent_id, pm] : this_step) {
         auto s = slot.find(pm.agent);
         const size_t i = s->second;
         const AgentStepResult* r = i < results.size() ? &results[i] : nullptr;
-        json line = scorer.add(pm, inputs[i].sensor_pose, w, visible);
+        json line = scorer.add(pm, inputs[i].sensor_pose, w, visible,
+                               live.on() ? &seg_counts[pm.agent] : nullptr);
         line["step"] = w.step;
         line["agent"] = pm.agent;
         line["partners_used"] = pm.partners_used;
@@ -249,6 +257,15 @@ json run_embedded(const RunConfig& cfg, const std::atomic<bool>* stop) {
         }
       }
       scorer.add_safety(w, manifest.step_length_s, cfg.planner.corridor_half_width_m);
+      if (live.on()) {
+        LiveStepExtras extras;
+        extras.step_s = manifest.step_length_s;
+        extras.wall_time_s = ms_since(t_step) / 1000.0;
+        extras.collisions = static_cast<int>(w.collisions.size());
+        extras.loss_p = conn.loss.p;
+        extras.latency_steps = static_cast<int>(conn.latency_steps);
+        live.add_step(world_msg, this_step, visible, seg_counts, extras);
+      }
 
       // Connectivity and timings of the step.
       json links = json::array();
@@ -356,6 +373,8 @@ json run_embedded(const RunConfig& cfg, const std::atomic<bool>* stop) {
   summary["ended_by_sumo"] = bridge.ended();
   summary["bridge_collisions"] = bridge.stats().collisions;
   if (!error.empty()) summary["error"] = error;
+  if (live.on())
+    live.finish(!error.empty() ? "failed" : (stop && stop->load()) ? "interrupted" : "done");
   try {
     bridge.close();
   } catch (const std::exception& e) {

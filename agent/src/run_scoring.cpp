@@ -46,7 +46,8 @@ RunScorer::RunScorer(const sim_bridge::StaticWorld& world, const sim_bridge::Seg
 
 nlohmann::json RunScorer::add(const comm::PerceptionMsg& msg, const Pose& sensor,
                               const sim_bridge::WorldState& world,
-                              const std::set<std::string>& visible_ids) {
+                              const std::set<std::string>& visible_ids,
+                              server::SegCounts* seg_counts) {
   const std::vector<BevBox> preds = from_wire(msg.boxes);
   const server::FrameCounts fc =
       det_.add_frame(preds, ground_truth(world, msg.agent, sensor, visible_ids));
@@ -77,6 +78,10 @@ nlohmann::json RunScorer::add(const comm::PerceptionMsg& msg, const Pose& sensor
       uni += (pred[i] || mask->cells[i]) ? 1 : 0;
     }
     seg[server::seg_class_name(cls)] = uni ? static_cast<double>(inter) / uni : 0.0;
+    if (seg_counts) {
+      seg_counts->intersection_px[static_cast<int>(cls)] = inter;
+      seg_counts->union_px[static_cast<int>(cls)] = uni;
+    }
   }
   return {{"predictions", fc.predictions},
           {"gt_visible", fc.gt_visible},

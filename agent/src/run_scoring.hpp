@@ -19,6 +19,7 @@
 #include "coopsim/comm/messages.hpp"
 #include "coopsim/server/ap_accumulator.hpp"
 #include "coopsim/server/seg_iou.hpp"
+#include "coopsim/server/step_record.hpp"
 #include "coopsim/sim_bridge/seg_masks.hpp"
 #include "coopsim/sim_bridge/world_state.hpp"
 
@@ -33,9 +34,12 @@ class RunScorer {
  public:
   RunScorer(const sim_bridge::StaticWorld& world, const sim_bridge::SegConfig& seg);
 
-  // Scores one perception message (boxes and RLE masks) of CAV `msg.agent`.
+  // Scores one perception message (boxes and RLE masks) of CAV `msg.agent`; `seg`
+  // (optional) receives the masks' |pred AND gt| / |pred OR gt| per class for the live
+  // server's StepRecord.
   nlohmann::json add(const comm::PerceptionMsg& msg, const Pose& sensor,
-                     const sim_bridge::WorldState& world, const std::set<std::string>& visible_ids);
+                     const sim_bridge::WorldState& world, const std::set<std::string>& visible_ids,
+                     server::SegCounts* seg = nullptr);
   // Safety record of one step; `speeds` are the CAVs' speeds this step.
   void add_safety(const sim_bridge::WorldState& world, double step_s, double corridor_half_width_m);
 

@@ -34,6 +34,10 @@ struct RunConfig {
   int ready_timeout_ms = 2000;       // lockstep barrier: a slower agent is reported
   int png_frames = 3;                // BEV pictures written (steps spread over the run)
   bool progress = true;
+  // Live scoring in this process (the server core): a SQLite run store (`--db`) fed
+  // every step, and the HTTP API + dashboard over it (`--http HOST:PORT`, needs --db).
+  // Empty: off (the run writes only its folder, as before).
+  std::string live_db, live_http;
   // Distributed mode: this process is only the bridge and the scorer; the CAV agents
   // run in `coopsim agent` processes on the same DDS domain (lockstep over coopsim_ready).
   bool external_agents = false;
