@@ -27,8 +27,8 @@ struct ServerArgs {
   std::string http = "127.0.0.1:8080";
   std::string db = "coopsim_runs.db";
   bool allow_writes = false;
-  // bench_server_live: with the incremental AP a refresh after 3000 steps of 7 CAVs
-  // costs a few ms, so every step by default.
+  // bench_server_live: with the incremental AP an ingest + refresh after 3000 steps of
+  // 7 CAVs costs ~44 ms CPU (was ~2 s), so every step by default.
   int ap_every_steps = 1;
   std::optional<std::uint32_t> domain;  // listen to this DDS domain
   std::string domain_tag;

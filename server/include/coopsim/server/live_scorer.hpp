@@ -6,9 +6,9 @@
 // Cost: each CAV-step is matched once (match_in_area) and its outcomes appended to the
 // buckets it lands in (6); a refresh merges the new predictions into each touched
 // bucket's sorted (score, TP) list and walks it once (live_ap.hpp), exact, no
-// re-matching. bench_server_live (7 CAVs x 25 boxes per step, loaded 2-core box): an
-// ingest with refresh ~15 ms after 1000 steps, ~45 ms after 3000 (was 0.54 s / 2.2 s
-// when every refresh re-sorted all predictions). AP/IoU columns and bucket rows are
+// re-matching. bench_server_live (7 CAVs x 25 boxes per step, load ~7 on 2 cores, CPU
+// time): an ingest with refresh ~18 ms after 1000 steps, ~44 ms after 3000 (0.67 s /
+// 2.0 s when every refresh re-sorted all predictions). AP/IoU columns and bucket rows are
 // refreshed every `ap_every_steps`-th ingest() (1: every step, `coopsim server
 // --ap-every` default); rows in between carry the last refresh's values, and refresh()
 // makes everything exact (finish, resume).
