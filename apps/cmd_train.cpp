@@ -26,7 +26,7 @@ struct TrainOptions {
   std::vector<std::string> data;
   std::string out, split = "train", val_split = "val";
   int epochs = 20, patience = 3;
-  bool resume = false, quiet = false;
+  bool resume = false, quiet = false, gt_partners_only = false;
   std::size_t max_samples = 0, max_val_samples = 0;
   int max_partners = 7;
   double comm_range_m = 70.0;
@@ -61,6 +61,7 @@ void run_train(const TrainOptions& o, const CLI::App& sub) {
   train_src.max_samples = o.max_samples;
   train_src.max_partners = o.max_partners;
   train_src.comm_range_m = o.comm_range_m;
+  train_src.gt_partners_only = o.gt_partners_only;
   core_model::DatasetSourceConfig val_src = train_src;
   val_src.split = o.val_split;
   val_src.max_samples = o.max_val_samples;
@@ -118,6 +119,8 @@ void add_train_command(CLI::App& app) {
   sub->add_option("--comm-range", opts->comm_range_m, "Partners within this range, m")
       ->check(CLI::Range(1.0, 1000.0))
       ->capture_default_str();
+  sub->add_flag("--gt-partners-only", opts->gt_partners_only,
+                "Targets: vehicles seen by the ego or its partners (eval's rule), not by any CAV");
   sub->add_flag("--resume", opts->resume, "Continue from OUT.train/last.pt");
   sub->add_flag("--quiet", opts->quiet, "No progress line");
   add_model_options(*sub, opts->model, true);

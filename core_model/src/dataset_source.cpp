@@ -125,14 +125,18 @@ TrainingSample DatasetSampleSource::sample(std::size_t index) const {
 
   TrainingSample s;
   s.ego_pose = ego.lidar_pose;
-  for (const std::size_t k :
-       select_partners(s.ego_pose, other_poses, config_.comm_range_m, config_.max_partners)) {
+  const std::vector<std::size_t> partners =
+      select_partners(s.ego_pose, other_poses, config_.comm_range_m, config_.max_partners);
+  for (const std::size_t k : partners) {
     s.partner_clouds.push_back(dataset::read_pcd(
         dataset::frame_file(root, split, it.scenario, it.others[k], it.frame, ".pcd")));
     s.partner_poses.push_back(other_poses[k]);
   }
 
-  // GT: the scorer's union rule (server/eval_runner.cpp), restricted to the BEV grid.
+  // GT: the union rule of the scorer (server/eval_runner.cpp), restricted to the BEV
+  // grid, over every other CAV of the frame, or with gt_partners_only over the ego's
+  // partners alone: a vehicle only a CAV out of range saw is then not a target, since
+  // no input of the sample shows it (the scorer's rule; OpenCOOD drops such CAVs too).
   std::map<std::int64_t, std::pair<BevBox, bool>> by_id;
   auto add = [&](const dataset::FrameRecord& r) {
     for (const auto& o : r.objects) {
@@ -145,7 +149,11 @@ TrainingSample DatasetSampleSource::sample(std::size_t index) const {
     }
   };
   add(ego);
-  for (const auto& r : others) add(r);
+  if (config_.gt_partners_only) {
+    for (const std::size_t k : partners) add(others[k]);
+  } else {
+    for (const auto& r : others) add(r);
+  }
   for (const auto& [id, box_visible] : by_id) {
     int row = 0, col = 0;
     if (box_visible.second &&

@@ -2,6 +2,8 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -36,8 +38,33 @@ bool has_masks(const std::string& root, const std::string& split, const std::str
   return true;
 }
 
-// The GT union of all CAV records of a frame, in the ego's lidar frame.
-std::vector<GtBox> union_gt(const EvalFrame& f, const EvalArea& area) {
+// Indices into f.others of the CAVs in the ego's scene: within range_m (2D), nearest
+// first, at most max_partners (core_model's select_partners rule, restated here
+// because server does not link the model).
+std::vector<std::size_t> scene_partners(const EvalFrame& f, double range_m, int max_partners) {
+  std::vector<std::pair<double, std::size_t>> by_distance;
+  for (std::size_t k = 0; k < f.others.size(); ++k) {
+    const double dx = f.others[k].lidar_pose.x_m - f.ego.lidar_pose.x_m,
+                 dy = f.others[k].lidar_pose.y_m - f.ego.lidar_pose.y_m;
+    const double d = std::sqrt(dx * dx + dy * dy);
+    if (d <= range_m) by_distance.push_back({d, k});
+  }
+  std::stable_sort(by_distance.begin(), by_distance.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<std::size_t> out;
+  for (const auto& [d, k] : by_distance) {
+    if (static_cast<int>(out.size()) >= max_partners) break;
+    out.push_back(k);
+  }
+  return out;
+}
+
+// The GT union of the ego's record and its scene partners' records, in the ego's lidar
+// frame. A vehicle seen only by a CAV out of range stays as the ego lists it (usually
+// invisible, so ignored): no method can know of it (OpenCOOD drops CAVs beyond the
+// communication range from the ego's scene in the same way).
+std::vector<GtBox> union_gt(const EvalFrame& f, const EvalArea& area,
+                            const std::vector<std::size_t>& partners) {
   std::map<std::int64_t, GtBox> by_id;
   auto add = [&](const dataset::FrameRecord& r) {
     for (const auto& o : r.objects) {
@@ -51,7 +78,7 @@ std::vector<GtBox> union_gt(const EvalFrame& f, const EvalArea& area) {
     }
   };
   add(f.ego);
-  for (const auto& r : f.others) add(r);
+  for (const std::size_t k : partners) add(f.others[k]);
   std::vector<GtBox> out;
   for (const auto& [id, g] : by_id) {
     if (area.contains(g.box.x_m, g.box.y_m)) out.push_back(g);
@@ -134,7 +161,9 @@ EvalSummary run_eval(const EvalConfig& cfg, EvalMethod& method) {
     for (const auto cav : w.others)
       f.others.push_back(
           reader.load_frame(cfg.split, w.scenario, cav, w.frame, method.needs_clouds()));
-    f.gt = union_gt(f, cfg.area);
+    const std::vector<std::size_t> partners =
+        scene_partners(f, cfg.partner_range_m, cfg.max_partners);
+    f.gt = union_gt(f, cfg.area, partners);
     f.has_gt_masks = has_masks(cfg.data_dir, cfg.split, w.scenario, w.ego, w.frame);
     if (f.has_gt_masks) {
       f.gt_masks = reader.load_masks(cfg.split, w.scenario, w.ego, w.frame);
@@ -166,12 +195,7 @@ EvalSummary run_eval(const EvalConfig& cfg, EvalMethod& method) {
         throw Error("eval " + method.name() + " " + where, e.what());
       }
     }
-    std::size_t in_range = 0;
-    for (const auto& o : f.others) {
-      const double dx = o.lidar_pose.x_m - f.ego.lidar_pose.x_m,
-                   dy = o.lidar_pose.y_m - f.ego.lidar_pose.y_m;
-      if (dx * dx + dy * dy <= cfg.partner_range_m * cfg.partner_range_m) ++in_range;
-    }
+    const std::size_t in_range = partners.size();
     const std::string bucket = in_range == 0 ? "0" : "1+";
     det_by_partners.try_emplace(bucket, cfg.area, cfg.thresholds)
         .first->second.add_frame(out.boxes, f.gt);

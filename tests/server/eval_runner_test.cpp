@@ -123,6 +123,16 @@ TEST(EvalRunner, AllEgosStridedSubsetAndPartnerBuckets) {
   EXPECT_EQ(j["ego_rule"], "every CAV in turn");
   EXPECT_EQ(j["ap_by_partners"]["1+"]["frames"], all.frames);
 
+  const auto visible_gt = [&] {
+    std::ifstream frames(root / "out" / "frames.jsonl");
+    std::string row;
+    long long n = 0;
+    while (std::getline(frames, row))
+      n += nlohmann::json::parse(row)["gt_visible"].get<long long>();
+    return n;
+  };
+  const long long visible_with_partners = visible_gt();
+
   cfg.partner_range_m = 1e-6;  // nobody is in range: every frame is alone
   cfg.max_frames = 3;
   const EvalSummary few = run_eval(cfg, method);
@@ -134,5 +144,9 @@ TEST(EvalRunner, AllEgosStridedSubsetAndPartnerBuckets) {
   std::set<std::int64_t> egos;
   while (std::getline(lines, line)) egos.insert(nlohmann::json::parse(line)["ego"].get<int>());
   EXPECT_EQ(egos.size(), 2u) << "the strided subset keeps both egos";
+  // Alone, only the ego's own sightings are GT: never more than with its partners.
+  cfg.max_frames = 0;
+  run_eval(cfg, method);
+  EXPECT_LE(visible_gt(), visible_with_partners);
   fs::remove_all(root);
 }

@@ -9,7 +9,8 @@
 //                          comm_range_m of e's (2D), at most max_partners, nearest
 //                          first (select_partners; `coopsim eval` uses the same rule);
 //   gt_boxes               the union by vehicle id over e's record and every other
-//                          CAV's record of frame f (e itself excluded), in e's lidar
+//                          CAV's record of frame f (or, with gt_partners_only, the
+//                          partners' records only; e itself excluded), in e's lidar
 //                          frame, centre inside the BEV grid, and - by the same rule
 //                          as the scorer - only boxes some record counts as visible
 //                          (visible_points != 0). The scorer ignores invisible boxes,
@@ -40,6 +41,9 @@ struct DatasetSourceConfig {
   // 0: every sample; else an evenly strided subset of this many over all roots and
   // scenarios (deterministic, so every scenario stays represented).
   std::size_t max_samples = 0;
+  // GT union over the partners only (the scorer's rule) instead of every other CAV of
+  // the frame (what the shipped weights were trained with).
+  bool gt_partners_only = false;
 };
 
 // Indices into `candidates` of the partners of an ego at `ego`: within range_m (2D

@@ -2,15 +2,16 @@
 // Offline scoring of a method on a dataset split (`coopsim eval`).
 //
 // Protocol (OpenCOOD's, the default): in each scenario the first CAV in numeric order
-// is the ego; every complete frame of the ego is one evaluation frame. EgoRule::kAll
-// makes every CAV the ego in turn (every complete CAV-frame is an evaluation frame):
+// is the ego; every complete frame of the ego is one evaluation frame. The ego's scene
+// is the ego and the CAVs within partner_range_m (at most max_partners, nearest first).
+// EgoRule::kAll makes every CAV the ego in turn (every complete CAV-frame is an evaluation frame):
 // with CAVs that drive apart, the first CAV alone meets few partners, and fusion is
 // only measured where there is someone to fuse with. AP is also reported per bucket of
 // partners in range (other CAVs within partner_range_m of the ego, the model methods'
 // rule: "0" and "1+"), the same buckets for every method, so the gain of fusion is
 // visible where it can exist. The GT is the union, by
-// vehicle id, of the vehicles listed by the ego and by every other CAV with that frame
-// complete (the ego itself excluded), in the ego's lidar frame; a box is visible when
+// vehicle id, of the vehicles listed by the ego and by the CAVs of its scene (the ego
+// itself excluded), in the ego's lidar frame; a box is visible when
 // any record gives it visible_points != 0. Boxes are scored by DetectionAccumulator,
 // masks by SegIouAccumulator (when the dataset has masks and the method returns them),
 // messages by ByteStats.
@@ -42,7 +43,11 @@ struct EvalConfig {
   std::vector<double> thresholds = {0.3, 0.5, 0.7};
   int png_frames = 2;  // >= 0
   EgoRule egos = EgoRule::kFirst;
-  double partner_range_m = 70.0;  // for the by-partners buckets only
+  // The ego's scene: the CAVs within partner_range_m, nearest first, at most
+  // max_partners (the model methods' partner rule). Their records join the GT union
+  // and they make the by-partners buckets.
+  double partner_range_m = 70.0;
+  int max_partners = 7;
   // 0: every evaluation frame; else an evenly strided subset of this many (deterministic).
   std::size_t max_frames = 0;
 };
