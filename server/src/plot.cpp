@@ -4,8 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "coopsim/common/bitmap_font.hpp"
 #include "coopsim/common/error.hpp"
-#include "plot_font.hpp"
 
 namespace coopsim::server {
 

@@ -1,9 +1,9 @@
-#include "plot_font.hpp"
+#include "coopsim/common/bitmap_font.hpp"
 
 #include <cctype>
 #include <map>
 
-namespace coopsim::server {
+namespace coopsim {
 
 namespace {
 
@@ -94,4 +94,4 @@ int text_width(const std::string& text, int scale) {
   return text.empty() ? 0 : static_cast<int>(text.size()) * (kGlyphW + 1) * scale - scale;
 }
 
-}  // namespace coopsim::server
+}  // namespace coopsim

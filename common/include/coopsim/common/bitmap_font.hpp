@@ -1,13 +1,13 @@
 #pragma once
-// A tiny built-in 5 x 7 bitmap font for plot labels (upper case; lower case is drawn as
-// upper case). Unknown characters draw as a hollow box, so a missing glyph is visible.
+// A tiny built-in 5 x 7 bitmap font for plot labels and BEV legends (upper case; lower case is
+// drawn as upper case). Unknown characters draw as a hollow box, so a missing glyph is visible.
 #include <array>
 #include <cstdint>
 #include <string>
 
 #include "coopsim/common/image.hpp"
 
-namespace coopsim::server {
+namespace coopsim {
 
 constexpr int kGlyphW = 5, kGlyphH = 7;
 
@@ -17,4 +17,4 @@ void draw_text(Image& img, int x, int y, const std::string& text, int scale,
 // Width in px of `text` at `scale` (one blank column between glyphs).
 int text_width(const std::string& text, int scale);
 
-}  // namespace coopsim::server
+}  // namespace coopsim
