@@ -33,7 +33,7 @@
 #include "coopsim/server/comm_stats.hpp"
 #include "coopsim/sim_bridge/scenario_manifest.hpp"
 #include "coopsim/sim_bridge/sim_bridge.hpp"
-#include "run_bev_png.hpp"
+#include "run_bev_frame.hpp"
 #include "run_scoring.hpp"
 #include "run_setup.hpp"
 #include "run_world_glue.hpp"
@@ -171,8 +171,11 @@ json run_embedded(const RunConfig& cfg, const std::atomic<bool>* stop) {
       const std::vector<PointCloud>& clouds = hs.clouds;
       const std::set<std::string>& visible = hs.visible;
       std::vector<AgentStepInput> inputs(hs.cavs.size());
-      for (size_t i = 0; i < hs.cavs.size(); ++i)
+      std::vector<Pose> sensor_poses;
+      for (size_t i = 0; i < hs.cavs.size(); ++i) {
         inputs[i].sensor_pose = sensor_pose(hs.cavs[i]->box, lidar);
+        sensor_poses.push_back(inputs[i].sensor_pose);
+      }
       const std::vector<AgentStepResult>& results = hs.results;
       std::vector<std::string> order;
       for (const auto* v : hs.cavs) order.push_back(v->id);
@@ -230,20 +233,9 @@ json run_embedded(const RunConfig& cfg, const std::atomic<bool>* stop) {
         perception_log.write(line);
         if (!png_steps.empty() && i == 0 &&
             std::find(png_steps.begin(), png_steps.end(), done + 1) != png_steps.end()) {
-          BevPicture pic;
-          pic.grid = ctx.model.bev.grid;
-          pic.seg_grid = ctx.mask_grid;
-          if (r) pic.seg_labels = r->seg_labels;
-          pic.ego_cloud = &clouds[i];
-          const std::vector<std::pair<Pose, std::string>> none;
-          for (const auto& [pose, sender] : r ? r->partner_poses : none) {
-            auto ps = slot.find(sender);  // the partner's cloud of this step
-            if (ps != slot.end())
-              pic.partner_clouds.push_back(core_model::transform_cloud(
-                  clouds[ps->second], inputs[ps->second].sensor_pose, inputs[i].sensor_pose));
-          }
-          pic.gt = ground_truth(w, pm.agent, inputs[i].sensor_pose, visible);
-          pic.predicted = from_wire(pm.boxes);
+          const BevPicture pic = bev_picture_of(
+              pm, BevFrameSource{&slot, &clouds, &sensor_poses}, ctx.model.bev.grid, ctx.mask_grid,
+              ground_truth(w, pm.agent, inputs[i].sensor_pose, visible));
           write_bev_png(
               (out / ("bev_" + std::to_string(w.step) + "_" + pm.agent + ".png")).string(), pic);
         }
