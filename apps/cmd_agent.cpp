@@ -1,5 +1,5 @@
 // `coopsim agent`: CAV agents of a distributed run in this process (the bridge and
-// scorer is `coopsim run --external-agents` on the same --domain). Parsing and wiring
+// scorer is `coopsim bridge --domain` on the same domain). Parsing and wiring
 // only: agent/run.hpp does it. SIGINT/SIGTERM stop after the current step.
 #include <nlohmann/json.hpp>
 
@@ -12,6 +12,7 @@
 #include "commands.hpp"
 #include "coopsim/agent/run.hpp"
 #include "default_weights.hpp"
+#include "run_options.hpp"
 
 namespace coopsim::cli {
 
@@ -65,24 +66,14 @@ void add_agent_command(CLI::App& app) {
   auto* sub = app.add_subcommand("agent", "CAV agents of a distributed run (one DDS domain)");
   sub->add_option("scenario", c.scenario, "scenario manifest (.yaml) or .sumocfg")->required();
   sub->add_option("--cavs", a->cavs, "CAV ids this process runs, comma separated")->required();
-  sub->add_option("--method", c.method, "core, core_norecon, fcooper, early, late, none")
-      ->check(CLI::IsMember({"core", "core_norecon", "fcooper", "early", "late", "none"}));
+  add_perception_options(sub, c);
+  add_dds_options(sub, c);
   sub->add_option("--steps", c.steps, "stop after this many worlds");
-  sub->add_option("--comm-range", c.comm_range_m, "communication range in m");
-  sub->add_option("--loss", c.loss_p, "Bernoulli message loss probability");
-  sub->add_option("--latency", c.latency_steps, "latency in steps");
-  sub->add_option("--budget", c.budget_bytes, "per-link byte budget per step (0: none)");
-  sub->add_option("--budget-policy", c.budget_policy, "drop or lower_ratio")
-      ->check(CLI::IsMember({"drop", "lower_ratio"}));
   sub->add_option("--seed", c.seed, "run seed (as given to the bridge)");
   sub->add_option("--out", c.out_dir, "output directory")->capture_default_str();
   sub->add_option("--weights", c.weights,
                   "checkpoint (default: weights/<method>.pt if shipped; \"random\": untrained)");
   sub->add_option("--threads", c.threads, "worker threads")->capture_default_str();
-  sub->add_option("--domain", c.domain_id, "DDS domain id (0..232)");
-  sub->add_option("--domain-tag", c.domain_tag, "DDS discovery tag");
-  sub->add_option("--lidar", c.lidar_preset, "lidar preset override (hdl64, vlp32)");
-  sub->add_option("--azimuth-steps", c.azimuth_steps, "rays per beam override");
   sub->add_option("--gather-timeout-ms", c.gather_timeout_ms, "wait for partners' messages");
   sub->add_option("--idle-timeout-s", c.idle_timeout_s, "stop after no world for this long");
   sub->callback([a] { agent_command(*a); });

@@ -11,6 +11,7 @@
 #include "commands.hpp"
 #include "coopsim/agent/run.hpp"
 #include "default_weights.hpp"
+#include "run_options.hpp"
 
 namespace coopsim::cli {
 
@@ -68,16 +69,10 @@ void add_run_command(CLI::App& app) {
   auto c = std::make_shared<agent::RunConfig>();
   auto* sub = app.add_subcommand("run", "Closed-loop cooperative perception run (embedded)");
   sub->add_option("scenario", c->scenario, "scenario manifest (.yaml) or .sumocfg")->required();
-  sub->add_option("--method", c->method, "core, core_norecon, fcooper, early, late, none")
-      ->check(CLI::IsMember({"core", "core_norecon", "fcooper", "early", "late", "none"}));
+  add_perception_options(sub, *c);
+  add_dds_options(sub, *c);
   sub->add_option("--cavs", c->cavs, "CAVs: the first N departing vehicles");
   sub->add_option("--steps", c->steps, "steps to run (default: the manifest's duration)");
-  sub->add_option("--comm-range", c->comm_range_m, "communication range in m");
-  sub->add_option("--loss", c->loss_p, "Bernoulli message loss probability");
-  sub->add_option("--latency", c->latency_steps, "latency in steps");
-  sub->add_option("--budget", c->budget_bytes, "per-link byte budget per step (0: none)");
-  sub->add_option("--budget-policy", c->budget_policy, "drop or lower_ratio")
-      ->check(CLI::IsMember({"drop", "lower_ratio"}));
   sub->add_option("--seed", c->seed, "run seed (SUMO, lidar noise, loss)");
   sub->add_option("--out", c->out_dir, "output directory")->capture_default_str();
   sub->add_option("--weights", c->weights,
@@ -85,21 +80,17 @@ void add_run_command(CLI::App& app) {
   sub->add_option("--threads", c->threads, "worker threads (agents x torch)")
       ->capture_default_str();
   sub->add_flag("--open-loop", c->open_loop, "keep SUMO's control of the CAVs");
-  sub->add_option("--domain", c->domain_id, "DDS domain id (0..232)");
-  sub->add_option("--domain-tag", c->domain_tag, "DDS discovery tag");
-  sub->add_option("--lidar", c->lidar_preset, "lidar preset override (hdl64, vlp32)");
-  sub->add_option("--azimuth-steps", c->azimuth_steps, "rays per beam override");
   sub->add_option("--png-frames", c->png_frames, "BEV pictures to write")->capture_default_str();
   sub->add_option("--gather-timeout-ms", c->gather_timeout_ms, "wait for partners' messages");
   sub->add_option("--ready-timeout-ms", c->ready_timeout_ms, "lockstep barrier timeout");
   sub->add_flag("!--no-progress", c->progress, "no progress line");
   sub->add_flag("--external-agents", c->external_agents,
-                "distributed: be the bridge + scorer; agents run in `coopsim agent` processes");
+                "distributed: be the bridge + scorer (alias of `coopsim bridge --domain`)");
   sub->add_option("--agent-processes", c->agent_processes,
                   "distributed: wait for this many agent processes before stepping");
   sub->callback([c] {
     c->weights = resolve_weights(c->weights, c->method);
-    run_command(*c);
+    run_command(*c);  // --external-agents: run_embedded is run_bridge's loop
   });
 }
 

@@ -17,6 +17,11 @@ void RunConfig::check() const {
   if (steps && (*steps < 1 || *steps > 1000000)) throw UsageError("--steps", "must be in [1, 1e6]");
   if (threads < 1 || threads > 256) throw UsageError("--threads", "must be in [1, 256]");
   if (domain_id > 232) throw UsageError("--domain", "DDS domain ids are 0..232");
+  for (const std::string& p : dds_peers)
+    if (p.empty() || p.find_first_of("<>\"&' ") != std::string::npos)
+      throw UsageError("--dds-peers", "invalid peer address '" + p + "'");
+  if (dds_interface.find_first_of("<>\"&' ") != std::string::npos)
+    throw UsageError("--dds-interface", "invalid interface name '" + dds_interface + "'");
   if (budget_policy && *budget_policy != "drop" && *budget_policy != "lower_ratio")
     throw UsageError("--budget-policy", "must be drop or lower_ratio");
   if (azimuth_steps && (*azimuth_steps < 1 || *azimuth_steps > 100000))

@@ -125,7 +125,7 @@ json run_embedded(const RunConfig& cfg, const std::atomic<bool>* stop) {
   bopts.log_path = (out / "sumo.log").string();
   if (cfg.external_agents && cfg.agent_processes > 0) {
     if (!lockstep.wait_for_agents(static_cast<std::uint32_t>(cfg.agent_processes), 60000))
-      throw Error("coopsim run --external-agents",
+      throw Error("coopsim bridge --domain",
                   "fewer than " + std::to_string(cfg.agent_processes) +
                       " agent processes subscribed to coopsim_world within 60 s");
     // Let the agents' participants discover each other's feature endpoints too.
@@ -359,8 +359,14 @@ json run_embedded(const RunConfig& cfg, const std::atomic<bool>* stop) {
     f << summary.dump(2) << '\n';
     if (!f) throw Error(p.string(), "cannot write the summary");
   }
-  if (!error.empty()) throw Error("coopsim run", error);
+  if (!error.empty()) throw Error(cfg.external_agents ? "coopsim bridge" : "coopsim run", error);
   return summary;
+}
+
+json run_bridge(const RunConfig& config, const std::atomic<bool>* stop) {
+  RunConfig c = config;
+  c.external_agents = true;
+  return run_embedded(c, stop);
 }
 
 }  // namespace coopsim::agent

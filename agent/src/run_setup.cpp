@@ -52,6 +52,9 @@ comm::ParticipantConfig participant_config(const RunConfig& cfg) {
   comm::ParticipantConfig dds;
   dds.domain_id = cfg.domain_id;
   dds.domain_tag = cfg.domain_tag;
+  dds.interface_name = cfg.dds_interface;
+  dds.peers = cfg.dds_peers;
+  if (!dds.peers.empty()) dds.multicast = false;
   return dds;
 }
 

@@ -31,7 +31,8 @@ RunSetup make_run_setup(const RunConfig& cfg, int agents_in_process);
 
 // The run's output folder, created (coopsim::Error naming it when that fails).
 void create_output_dir(const std::string& dir);
-// The DDS participant settings of a run (domain id and discovery tag from the CLI).
+// The DDS participant settings of a run (domain id, discovery tag, interface and
+// peers from the CLI; peers mean unicast discovery).
 comm::ParticipantConfig participant_config(const RunConfig& cfg);
 
 }  // namespace coopsim::agent

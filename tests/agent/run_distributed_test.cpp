@@ -1,50 +1,22 @@
-// Distributed mode: `coopsim run --external-agents` (bridge + scorer) and one
-// `coopsim agent` process per CAV on one DDS domain give the embedded run's results for
-// the same seed; killing one agent process mid-run leaves the bridge and the other
-// agent running, the dead one reported as not ready.
+// Distributed mode: `coopsim bridge --domain` (bridge + scorer) and one `coopsim agent`
+// process per CAV on one DDS domain give the embedded run's results for the same seed;
+// killing one agent process mid-run leaves the bridge (here its alias `coopsim run
+// --external-agents`) and the other agent running, the dead one reported as not ready.
 #include <gtest/gtest.h>
 
 #include <signal.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <chrono>
 #include <thread>
 
 #include "coopsim/agent/run.hpp"
-#include "run_test_util.hpp"
+#include "process_test_util.hpp"
 
 namespace coopsim::agent {
 namespace {
 using namespace testing;
 
-const std::string kBin = std::string(COOPSIM_BINARY_DIR) + "/bin/coopsim";
-
-pid_t spawn(const std::vector<std::string>& args, const std::string& log) {
-  std::vector<char*> argv;
-  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    if (!std::freopen(log.c_str(), "w", stdout)) ::_exit(126);
-    ::dup2(1, 2);
-    ::execv(argv[0], argv.data());
-    ::_exit(127);
-  }
-  return pid;
-}
-
-int wait_code(pid_t pid) {
-  int status = 0;
-  ::waitpid(pid, &status, 0);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-}
-
-std::map<std::pair<int, std::string>, nlohmann::json> by_key(const std::string& path) {
-  std::map<std::pair<int, std::string>, nlohmann::json> m;
-  for (auto& j : read_jsonl(path)) m[{j["step"].get<int>(), j["agent"].get<std::string>()}] = j;
-  return m;
-}
+const std::string& kBin = coopsim_bin();
 
 std::vector<std::string> common_args(const std::string& domain, const std::string& tag) {
   // The in-process embedded run below uses the seeded random init (RunConfig default),
@@ -70,27 +42,36 @@ TEST(RunDistributed, BridgePlusAgentProcessesEqualTheEmbeddedRun) {
     a.insert(a.end(), common.begin(), common.end());
     agents.push_back(spawn(a, dir + "/" + cav + ".log"));
   }
-  std::vector<std::string> b = {
-      kBin,           "run", manifest, "--external-agents", "--agent-processes", "2",
-      "--steps",      "24",  "--out",  dir + "/bridge",     "--png-frames",      "0",
-      "--no-progress"};
-  b.insert(b.end(), common.begin(), common.end());
+  const std::vector<std::string> b = {kBin,
+                                      "bridge",
+                                      manifest,
+                                      "--domain",
+                                      "215",
+                                      "--domain-tag",
+                                      "coopsim-agent-tests-dist",
+                                      "--agent-processes",
+                                      "2",
+                                      "--steps",
+                                      "24",
+                                      "--out",
+                                      dir + "/bridge",
+                                      "--png-frames",
+                                      "0",
+                                      "--no-progress",
+                                      "--azimuth-steps",
+                                      "180"};
   EXPECT_EQ(wait_code(spawn(b, dir + "/bridge.log")), 0);
   for (pid_t p : agents) EXPECT_EQ(wait_code(p), 0);
 
-  const auto e = by_key(emb.out_dir + "/perception.jsonl");
-  const auto d = by_key(dir + "/bridge/perception.jsonl");
-  ASSERT_GT(e.size(), 24u);
-  ASSERT_EQ(e.size(), d.size());
-  int with_partner = 0;
-  for (const auto& [key, line] : e) {
-    auto it = d.find(key);
-    ASSERT_NE(it, d.end()) << "step " << key.first << " " << key.second;
-    for (const char* f : {"seg_iou", "boxes", "partners_used", "bytes_in", "bytes_out"})
-      EXPECT_EQ(line[f], it->second[f]) << f << " at step " << key.first << " " << key.second;
-    with_partner += line["partners_used"].empty() ? 0 : 1;
-  }
-  EXPECT_GT(with_partner, 0) << "no step had a partner: the equality proves little";
+  EXPECT_GT(
+      expect_same_perception(emb.out_dir + "/perception.jsonl", dir + "/bridge/perception.jsonl"),
+      0)
+      << "no step had a partner: the equality proves little";
+  // The scorer's summary over those lines: equal too.
+  const auto es = read_json(emb.out_dir + "/summary.json");
+  const auto ds = read_json(dir + "/bridge/summary.json");
+  for (const char* f : {"ap50", "ap70", "seg_iou", "safety", "steps"}) EXPECT_EQ(es[f], ds[f]) << f;
+  EXPECT_EQ(ds["external_agents"], true);
 }
 
 TEST(RunDistributed, KillingOneAgentProcessLeavesTheRestRunning) {

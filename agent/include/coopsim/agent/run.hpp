@@ -17,6 +17,17 @@ namespace coopsim::agent {
 // Returns the summary (also written to summary.json).
 nlohmann::json run_embedded(const RunConfig& config, const std::atomic<bool>* stop = nullptr);
 
+// `coopsim bridge --domain` (and its alias `coopsim run --external-agents`): the bridge
+// and scorer of a distributed run. The same loop as run_embedded (one code path): SUMO
+// as a child, coopsim_world published, the lockstep barrier on coopsim_ready (an agent
+// not ready within ready_timeout_ms is reported in the summary, not waited for),
+// coopsim_control applied to the CAVs (closed loop unless open_loop), and the scoring
+// of the coopsim_perception received; the CAV agents run in `coopsim agent` processes.
+// Waits for config.agent_processes agent processes (if > 0) before the first step.
+// Writes the embedded run's files and summary; per-agent timings and link outcomes are
+// the agents' to log (each `coopsim agent` writes its own timings/connectivity.jsonl).
+nlohmann::json run_bridge(const RunConfig& config, const std::atomic<bool>* stop = nullptr);
+
 // `coopsim agent`: hosts config.hosted_cavs in this process on the DDS domain of a
 // distributed run; follows coopsim_world (lockstep with the bridge's barrier) until
 // config.steps worlds, config.idle_timeout_s without one, or `stop`. Writes the same

@@ -27,7 +27,12 @@ struct RunConfig {
   int threads = 2;         // TBB workers over agents; torch threads fill the rest
   bool open_loop = false;  // keep SUMO's control of the CAVs (comparison)
   std::uint32_t domain_id = 0;
-  std::string domain_tag;            // DDS discovery tag (keeps parallel runs/tests apart)
+  std::string domain_tag;  // DDS discovery tag (keeps parallel runs/tests apart)
+  // DDS networking (comm/README.md): the interface DDS uses ("lo" on one host; "" lets
+  // Cyclone pick) and unicast discovery peers. Peers turn multicast off: they are for
+  // networks where multicast does not reach (or is not wanted), e.g. between hosts.
+  std::string dds_interface = "lo";
+  std::vector<std::string> dds_peers;
   std::string lidar_preset;          // overrides the manifest's lidar preset
   std::optional<int> azimuth_steps;  // overrides the lidar's rays per beam (tests)
   int gather_timeout_ms = 1000;      // how long an agent waits for partners' messages

@@ -1,0 +1,30 @@
+#include "run_options.hpp"
+
+namespace coopsim::cli {
+
+CLI::Option* add_dds_options(CLI::App* sub, agent::RunConfig& c) {
+  CLI::Option* domain = sub->add_option("--domain", c.domain_id, "DDS domain id (0..232)");
+  sub->add_option("--domain-tag", c.domain_tag, "DDS discovery tag (only equal tags match)");
+  sub->add_option("--dds-interface", c.dds_interface,
+                  "network interface for DDS (default lo; \"\": Cyclone's choice)")
+      ->capture_default_str();
+  sub->add_option("--dds-peers", c.dds_peers,
+                  "unicast discovery peers, comma separated (turns DDS multicast off)")
+      ->delimiter(',');
+  return domain;
+}
+
+void add_perception_options(CLI::App* sub, agent::RunConfig& c) {
+  sub->add_option("--method", c.method, "core, core_norecon, fcooper, early, late, none")
+      ->check(CLI::IsMember({"core", "core_norecon", "fcooper", "early", "late", "none"}));
+  sub->add_option("--comm-range", c.comm_range_m, "communication range in m");
+  sub->add_option("--loss", c.loss_p, "Bernoulli message loss probability");
+  sub->add_option("--latency", c.latency_steps, "latency in steps");
+  sub->add_option("--budget", c.budget_bytes, "per-link byte budget per step (0: none)");
+  sub->add_option("--budget-policy", c.budget_policy, "drop or lower_ratio")
+      ->check(CLI::IsMember({"drop", "lower_ratio"}));
+  sub->add_option("--lidar", c.lidar_preset, "lidar preset override (hdl64, vlp32)");
+  sub->add_option("--azimuth-steps", c.azimuth_steps, "rays per beam override");
+}
+
+}  // namespace coopsim::cli

@@ -1,0 +1,70 @@
+#pragma once
+// Child processes of the distributed-run tests: the real `coopsim` binary spawned with
+// its output in a log file, its exit code, and perception.jsonl keyed by (step, agent).
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "run_test_util.hpp"
+
+namespace coopsim::agent::testing {
+
+inline const std::string& coopsim_bin() {
+  static const std::string bin = std::string(COOPSIM_BINARY_DIR) + "/bin/coopsim";
+  return bin;
+}
+
+inline pid_t spawn(const std::vector<std::string>& args, const std::string& log) {
+  std::vector<char*> argv;
+  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    if (!std::freopen(log.c_str(), "w", stdout)) ::_exit(126);
+    ::dup2(1, 2);
+    ::execvp(argv[0], argv.data());
+    ::_exit(127);
+  }
+  return pid;
+}
+
+inline int wait_code(pid_t pid) {
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+inline std::map<std::pair<int, std::string>, nlohmann::json> by_key(const std::string& path) {
+  std::map<std::pair<int, std::string>, nlohmann::json> m;
+  for (auto& j : read_jsonl(path)) m[{j["step"].get<int>(), j["agent"].get<std::string>()}] = j;
+  return m;
+}
+
+// The fields of every (step, agent) perception line that must be equal between two
+// runs of one seed; returns how many lines had a partner (0 makes equality weak).
+inline int expect_same_perception(const std::string& expected_jsonl,
+                                  const std::string& actual_jsonl) {
+  const auto e = by_key(expected_jsonl);
+  const auto d = by_key(actual_jsonl);
+  EXPECT_GT(e.size(), 0u) << expected_jsonl;
+  EXPECT_EQ(e.size(), d.size()) << actual_jsonl;
+  int with_partner = 0;
+  for (const auto& [key, line] : e) {
+    auto it = d.find(key);
+    if (it == d.end()) {
+      ADD_FAILURE() << "missing step " << key.first << " " << key.second << " in " << actual_jsonl;
+      continue;
+    }
+    for (const char* f : {"seg_iou", "boxes", "partners_used", "bytes_in", "bytes_out"})
+      EXPECT_EQ(line[f], it->second[f]) << f << " at step " << key.first << " " << key.second;
+    with_partner += line["partners_used"].empty() ? 0 : 1;
+  }
+  return with_partner;
+}
+
+}  // namespace coopsim::agent::testing
