@@ -16,6 +16,7 @@ packages=(
   libcli11-dev libspdlog-dev nlohmann-json3-dev libyaml-cpp-dev libpugixml-dev zlib1g-dev
   libsqlite3-dev libcpp-httplib-dev
   libgtest-dev libgmock-dev libbenchmark-dev chromium
+  iproute2  # `ip netns` for the two-host (network namespace) test
 )
 
 missing=()
