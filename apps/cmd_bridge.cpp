@@ -250,6 +250,8 @@ void add_bridge_command(CLI::App& app) {
       ->capture_default_str();
   sub->add_flag("--open-loop", c.open_loop, "--domain: keep SUMO's control of the CAVs");
   sub->add_flag("!--no-progress", c.progress, "--domain: no progress line");
+  sub->add_option("--db", c.live_db, "--domain: live scoring into this SQLite run store");
+  sub->add_option("--http", c.live_http, "--domain: serve the API + dashboard (needs --db)");
   const auto opts = sub->get_options();
   a->domain_only.assign(opts.begin() + static_cast<std::ptrdiff_t>(before), opts.end());
   for (CLI::Option* o : opts)
