@@ -33,7 +33,7 @@
 #include "coopsim/server/comm_stats.hpp"
 #include "coopsim/sim_bridge/scenario_manifest.hpp"
 #include "coopsim/sim_bridge/sim_bridge.hpp"
-#include "run_bev_png.hpp"
+#include "run_bev_frame.hpp"
 #include "run_live.hpp"
 #include "run_scoring.hpp"
 #include "run_setup.hpp"
@@ -127,7 +127,7 @@ json run_embedded(const RunConfig& cfg, const std::atomic<bool>* stop) {
   bopts.log_path = (out / "sumo.log").string();
   if (cfg.external_agents && cfg.agent_processes > 0) {
     if (!lockstep.wait_for_agents(static_cast<std::uint32_t>(cfg.agent_processes), 60000))
-      throw Error("coopsim run --external-agents",
+      throw Error("coopsim bridge --domain",
                   "fewer than " + std::to_string(cfg.agent_processes) +
                       " agent processes subscribed to coopsim_world within 60 s");
     // Let the agents' participants discover each other's feature endpoints too.
@@ -177,8 +177,11 @@ json run_embedded(const RunConfig& cfg, const std::atomic<bool>* stop) {
       const std::vector<PointCloud>& clouds = hs.clouds;
       const std::set<std::string>& visible = hs.visible;
       std::vector<AgentStepInput> inputs(hs.cavs.size());
-      for (size_t i = 0; i < hs.cavs.size(); ++i)
+      std::vector<Pose> sensor_poses;
+      for (size_t i = 0; i < hs.cavs.size(); ++i) {
         inputs[i].sensor_pose = sensor_pose(hs.cavs[i]->box, lidar);
+        sensor_poses.push_back(inputs[i].sensor_pose);
+      }
       const std::vector<AgentStepResult>& results = hs.results;
       std::vector<std::string> order;
       for (const auto* v : hs.cavs) order.push_back(v->id);
@@ -238,20 +241,9 @@ json run_embedded(const RunConfig& cfg, const std::atomic<bool>* stop) {
         perception_log.write(line);
         if (!png_steps.empty() && i == 0 &&
             std::find(png_steps.begin(), png_steps.end(), done + 1) != png_steps.end()) {
-          BevPicture pic;
-          pic.grid = ctx.model.bev.grid;
-          pic.seg_grid = ctx.mask_grid;
-          if (r) pic.seg_labels = r->seg_labels;
-          pic.ego_cloud = &clouds[i];
-          const std::vector<std::pair<Pose, std::string>> none;
-          for (const auto& [pose, sender] : r ? r->partner_poses : none) {
-            auto ps = slot.find(sender);  // the partner's cloud of this step
-            if (ps != slot.end())
-              pic.partner_clouds.push_back(core_model::transform_cloud(
-                  clouds[ps->second], inputs[ps->second].sensor_pose, inputs[i].sensor_pose));
-          }
-          pic.gt = ground_truth(w, pm.agent, inputs[i].sensor_pose, visible);
-          pic.predicted = from_wire(pm.boxes);
+          const BevPicture pic = bev_picture_of(
+              pm, BevFrameSource{&slot, &clouds, &sensor_poses}, ctx.model.bev.grid, ctx.mask_grid,
+              ground_truth(w, pm.agent, inputs[i].sensor_pose, visible));
           write_bev_png(
               (out / ("bev_" + std::to_string(w.step) + "_" + pm.agent + ".png")).string(), pic);
         }
@@ -386,8 +378,14 @@ json run_embedded(const RunConfig& cfg, const std::atomic<bool>* stop) {
     f << summary.dump(2) << '\n';
     if (!f) throw Error(p.string(), "cannot write the summary");
   }
-  if (!error.empty()) throw Error("coopsim run", error);
+  if (!error.empty()) throw Error(cfg.external_agents ? "coopsim bridge" : "coopsim run", error);
   return summary;
+}
+
+json run_bridge(const RunConfig& config, const std::atomic<bool>* stop) {
+  RunConfig c = config;
+  c.external_agents = true;
+  return run_embedded(c, stop);
 }
 
 }  // namespace coopsim::agent
