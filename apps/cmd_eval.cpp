@@ -22,6 +22,7 @@ struct EvalOptions {
   server::EvalConfig config;
   std::string method, weights, append_to, append_key;
   std::string egos = "first";
+  int max_partners = 7;
   ModelOptions model;
   bool per_frame = false;
   double eval_range_m = 51.2, eval_radius_m = 0.0;
@@ -60,6 +61,8 @@ std::unique_ptr<server::EvalMethod> make_method(const EvalOptions& o, const CLI:
   ModelMethodConfig mc;
   mc.model = resolve_model_config(mo, sub, "eval");
   mc.weights = o.weights;
+  mc.max_partners = o.max_partners;
+  mc.comm_range_m = o.config.partner_range_m;
   return std::make_unique<ModelEvalMethod>(mc);
 }
 
@@ -98,6 +101,15 @@ void add_eval_command(CLI::App& app) {
   sub->add_option("--egos", opts->egos,
                   "Evaluating CAVs: first (OpenCOOD's rule) or all (every CAV in turn)")
       ->check(CLI::IsMember({"first", "all"}))
+      ->capture_default_str();
+  sub->add_option("--max-partners", opts->max_partners,
+                  "Partners a model method fuses at most (0: each CAV alone; the GT and the "
+                  "by-partners buckets keep the scene's 7 nearest)")
+      ->check(CLI::Range(0, 64))
+      ->capture_default_str();
+  sub->add_option("--comm-range", opts->config.partner_range_m,
+                  "Partners (and the ego's scene) within this range, m")
+      ->check(CLI::Range(1.0, 1000.0))
       ->capture_default_str();
   sub->add_option("--max-frames", opts->config.max_frames,
                   "Score an evenly strided subset of this many frames (0: all)");

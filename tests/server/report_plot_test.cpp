@@ -117,8 +117,11 @@ TEST(Report, MarkdownAndPlotsFromTheStore) {
     EXPECT_EQ(img.width, 720) << p;
     EXPECT_EQ(img.height, 440) << p;
   }
+  // Kept for a human to look at; the folder does not exist in a fresh build tree.
+  const auto artifacts = std::filesystem::path(COOPSIM_BINARY_DIR) / "test_artifacts" / "report";
+  std::filesystem::create_directories(artifacts);
   std::filesystem::copy(
-      o.out_dir, std::filesystem::path(COOPSIM_BINARY_DIR) / "test_artifacts" / "report",
+      o.out_dir, artifacts,
       std::filesystem::copy_options::overwrite_existing | std::filesystem::copy_options::recursive);
   o.run_id = 99;
   EXPECT_THROW(write_report(o), Error);
