@@ -16,18 +16,6 @@ nlohmann::json ap_json(const server::ApResult& a) {
   return j;
 }
 
-BevBox ego_box(const VehicleBox& v, const Pose& sensor) {
-  const Vec2 c = world_to_ego(sensor, v.pose.x_m, v.pose.y_m);
-  BevBox b;
-  b.x_m = c.x;
-  b.y_m = c.y;
-  b.z_m = v.pose.z_m + 0.5 * v.height_m - sensor.z_m;
-  b.length_m = v.length_m;
-  b.width_m = v.width_m;
-  b.height_m = v.height_m;
-  b.yaw_rad = wrap_angle_rad(v.pose.yaw_rad - sensor.yaw_rad);
-  return b;
-}
 }  // namespace
 
 std::vector<server::GtBox> ground_truth(const sim_bridge::WorldState& world,
@@ -36,7 +24,7 @@ std::vector<server::GtBox> ground_truth(const sim_bridge::WorldState& world,
   std::vector<server::GtBox> out;
   for (const sim_bridge::VehicleState& v : world.vehicles) {
     if (v.id == self) continue;
-    out.push_back(server::GtBox{ego_box(v.box, sensor), visible_ids.count(v.id) != 0});
+    out.push_back(server::GtBox{to_sensor_box(v.box, sensor), visible_ids.count(v.id) != 0});
   }
   return out;
 }
@@ -119,7 +107,7 @@ void RunScorer::add_safety(const sim_bridge::WorldState& world, double step_s,
     double best_gap = 1e9, lead_speed = 0.0;
     for (const sim_bridge::VehicleState& o : world.vehicles) {
       if (o.id == v.id) continue;
-      const BevBox b = ego_box(o.box, v.box.pose);
+      const BevBox b = to_sensor_box(o.box, v.box.pose);
       if (b.x_m <= 0.0 || std::abs(b.y_m) >= corridor_half_width_m) continue;
       const double gap = b.x_m - 0.5 * b.length_m - 0.5 * v.box.length_m;
       if (gap < best_gap) {

@@ -1,5 +1,7 @@
 #include "coopsim/common/bev_box.hpp"
 
+#include "coopsim/common/bev_grid.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -12,19 +14,23 @@ std::vector<Vec2> bev_corners(const BevBox& b) {
   const double dx[4] = {hl, -hl, -hl, hl}, dy[4] = {hw, hw, -hw, -hw};
   // (hl,hw) -> (-hl,hw) -> (-hl,-hw) -> (hl,-hw) is counter-clockwise.
   std::vector<Vec2> out(4);
-  for (int i = 0; i < 4; ++i) out[i] = {b.x_m + c * dx[i] - s * dy[i], b.y_m + s * dx[i] + c * dy[i]};
+  for (int i = 0; i < 4; ++i)
+    out[i] = {b.x_m + c * dx[i] - s * dy[i], b.y_m + s * dx[i] + c * dy[i]};
   return out;
 }
 
 double polygon_area(const std::vector<Vec2>& p) {
   double a = 0.0;
-  for (size_t i = 0, j = p.size() - 1; i < p.size(); j = i++) a += p[j].x * p[i].y - p[i].x * p[j].y;
+  for (size_t i = 0, j = p.size() - 1; i < p.size(); j = i++)
+    a += p[j].x * p[i].y - p[i].x * p[j].y;
   return 0.5 * a;
 }
 
 namespace {
 
-double cross(Vec2 o, Vec2 a, Vec2 b) { return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x); }
+double cross(Vec2 o, Vec2 a, Vec2 b) {
+  return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
+}
 
 }  // namespace
 
@@ -75,6 +81,19 @@ std::vector<int> rotated_nms(const std::vector<BevBox>& boxes, double iou_thresh
     if (!suppressed) keep.push_back(i);
   }
   return keep;
+}
+
+BevBox to_sensor_box(const VehicleBox& v, const Pose& sensor) {
+  const Vec2 c = world_to_ego(sensor, v.pose.x_m, v.pose.y_m);
+  BevBox b;
+  b.x_m = c.x;
+  b.y_m = c.y;
+  b.z_m = v.pose.z_m + 0.5 * v.height_m - sensor.z_m;
+  b.length_m = v.length_m;
+  b.width_m = v.width_m;
+  b.height_m = v.height_m;
+  b.yaw_rad = wrap_angle_rad(v.pose.yaw_rad - sensor.yaw_rad);
+  return b;
 }
 
 }  // namespace coopsim

@@ -22,16 +22,10 @@ Pose pose_of(const comm::WirePose& p) {
 }
 
 BevBox ego_box(const comm::VehicleState& v, const Pose& sensor) {
-  const Vec2 c = world_to_ego(sensor, v.pose.x_m, v.pose.y_m);
-  BevBox b;
-  b.x_m = c.x;
-  b.y_m = c.y;
-  b.z_m = v.pose.z_m + 0.5 * v.height_m - sensor.z_m;
-  b.length_m = v.length_m;
-  b.width_m = v.width_m;
-  b.height_m = v.height_m;
-  b.yaw_rad = wrap_angle_rad(v.pose.yaw_rad - sensor.yaw_rad);
-  return b;
+  VehicleBox box;
+  box.pose = pose_of(v.pose);
+  box.length_m = v.length_m, box.width_m = v.width_m, box.height_m = v.height_m;
+  return to_sensor_box(box, sensor);
 }
 
 BevBox box_of(const comm::WireBox& w) {

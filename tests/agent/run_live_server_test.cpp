@@ -21,6 +21,7 @@
 #include <httplib.h>
 
 #include "coopsim/server/run_store.hpp"
+#include "process_test_util.hpp"
 #include "run_test_util.hpp"
 
 namespace coopsim::agent {
@@ -31,26 +32,6 @@ using Clock = std::chrono::steady_clock;
 
 const std::string kBin = std::string(COOPSIM_BINARY_DIR) + "/bin/coopsim";
 const std::string kWeights = std::string(COOPSIM_SOURCE_DIR) + "/weights/core.pt";
-
-pid_t spawn(const std::vector<std::string>& args, const std::string& log) {
-  std::vector<char*> argv;
-  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    if (!std::freopen(log.c_str(), "w", stdout)) ::_exit(126);
-    ::dup2(1, 2);
-    ::execv(argv[0], argv.data());
-    ::_exit(127);
-  }
-  return pid;
-}
-
-int wait_code(pid_t pid) {
-  int status = 0;
-  ::waitpid(pid, &status, 0);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-}
 
 // The port a `coopsim server` / `coopsim run --http` printed into its log.
 int wait_port(const std::string& log, const std::string& prefix, int timeout_s = 60) {

@@ -9,11 +9,15 @@ namespace coopsim {
 
 // A box in the BEV plane plus its vertical extent; yaw counter-clockwise from +x.
 struct BevBox {
-  double x_m = 0, y_m = 0, z_m = 0;            // centre (z: box centre height)
+  double x_m = 0, y_m = 0, z_m = 0;  // centre (z: box centre height)
   double length_m = 0, width_m = 0, height_m = 0;
   double yaw_rad = 0;
   double score = 1.0;
 };
+
+// A world-frame vehicle box in a sensor's frame (the ground-truth box of a scorer or a
+// trainer): centre and yaw relative to the sensor, z of the box centre above it.
+BevBox to_sensor_box(const VehicleBox& v, const Pose& sensor);
 
 // Corners counter-clockwise.
 std::vector<Vec2> bev_corners(const BevBox& b);
