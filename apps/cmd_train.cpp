@@ -24,7 +24,7 @@ namespace {
 struct TrainOptions {
   ModelOptions model;
   std::vector<std::string> data;
-  std::string out, split = "train", val_split = "val";
+  std::string out, split = "train", val_split = "val", init_from;
   int epochs = 20, patience = 3;
   bool resume = false, quiet = false, gt_partners_only = false;
   std::size_t max_samples = 0, max_val_samples = 0;
@@ -73,6 +73,11 @@ void run_train(const TrainOptions& o, const CLI::App& sub) {
   std::fflush(stdout);
 
   core_model::CoreModel model(cfg);
+  if (!o.init_from.empty()) {
+    if (o.resume) throw UsageError("train --init-from", "cannot be combined with --resume");
+    const std::size_t n = model.init_from(o.init_from);
+    std::printf("init from %s: %zu tensors copied\n", o.init_from.c_str(), n);
+  }
   const core_model::TrainResult r = core_model::train(model, train_set, val_set, cfg.train);
 
   if (!out.parent_path().empty()) fs::create_directories(out.parent_path());
@@ -121,6 +126,9 @@ void add_train_command(CLI::App& app) {
       ->capture_default_str();
   sub->add_flag("--gt-partners-only", opts->gt_partners_only,
                 "Targets: vehicles seen by the ego or its partners (eval's rule), not by any CAV");
+  sub->add_option("--init-from", opts->init_from,
+                  "Warm start: copy the tensors of another method's checkpoint that fit "
+                  "(e.g. none.pt's encoder and heads into core)");
   sub->add_flag("--resume", opts->resume, "Continue from OUT.train/last.pt");
   sub->add_flag("--quiet", opts->quiet, "No progress line");
   add_model_options(*sub, opts->model, true);

@@ -82,6 +82,63 @@ std::string load_checkpoint(CoreModel::Impl& m, const std::string& path) {
   return meta["extra"].dump();
 }
 
+namespace {
+
+// Copies, module by module, every parameter and buffer of `module` that the archive
+// holds under the same name with the same shape; returns how many were copied.
+std::size_t copy_matching(torch::nn::Module& module, torch::serialize::InputArchive& archive) {
+  std::size_t copied = 0;
+  torch::NoGradGuard no_grad;
+  const auto copy_one = [&](const std::string& name, torch::Tensor& dst, bool is_buffer) {
+    torch::Tensor src;
+    if (archive.try_read(name, src, is_buffer) && src.sizes() == dst.sizes()) {
+      dst.copy_(src);
+      ++copied;
+    }
+  };
+  for (auto& p : module.named_parameters(false)) copy_one(p.key(), p.value(), false);
+  for (auto& b : module.named_buffers(false)) copy_one(b.key(), b.value(), true);
+  for (auto& child : module.named_children()) {
+    torch::serialize::InputArchive sub;
+    if (archive.try_read(child.key(), sub)) copied += copy_matching(*child.value(), sub);
+  }
+  return copied;
+}
+
+}  // namespace
+
+std::size_t init_from_checkpoint(CoreModel::Impl& m, const std::string& path) {
+  if (!std::filesystem::exists(path)) throw Error(path, "checkpoint not found");
+  torch::serialize::InputArchive archive;
+  try {
+    archive.load_from(path);
+    c10::IValue v;
+    if (!archive.try_read(kMetaKey, v) || !v.isString())
+      throw Error(path, "not a coopsim checkpoint (no coopsim_meta)");
+    const nlohmann::json meta = nlohmann::json::parse(v.toStringRef());
+    const nlohmann::json want = nlohmann::json::parse(shape_json(m.config));
+    // Everything but the method must agree: the grid and the channel counts decide
+    // whether a shared tensor means the same thing in both networks.
+    for (auto it = want.begin(); it != want.end(); ++it) {
+      if (it.key() == "method") continue;
+      const auto have = meta["shape"].find(it.key());
+      if (have == meta["shape"].end() || *have != it.value())
+        throw Error(path, "--init-from: " + it.key() + " differs (checkpoint " +
+                              (have == meta["shape"].end() ? "absent" : have->dump()) +
+                              ", config " + it.value().dump() + ")");
+    }
+  } catch (const c10::Error& e) {
+    throw Error(path, std::string("cannot read checkpoint: ") + e.what_without_backtrace());
+  } catch (const nlohmann::json::exception& e) {
+    throw Error(path, std::string("corrupt checkpoint metadata: ") + e.what());
+  }
+  return copy_matching(*m.net, archive);
+}
+
+std::size_t CoreModel::init_from(const std::string& path) {
+  return init_from_checkpoint(*impl_, path);
+}
+
 void CoreModel::save(const std::string& path) const {
   save_checkpoint(*impl_, path);
 }

@@ -13,5 +13,8 @@ void save_checkpoint(const CoreModel::Impl& m, const std::string& path,
                      const std::string& extra_json = "{}");
 // Loads into m after checking format and shape; returns the "extra" JSON text.
 std::string load_checkpoint(CoreModel::Impl& m, const std::string& path);
+// Copies the tensors of another method's checkpoint that exist in m under the same name
+// and shape (e.g. none's encoder and heads into core); returns how many were copied.
+std::size_t init_from_checkpoint(CoreModel::Impl& m, const std::string& path);
 
 }  // namespace coopsim::core_model

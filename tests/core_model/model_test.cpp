@@ -176,3 +176,35 @@ TEST(Model, CheckpointRoundTripAndRefusal) {
   single.load(path);
   EXPECT_THROW(other.load(path), Error);
 }
+
+// A warm start copies what fits: none's encoder (and heads) into core, nothing on
+// another grid or width.
+TEST(Model, InitFromCopiesTheSharedTensorsOnly) {
+  const std::string dir = std::string(COOPSIM_BINARY_DIR) + "/test_tmp_core_model_init";
+  std::filesystem::create_directories(dir);
+  const std::string path = dir + "/none.pt";
+  CoreConfig nc = small_config(Method::kNone);
+  nc.seed = 5;
+  CoreModel single(nc);
+  single.save(path);
+  CoreModel core(small_config(Method::kCore));
+  const PointCloud cloud = synth::scene_cloud(kScene, 1);
+  EXPECT_FALSE(torch::equal(single.encode(cloud, Pose{}).features->features,
+                            core.encode(cloud, Pose{}).features->features));
+  const std::size_t copied = core.init_from(path);
+  EXPECT_GT(copied, 10u);
+  EXPECT_TRUE(torch::equal(single.encode(cloud, Pose{}).features->features,
+                           core.encode(cloud, Pose{}).features->features));
+  // core has tensors none lacks (compressor, collaboration, reconstruction): a core
+  // checkpoint into a fresh core copies strictly more.
+  core.save(dir + "/core.pt");
+  CoreModel core2(small_config(Method::kCore));
+  EXPECT_GT(core2.init_from(dir + "/core.pt"), copied);
+
+  CoreConfig wider = small_config(Method::kCore);
+  wider.net.feature_channels = 24;
+  CoreModel w(wider);
+  EXPECT_THROW(w.init_from(path), Error);
+  EXPECT_THROW(w.init_from(dir + "/missing.pt"), Error);
+  std::filesystem::remove_all(dir);
+}

@@ -71,6 +71,10 @@ class CoreModel {
   // fit this model's config.
   void save(const std::string& path) const;
   void load(const std::string& path);
+  // Warm start from another method's checkpoint on the same grid and channels: every
+  // tensor with the same name and shape is copied (none.pt gives core its encoder and
+  // heads), the rest keeps its init. Returns the number copied; Error on another grid.
+  std::size_t init_from(const std::string& path);
 
   struct Impl;
   Impl& impl() { return *impl_; }
