@@ -32,6 +32,13 @@ void AgentHost::prepare(const std::vector<std::string>& ids) {
   }
 }
 
+bool AgentHost::flush(std::chrono::milliseconds timeout) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  bool all = true;
+  for (auto& [id, agent] : agents_) all = agent->flush(deadline) && all;
+  return all;
+}
+
 void AgentHost::cast(const sim_bridge::WorldState& w, HostStep& s) {
   const auto t0 = std::chrono::steady_clock::now();
   // Instance ids over every vehicle in world order, so each process numbers alike and

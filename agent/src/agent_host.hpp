@@ -46,6 +46,9 @@ class AgentHost {
   // cast() plus both agent phases for s.cavs; `all_cavs` are the step's known senders.
   void run(const sim_bridge::WorldState& w, const std::set<std::string>& all_cavs, HostStep& s);
 
+  // Every agent's flush() within `timeout` in all; false if some acks did not come.
+  bool flush(std::chrono::milliseconds timeout);
+
   const raycast::LidarConfig& lidar() const { return lidar_; }
   std::uint32_t agents_created() const { return next_index_; }
 

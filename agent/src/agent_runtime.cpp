@@ -1,5 +1,6 @@
 #include "coopsim/agent/agent_runtime.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -70,6 +71,16 @@ bool CavAgent::wait_for_readers(std::uint32_t readers, int timeout_ms) {
   if (method_ == core_model::Method::kEarly) return points_out_.wait_for_readers(readers, t);
   if (method_ == core_model::Method::kLate) return boxes_out_.wait_for_readers(readers, t);
   return features_out_.wait_for_readers(readers, t);
+}
+
+bool CavAgent::flush(std::chrono::steady_clock::time_point deadline) {
+  const auto left = [&] {
+    return std::chrono::duration_cast<std::chrono::milliseconds>(std::max(
+        deadline - std::chrono::steady_clock::now(), std::chrono::steady_clock::duration::zero()));
+  };
+  bool all = perception_out_.wait_for_acks(left());
+  all = control_out_.wait_for_acks(left()) && all;
+  return ready_out_.wait_for_acks(left()) && all;
 }
 
 void CavAgent::publish(const AgentStepInput& in) {

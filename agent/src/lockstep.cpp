@@ -33,26 +33,47 @@ void LockstepBarrier::publish_world(const comm::WorldMsg& w) {
   world_out_.write(w);
 }
 
+std::set<std::string> LockstepBarrier::lost_agents() const {
+  std::set<std::string> lost;
+  for (const auto& [id, missed] : missed_in_a_row_)
+    if (missed >= kLostAfterMisses) lost.insert(id);
+  return lost;
+}
+
 std::vector<std::string> LockstepBarrier::wait_ready(std::int64_t step,
                                                      const std::set<std::string>& expected) {
   using Clock = std::chrono::steady_clock;
   const comm::ValidationContext ctx{step, &expected};
-  std::set<std::string> ready;
+  const std::set<std::string> lost = lost_agents();
+  std::set<std::string> ready, heard;
+  size_t awaited = 0;  // expected agents that are not lost: the barrier waits for these
+  for (const auto& id : expected) awaited += lost.count(id) ? 0 : 1;
   const auto deadline = Clock::now() + std::chrono::milliseconds(ready_timeout_ms_);
   std::vector<comm::ReadyMsg> got;
   while (true) {
     got.clear();
     ready_in_.take_valid(ctx, got);
-    for (const auto& r : got)
+    for (const auto& r : got) {
+      heard.insert(r.agent);
       if (r.step == step) ready.insert(r.agent);
-    if (ready.size() >= expected.size()) break;
+    }
+    size_t awaited_ready = 0;
+    for (const auto& id : ready) awaited_ready += lost.count(id) ? 0 : 1;
+    if (ready.size() >= expected.size() || awaited_ready >= awaited) break;
     const auto now = Clock::now();
     if (now >= deadline) break;
     ready_in_.wait(std::chrono::duration_cast<std::chrono::milliseconds>(deadline - now));
   }
   std::vector<std::string> late;
-  for (const auto& id : expected)
-    if (!ready.count(id)) late.push_back(id);
+  for (const auto& id : expected) {
+    if (ready.count(id)) {
+      missed_in_a_row_.erase(id);
+      continue;
+    }
+    late.push_back(id);
+    // A ready for an older step: alive but behind, so waited for again next step.
+    missed_in_a_row_[id] = heard.count(id) ? 1 : missed_in_a_row_[id] + 1;
+  }
   return late;
 }
 

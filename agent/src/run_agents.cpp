@@ -122,6 +122,10 @@ json run_agent_process(const RunConfig& cfg, const std::atomic<bool>* stop) {
   } catch (const Error& e) {
     error = e.what();
   }
+  // The last step's perception is large and fragmented: exiting right after the write
+  // could take it with the process (seen under ASan load), so wait for the acks.
+  const bool flushed = host.flush(std::chrono::seconds(5));
+  if (!flushed) spdlog::warn("agent: not every reader acknowledged the last samples within 5 s");
   json summary = {{"role", "agent"},
                   {"cavs", cfg.hosted_cavs},
                   {"steps", done},

@@ -147,6 +147,7 @@ json run_embedded(const RunConfig& cfg, const std::atomic<bool>* stop) {
   std::string error;
   int done = 0;
   double sim_time_s = 0.0;
+  std::set<std::string> lost;  // agents the barrier gave up waiting for
   try {
     while (done < steps && !(stop && stop->load())) {
       const auto t_step = Clock::now();
@@ -191,6 +192,15 @@ json run_embedded(const RunConfig& cfg, const std::atomic<bool>* stop) {
       tot.late_ready += late.size();
       if (!late.empty())
         spdlog::warn("step {}: {} agent(s) not ready in time", w.step, late.size());
+      if (const auto now_lost = lockstep.lost_agents(); now_lost != lost) {
+        for (const auto& id : now_lost)
+          if (!lost.count(id))
+            spdlog::warn(
+                "step {}: agent {} missed {} barriers in a row: not waited for until it "
+                "answers again",
+                w.step, id, LockstepBarrier::kLostAfterMisses);
+        lost = now_lost;
+      }
       for (const auto& c : lockstep.take_controls(w.step, cav_ids))
         if (!cfg.open_loop && bridge.is_cav(c.agent) && w.find(c.agent))
           bridge.set_cav_speed(c.agent, c.speed_mps);

@@ -81,6 +81,14 @@ bool Writer<Msg>::wait_for_readers(uint32_t n, std::chrono::milliseconds timeout
 }
 
 template <class Msg>
+bool Writer<Msg>::wait_for_acks(std::chrono::milliseconds timeout) {
+  const dds_return_t rc = dds_wait_for_acks(writer_, DDS_MSECS(timeout.count()));
+  if (rc == DDS_RETCODE_TIMEOUT) return false;
+  detail::dds_check(rc, "wait_for_acks", topic_name<Msg>());
+  return true;
+}
+
+template <class Msg>
 Reader<Msg>::Reader(Participant& p) {
   topic_ = create_topic<Msg>(p);
   const auto qos = detail::make_qos(topic_spec(TopicOf<Msg>::value).qos, p.ignore_own_samples());

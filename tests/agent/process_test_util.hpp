@@ -19,6 +19,21 @@ inline const std::string& coopsim_bin() {
   return bin;
 }
 
+// Sanitizer builds run the agents several times slower, and two such tests side by side
+// (ctest -j2) slower still; the deadlines of the multi-process tests (barrier, gather,
+// server step, idle) scale with this, so those builds check the same equalities
+// instead of their own speed.
+inline int time_scale() {
+#if defined(__SANITIZE_ADDRESS__)
+  return 8;
+#else
+  return 1;
+#endif
+}
+inline std::string scaled(int value) {
+  return std::to_string(value * time_scale());
+}
+
 inline pid_t spawn(const std::vector<std::string>& args, const std::string& log) {
   std::vector<char*> argv;
   for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));

@@ -36,9 +36,19 @@ TEST(RunDistributed, BridgePlusAgentProcessesEqualTheEmbeddedRun) {
   const auto common = common_args("215", "coopsim-agent-tests-dist");
   std::vector<pid_t> agents;
   for (const std::string cav : {"cav0", "fill11"}) {
-    std::vector<std::string> a = {kBin,      "agent", manifest, "--cavs",        cav,
-                                  "--steps", "24",    "--out",  dir + "/" + cav, "--idle-timeout-s",
-                                  "30"};
+    std::vector<std::string> a = {kBin,
+                                  "agent",
+                                  manifest,
+                                  "--cavs",
+                                  cav,
+                                  "--steps",
+                                  "24",
+                                  "--out",
+                                  dir + "/" + cav,
+                                  "--idle-timeout-s",
+                                  scaled(30),
+                                  "--gather-timeout-ms",
+                                  scaled(1000)};
     a.insert(a.end(), common.begin(), common.end());
     agents.push_back(spawn(a, dir + "/" + cav + ".log"));
   }
@@ -59,7 +69,9 @@ TEST(RunDistributed, BridgePlusAgentProcessesEqualTheEmbeddedRun) {
                                       "0",
                                       "--no-progress",
                                       "--azimuth-steps",
-                                      "180"};
+                                      "180",
+                                      "--ready-timeout-ms",
+                                      scaled(2000)};
   EXPECT_EQ(wait_code(spawn(b, dir + "/bridge.log")), 0);
   for (pid_t p : agents) EXPECT_EQ(wait_code(p), 0);
 
@@ -82,9 +94,9 @@ TEST(RunDistributed, KillingOneAgentProcessLeavesTheRestRunning) {
   std::vector<pid_t> agents;
   for (const std::string cav : {"cav0", "fill11"}) {
     std::vector<std::string> a = {
-        kBin, "agent", manifest,        "--cavs",           cav, "--steps",
-        "30", "--out", dir + "/" + cav, "--idle-timeout-s", "5", "--gather-timeout-ms",
-        "200"};
+        kBin,       "agent", manifest,        "--cavs",           cav,       "--steps",
+        "30",       "--out", dir + "/" + cav, "--idle-timeout-s", scaled(5), "--gather-timeout-ms",
+        scaled(200)};
     a.insert(a.end(), common.begin(), common.end());
     agents.push_back(spawn(a, dir + "/" + cav + ".log"));
   }
@@ -102,11 +114,11 @@ TEST(RunDistributed, KillingOneAgentProcessLeavesTheRestRunning) {
                                 "0",
                                 "--no-progress",
                                 "--ready-timeout-ms",
-                                "1500"};
+                                scaled(1500)};
   b.insert(b.end(), common.begin(), common.end());
   const pid_t bridge = spawn(b, dir + "/bridge.log");
   // Kill fill11's process once it has worked a few steps with its CAV present.
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60 * time_scale());
   while (read_jsonl(dir + "/fill11/perception.jsonl").size() < 3 &&
          std::chrono::steady_clock::now() < deadline)
     std::this_thread::sleep_for(std::chrono::milliseconds(50));

@@ -73,9 +73,10 @@ TEST(RunLiveServer, ServerOnTheDomainScoresADistributedRunLikeItsSummary) {
   const std::string dir = fresh_dir("live_dist");
   const std::string manifest = pair_manifest(dir);
   const std::string domain = "220", tag = "coopsim-agent-tests-live-dist";
-  const pid_t server = spawn({kBin, "server", "--http", "127.0.0.1:0", "--db", dir + "/runs.db",
-                              "--domain", domain, "--domain-tag", tag, "--run-idle-s", "2"},
-                             dir + "/server.log");
+  const pid_t server =
+      spawn({kBin, "server", "--http", "127.0.0.1:0", "--db", dir + "/runs.db", "--domain", domain,
+             "--domain-tag", tag, "--run-idle-s", scaled(2), "--step-deadline-ms", scaled(3000)},
+            dir + "/server.log");
   const int port = wait_port(dir + "/server.log", "coopsim server: ");
   ASSERT_GT(port, 0) << "the server did not print its address";
 
@@ -84,18 +85,39 @@ TEST(RunLiveServer, ServerOnTheDomainScoresADistributedRunLikeItsSummary) {
                                            "--weights", kWeights};
   std::vector<pid_t> agents;
   for (const std::string cav : {"cav0", "fill11"}) {
-    std::vector<std::string> a = {kBin,      "agent", manifest, "--cavs",        cav,
-                                  "--steps", "26",    "--out",  dir + "/" + cav, "--idle-timeout-s",
-                                  "30"};
+    std::vector<std::string> a = {kBin,
+                                  "agent",
+                                  manifest,
+                                  "--cavs",
+                                  cav,
+                                  "--steps",
+                                  "26",
+                                  "--out",
+                                  dir + "/" + cav,
+                                  "--idle-timeout-s",
+                                  scaled(30),
+                                  "--gather-timeout-ms",
+                                  scaled(1000)};
     a.insert(a.end(), common.begin(), common.end());
     agents.push_back(spawn(a, dir + "/" + cav + ".log"));
   }
   // The bridge waits for 3 world subscribers: both agents and the server, so nobody
   // misses the first steps.
-  std::vector<std::string> b = {
-      kBin,           "run", manifest, "--external-agents", "--agent-processes", "3",
-      "--steps",      "26",  "--out",  dir + "/bridge",     "--png-frames",      "0",
-      "--no-progress"};
+  std::vector<std::string> b = {kBin,
+                                "run",
+                                manifest,
+                                "--external-agents",
+                                "--agent-processes",
+                                "3",
+                                "--steps",
+                                "26",
+                                "--out",
+                                dir + "/bridge",
+                                "--png-frames",
+                                "0",
+                                "--no-progress",
+                                "--ready-timeout-ms",
+                                scaled(2000)};
   b.insert(b.end(), common.begin(), common.end());
   EXPECT_EQ(wait_code(spawn(b, dir + "/bridge.log")), 0);
   for (pid_t p : agents) EXPECT_EQ(wait_code(p), 0);
@@ -103,7 +125,7 @@ TEST(RunLiveServer, ServerOnTheDomainScoresADistributedRunLikeItsSummary) {
 
   // The run is finished once no world came for --run-idle-s.
   json runs;
-  const auto deadline = Clock::now() + std::chrono::seconds(30);
+  const auto deadline = Clock::now() + std::chrono::seconds(30 * time_scale());
   while (Clock::now() < deadline) {
     runs = get_json(port, "/api/runs");
     if (runs.is_object() && runs["runs"].size() == 1 && runs["runs"][0]["status"] == "done") break;

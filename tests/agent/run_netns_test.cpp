@@ -125,7 +125,9 @@ TEST(RunNetns, BridgeAndAgentsInTwoNamespacesEqualTheEmbeddedRun) {
                                   "--weights",
                                   "random",
                                   "--idle-timeout-s",
-                                  "60"};
+                                  scaled(60),
+                                  "--gather-timeout-ms",
+                                  scaled(1000)};
     const auto d = dds(iface);
     a.insert(a.end(), d.begin(), d.end());
     agents.push_back(spawn(a, dir + "/" + cav + ".log"));
@@ -145,7 +147,9 @@ TEST(RunNetns, BridgeAndAgentsInTwoNamespacesEqualTheEmbeddedRun) {
                                 dir + "/bridge",
                                 "--png-frames",
                                 "0",
-                                "--no-progress"};
+                                "--no-progress",
+                                "--ready-timeout-ms",
+                                scaled(2000)};
   const auto d = dds(net.veth_a());
   b.insert(b.end(), d.begin(), d.end());
   const int bridge_rc = wait_code(spawn(b, dir + "/bridge.log"));

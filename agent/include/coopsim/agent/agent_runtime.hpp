@@ -10,6 +10,7 @@
 //                  coopsim_control, coopsim_ready.
 // Error model: a received message that fails validation or does not fit the model is
 // dropped and counted (never thrown); a failing DDS call or model error is fatal.
+#include <chrono>
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -84,6 +85,9 @@ class CavAgent {
 
   void publish(const AgentStepInput& in);
   AgentStepResult collaborate(const AgentStepInput& in);
+  // Before the process exits: waits (until `deadline`) for the bridge's acks of this
+  // agent's perception, control and ready, so the last step is not lost on the wire.
+  bool flush(std::chrono::steady_clock::time_point deadline);
 
  private:
   template <class Msg>

@@ -65,6 +65,10 @@ class Writer {
   // Waits until at least `n` readers matched; false at the timeout.
   bool wait_for_readers(uint32_t n, std::chrono::milliseconds timeout);
   uint32_t matched_readers() const;
+  // Waits until every matched reader acknowledged what was written (reliable topics),
+  // so that a process about to exit does not take its last samples with it; false at
+  // the timeout.
+  bool wait_for_acks(std::chrono::milliseconds timeout);
 
  private:
   int32_t topic_ = 0, writer_ = 0;
