@@ -9,6 +9,7 @@
 #include <map>
 
 #include "coopsim/common/error.hpp"
+#include "coopsim/common/partners.hpp"
 #include "coopsim/common/progress.hpp"
 #include "coopsim/dataset/dataset_reader.hpp"
 #include "coopsim/dataset/layout.hpp"
@@ -38,25 +39,12 @@ bool has_masks(const std::string& root, const std::string& split, const std::str
   return true;
 }
 
-// Indices into f.others of the CAVs in the ego's scene: within range_m (2D), nearest
-// first, at most max_partners (core_model's select_partners rule, restated here
-// because server does not link the model).
+// Indices into f.others of the CAVs in the ego's scene: the partner rule the models
+// fuse with (common/partners.hpp).
 std::vector<std::size_t> scene_partners(const EvalFrame& f, double range_m, int max_partners) {
-  std::vector<std::pair<double, std::size_t>> by_distance;
-  for (std::size_t k = 0; k < f.others.size(); ++k) {
-    const double dx = f.others[k].lidar_pose.x_m - f.ego.lidar_pose.x_m,
-                 dy = f.others[k].lidar_pose.y_m - f.ego.lidar_pose.y_m;
-    const double d = std::sqrt(dx * dx + dy * dy);
-    if (d <= range_m) by_distance.push_back({d, k});
-  }
-  std::stable_sort(by_distance.begin(), by_distance.end(),
-                   [](const auto& a, const auto& b) { return a.first < b.first; });
-  std::vector<std::size_t> out;
-  for (const auto& [d, k] : by_distance) {
-    if (static_cast<int>(out.size()) >= max_partners) break;
-    out.push_back(k);
-  }
-  return out;
+  std::vector<Pose> poses;
+  for (const auto& o : f.others) poses.push_back(o.lidar_pose);
+  return select_partners(f.ego.lidar_pose, poses, range_m, max_partners);
 }
 
 // The GT union of the ego's record and its scene partners' records, in the ego's lidar

@@ -29,6 +29,7 @@
 #include "coopsim/common/bev_grid.hpp"
 #include "coopsim/common/geometry.hpp"
 #include "coopsim/common/image.hpp"
+#include "coopsim/common/partners.hpp"
 #include "coopsim/core_model/sample.hpp"
 
 namespace coopsim::core_model {
@@ -46,10 +47,8 @@ struct DatasetSourceConfig {
   bool gt_partners_only = false;
 };
 
-// Indices into `candidates` of the partners of an ego at `ego`: within range_m (2D
-// distance of the poses), nearest first, at most max_partners; ties keep input order.
-std::vector<std::size_t> select_partners(const Pose& ego, const std::vector<Pose>& candidates,
-                                         double range_m, int max_partners);
+// The partner rule of training and evaluation (common/partners.hpp).
+using ::coopsim::select_partners;
 
 // SegClass per BEV cell ([row][col]) from 0/255 masks in PNG orientation on mask_grid.
 std::vector<std::uint8_t> seg_labels_from_masks(const Image& road, const Image& lane,
