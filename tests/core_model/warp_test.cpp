@@ -63,3 +63,44 @@ TEST(Resample, CellAlignedGridsCropAndPadExactly) {
   EXPECT_EQ(pad.narrow(2, 0, 16).abs().max().item<float>(), 0.0f);
   EXPECT_NEAR(pad.sum().item<float>(), f.sum().item<float>(), 1e-3f);
 }
+
+// The feature warp and early fusion's point transform agree for general poses (both
+// non-zero yaw, a translation of no whole number of cells): the partner's BEV warped
+// into the ego frame covers the cells of the BEV of its points moved into the ego frame.
+TEST(Warp, WarpedPartnerBevMatchesTheBevOfItsPointsInTheEgoFrame) {
+  BevConfig bev;
+  bev.grid = BevGrid::square(51.2, 128);  // 0.4 m cells
+  PointCloud cloud;                       // solid blocks (2 m x 2 m x 1.5 m) in the partner frame
+  for (const auto& [bx, by] : std::vector<std::pair<double, double>>{
+           {6.0, 2.0}, {-8.0, 9.0}, {12.5, -7.5}, {-3.0, -14.0}, {17.0, 11.0}})
+    for (double dx = -1.0; dx <= 1.0; dx += 0.05)
+      for (double dy = -1.0; dy <= 1.0; dy += 0.05) {
+        cloud.x.push_back(static_cast<float>(bx + dx));
+        cloud.y.push_back(static_cast<float>(by + dy));
+        cloud.z.push_back(-1.0f);
+        cloud.intensity.push_back(0.5f);
+        cloud.label.push_back(0);
+        cloud.instance.push_back(0);
+        cloud.ring.push_back(0);
+      }
+  Pose ego, partner;
+  ego.x_m = 100.0, ego.y_m = 40.0, ego.yaw_rad = 0.7;
+  partner.x_m = 106.3, partner.y_m = 37.9, partner.yaw_rad = 0.7 + 0.45;
+  const BevImage in_partner = voxelize(cloud, bev);
+  const BevImage in_ego = voxelize(transform_cloud(cloud, partner, ego), bev);
+  const torch::Tensor warped =
+      warp_features(torch::from_blob(const_cast<float*>(in_partner.data.data()),
+                                     {1, in_partner.channels, in_partner.rows, in_partner.cols})
+                        .clone(),
+                    {relative_pose(ego, partner)}, bev.grid);
+  // Occupancy = the density plane (last channel) > 0.
+  const int64_t last = in_partner.channels - 1;
+  const torch::Tensor want =
+      torch::from_blob(const_cast<float*>(in_ego.data.data()),
+                       {in_ego.channels, in_ego.rows, in_ego.cols})[last] > 0;
+  const torch::Tensor got = warped[0][last] > 0.25;
+  const double both = (want & got).sum().item<double>();
+  const double either = (want | got).sum().item<double>();
+  ASSERT_GT(want.sum().item<double>(), 150.0);
+  EXPECT_GT(both / either, 0.8) << "IoU of the occupied cells";
+}
