@@ -37,6 +37,7 @@
 #include "run_live.hpp"
 #include "run_scoring.hpp"
 #include "run_setup.hpp"
+#include "run_totals.hpp"
 #include "run_world_glue.hpp"
 
 namespace coopsim::agent {
@@ -50,39 +51,6 @@ double ms_since(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
 
-// A jsonl file flushed per step: whatever happens later, written lines stay.
-class Jsonl {
- public:
-  explicit Jsonl(const fs::path& path) : path_(path.string()), f_(path) {
-    if (!f_) throw Error(path_, "cannot open for writing");
-  }
-  void write(const json& j) { f_ << j.dump() << '\n'; }
-  void flush() {
-    f_.flush();
-    if (!f_) throw Error(path_, "write failed");
-  }
-
- private:
-  std::string path_;
-  std::ofstream f_;
-};
-
-json drops_json(const comm::DropCounters& d) {
-  json j = json::object();
-  for (size_t i = 0; i < comm::kDropReasonCount; ++i) {
-    const auto r = static_cast<comm::DropReason>(i);
-    if (d.get(r)) j[comm::to_string(r)] = d.get(r);
-  }
-  return j;
-}
-
-void add_drops(comm::DropCounters& total, const comm::DropCounters& d) {
-  for (size_t i = 0; i < comm::kDropReasonCount; ++i) {
-    const auto r = static_cast<comm::DropReason>(i);
-    for (uint64_t k = 0; k < d.get(r); ++k) total.add(r);
-  }
-}
-
 int expected_cavs(const RunConfig& cfg, const sim_bridge::ScenarioManifest& m) {
   if (cfg.cavs) return *cfg.cavs;
   if (m.cavs.mode == sim_bridge::CavMode::kIds) return static_cast<int>(m.cavs.ids.size());
@@ -90,15 +58,6 @@ int expected_cavs(const RunConfig& cfg, const sim_bridge::ScenarioManifest& m) {
   return 8;
 }
 
-struct Totals {
-  std::uint64_t messages_out = 0, bytes_out = 0, thinned = 0, late_ready = 0;
-  std::map<std::string, std::uint64_t> outcomes;
-  std::map<std::string, double> stage_ms;
-  std::uint64_t agent_steps = 0;
-  double raycast_ms = 0, step_ms = 0;
-  server::StreamingStats bytes_per_message, sent_ratio, partners_used;
-  std::map<std::string, comm::DropCounters> drops;  // per agent, cumulative
-};
 }  // namespace
 
 json run_embedded(const RunConfig& cfg, const std::atomic<bool>* stop) {
@@ -139,7 +98,7 @@ json run_embedded(const RunConfig& cfg, const std::atomic<bool>* stop) {
   Jsonl perception_log(out / "perception.jsonl"), connectivity_log(out / "connectivity.jsonl"),
       timings_log(out / "timings.jsonl");
   RunScorer scorer(world, seg_config);
-  Totals tot;
+  RunTotals tot;
   std::vector<int> png_steps;
   for (int i = 1; i <= cfg.png_frames; ++i) png_steps.push_back(i * steps / (cfg.png_frames + 1));
   ProgressLine progress("run " + cfg.method, static_cast<std::uint64_t>(steps), "steps");
@@ -280,22 +239,11 @@ json run_embedded(const RunConfig& cfg, const std::atomic<bool>* stop) {
                            {"capture_step", l.capture_step},
                            {"outcome", comm::to_string(l.outcome)},
                            {"distance_m", l.distance_m}});
-          ++tot.outcomes[comm::to_string(l.outcome)];
         }
-        tot.drops[id] = r.drops;
-        tot.messages_out += r.messages_out;
-        tot.bytes_out += r.bytes_out;
-        if (r.messages_out) tot.bytes_per_message.add(static_cast<double>(r.bytes_out));
-        if (r.sent_ratio > 0) tot.sent_ratio.add(r.sent_ratio);
-        tot.partners_used.add(static_cast<double>(r.partners_used.size()));
-        tot.thinned += r.thinned ? 1 : 0;
+        tot.add_agent_step(id, r);
         json t = {{"step", w.step}, {"agent", id}, {"raycast_all_ms", raycast_ms}};
-        for (const auto& [stage, ms] : r.timings_ms) {
-          t[stage] = ms;
-          tot.stage_ms[stage] += ms;
-        }
+        for (const auto& [stage, ms] : r.timings_ms) t[stage] = ms;
         timings_log.write(t);
-        ++tot.agent_steps;
       }
       json drops = json::object();
       for (size_t i = 0; i < results.size(); ++i)
@@ -350,27 +298,7 @@ json run_embedded(const RunConfig& cfg, const std::atomic<bool>* stop) {
       {"budget_bytes_per_step", conn.budget_bytes_per_step},
       {"budget_policy", conn.budget_policy == comm::BudgetPolicy::drop ? "drop" : "lower_ratio"},
       {"outages", conn.outages.size()}};
-  const server::StatsSummary bpm = tot.bytes_per_message.summary();
-  summary["messages"] = {
-      {"sent", tot.messages_out},
-      {"bytes_sent", tot.bytes_out},
-      {"bytes_per_message_mean", bpm.mean},
-      {"bytes_per_message_p95", bpm.p95},
-      {"sent_ratio_mean", tot.sent_ratio.count() ? tot.sent_ratio.mean() : 0.0},
-      {"thinned_to_budget", tot.thinned},
-      {"link_outcomes", tot.outcomes},
-      {"partners_used_mean", tot.partners_used.count() ? tot.partners_used.mean() : 0.0}};
-  comm::DropCounters all_drops;
-  for (const auto& [id, d] : tot.drops) add_drops(all_drops, d);
-  summary["invalid_dropped"] = drops_json(all_drops);
-  summary["invalid_dropped_total"] = all_drops.total();
-  summary["agents_not_ready"] = tot.late_ready;
-  json stages = json::object();
-  for (const auto& [stage, ms] : tot.stage_ms)
-    stages[stage] = tot.agent_steps ? ms / tot.agent_steps : 0.0;
-  summary["mean_agent_stage_ms"] = stages;
-  summary["mean_raycast_all_ms"] = done ? tot.raycast_ms / done : 0.0;
-  summary["mean_step_ms"] = done ? tot.step_ms / done : 0.0;
+  tot.add_to_summary(summary, done);
   summary["interrupted"] = stop && stop->load();
   summary["ended_by_sumo"] = bridge.ended();
   summary["bridge_collisions"] = bridge.stats().collisions;
