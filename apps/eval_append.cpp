@@ -1,5 +1,9 @@
 #include "eval_append.hpp"
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -24,10 +28,29 @@ nlohmann::json iou_of(const server::EvalSummary& s, server::SegClass c) {
   return r.defined ? nlohmann::json(r.iou) : nlohmann::json(nullptr);
 }
 
+// Holds an exclusive lock on `path`.lock: evaluations run side by side (nightly jobs,
+// one per method) append to one file, and a read-modify-write without it loses entries.
+class FileLock {
+ public:
+  explicit FileLock(const std::string& path) : fd_(::open(path.c_str(), O_RDWR | O_CREAT, 0644)) {
+    if (fd_ < 0 || ::flock(fd_, LOCK_EX) != 0) throw Error(path, "--append-to: cannot lock");
+  }
+  ~FileLock() {
+    ::flock(fd_, LOCK_UN);
+    ::close(fd_);
+  }
+  FileLock(const FileLock&) = delete;
+  FileLock& operator=(const FileLock&) = delete;
+
+ private:
+  int fd_;
+};
+
 }  // namespace
 
 void append_eval_summary(const std::string& path, const server::EvalSummary& s,
                          const std::vector<double>& thresholds, const AppendInfo& info) {
+  const FileLock lock(path + ".lock");
   nlohmann::json all = nlohmann::json::object();
   if (std::filesystem::exists(path)) {
     std::ifstream in(path);
@@ -61,7 +84,7 @@ void append_eval_summary(const std::string& path, const server::EvalSummary& s,
   m["settings"] = settings;
   all[info.key] = m;
 
-  const std::string tmp = path + ".tmp";
+  const std::string tmp = path + ".tmp" + std::to_string(::getpid());
   {
     std::ofstream out(tmp, std::ios::trunc);
     if (!out) throw Error(path, "--append-to: cannot open for writing");

@@ -92,9 +92,9 @@ int main(int argc, char** argv) {
   const Method method = method_from_name(argc > 3 ? argv[3] : "core");
   const Row a = run(1, frames, partners, method), b = run(2, frames, partners, method);
   std::printf(
-      "CORE stages, lite config (256x256x11 BEV, C=32, C'=16, 64x64 message), method %s,\n"
+      "CORE stages, lite config (256x256x11 BEV, C=32, C'=16, message stride %d), method %s,\n"
       "%d partners, mean of %d frames, ms per agent per frame\n",
-      method_name(method).c_str(), partners, frames);
+      CoreConfig{}.net.compressor_stride, method_name(method).c_str(), partners, frames);
   std::printf("%-22s %10s %10s %8s\n", "stage", "1 thread", "2 threads", "ratio");
   auto line = [](const char* name, double x, double y) {
     std::printf("%-22s %10.2f %10.2f %8.2f\n", name, x, y, y > 0 ? x / y : 0.0);

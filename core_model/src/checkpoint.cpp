@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <set>
 
 #include "coopsim/common/error.hpp"
 
@@ -117,10 +118,13 @@ std::size_t init_from_checkpoint(CoreModel::Impl& m, const std::string& path) {
       throw Error(path, "not a coopsim checkpoint (no coopsim_meta)");
     const nlohmann::json meta = nlohmann::json::parse(v.toStringRef());
     const nlohmann::json want = nlohmann::json::parse(shape_json(m.config));
-    // Everything but the method must agree: the grid and the channel counts decide
-    // whether a shared tensor means the same thing in both networks.
+    // The grid and the shapes of the shared modules (encoder, heads) must agree: they
+    // decide whether a shared tensor means the same thing in both networks. The
+    // method's own modules (message, collaboration, reconstruction) are not copied.
+    const std::set<std::string> own = {"method", "message_channels", "compressor_stride",
+                                       "collab_kernel", "recon_channels"};
     for (auto it = want.begin(); it != want.end(); ++it) {
-      if (it.key() == "method") continue;
+      if (own.count(it.key())) continue;
       const auto have = meta["shape"].find(it.key());
       if (have == meta["shape"].end() || *have != it.value())
         throw Error(path, "--init-from: " + it.key() + " differs (checkpoint " +

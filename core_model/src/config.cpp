@@ -154,18 +154,30 @@ std::string shape_json(const CoreConfig& c) {
   j["bev_channels"] = c.bev.channels();
   j["encoder_strides"] = c.net.encoder_strides;
   j["feature_channels"] = c.net.feature_channels;
-  j["message_channels"] = c.net.message_channels;
-  j["compressor_stride"] = c.net.compressor_stride;
-  j["collab_kernel"] = c.net.collab_kernel;
   j["det_head_layers"] = c.net.det_head_layers;
   j["seg_channels"] = c.net.seg_channels;
   j["seg_layers"] = c.net.seg_layers;
-  j["recon_channels"] = c.net.recon_channels;
+  // The shapes of the modules a method has, and only those: a none checkpoint fits
+  // whatever message settings the config has.
+  const bool messages =
+      c.method == Method::kFCooper || c.method == Method::kCore || c.method == Method::kCoreNoRecon;
+  if (messages) {
+    j["message_channels"] = c.net.message_channels;
+    j["compressor_stride"] = c.net.compressor_stride;
+  }
+  if (c.method == Method::kCore || c.method == Method::kCoreNoRecon)
+    j["collab_kernel"] = c.net.collab_kernel;
+  if (c.method == Method::kCore) j["recon_channels"] = c.net.recon_channels;
   return j.dump();
 }
 
 std::string config_json(const CoreConfig& c) {
   nlohmann::json j = nlohmann::json::parse(shape_json(c));
+  // The whole network config, also the parts the method has no module for.
+  j["message_channels"] = c.net.message_channels;
+  j["compressor_stride"] = c.net.compressor_stride;
+  j["collab_kernel"] = c.net.collab_kernel;
+  j["recon_channels"] = c.net.recon_channels;
   const BevGrid& g = c.bev.grid;
   j["grid"] = {g.x_min_m, g.x_max_m, g.y_min_m, g.y_max_m, g.cell_m};
   j["z_range_m"] = {c.bev.z_min_m, c.bev.z_max_m};

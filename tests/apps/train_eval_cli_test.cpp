@@ -156,6 +156,24 @@ TEST_F(TrainEvalCli, EvalLoadsTheCheckpointAndAppends) {
   EXPECT_EQ(a2["gt"]["kb_per_message"], 0.0);
 }
 
+TEST_F(TrainEvalCli, EvaluationsSideBySideAppendWithoutLosingEntries) {
+  // Six `coopsim eval` processes at once into one file (a nightly job's pattern): the
+  // read-modify-write is locked, so every key arrives.
+  const fs::path all = root_ / "parallel.json";
+  std::string cmd;
+  for (int k = 0; k < 6; ++k) {
+    const std::string key = "gt_" + std::to_string(k);
+    cmd += std::string(COOPSIM_BINARY_DIR) + "/bin/coopsim eval " + data() +
+           " --split test --method gt --out " + (root_ / key).string() + " --append-to " +
+           all.string() + " --append-key " + key + " > " + (root_ / (key + ".txt")).string() +
+           " 2>&1 & ";
+  }
+  ASSERT_EQ(std::system(("sh -c '" + cmd + "wait'").c_str()), 0);
+  std::ifstream in(all);
+  const json a = json::parse(in);
+  for (int k = 0; k < 6; ++k) EXPECT_TRUE(a.contains("gt_" + std::to_string(k))) << a.dump();
+}
+
 TEST_F(TrainEvalCli, EvalRefusesCheckpointOfAnotherConfig) {
   train_once("core");
   // Default config (256 x 256 grid) against the small-grid checkpoint.

@@ -170,6 +170,12 @@ TEST(Model, CheckpointRoundTripAndRefusal) {
   single.save(path);
   CoreModel late(small_config(Method::kLate));
   late.load(path);
+  // none/late have no message modules: the message settings do not decide the fit.
+  CoreConfig other_message = small_config(Method::kNone);
+  other_message.net.compressor_stride = 1;
+  other_message.net.message_channels = 4;
+  CoreModel none_other(other_message);
+  none_other.load(path);
   EXPECT_TRUE(torch::equal(single.encode(cloud, Pose{}).features->features,
                            late.encode(cloud, Pose{}).features->features));
   late.save(path);
@@ -200,6 +206,14 @@ TEST(Model, InitFromCopiesTheSharedTensorsOnly) {
   core.save(dir + "/core.pt");
   CoreModel core2(small_config(Method::kCore));
   EXPECT_GT(core2.init_from(dir + "/core.pt"), copied);
+
+  // The method's own modules may differ in shape (another message width and stride):
+  // the shared encoder and heads still fit.
+  CoreConfig other_message = small_config(Method::kCore);
+  other_message.net.message_channels = 8;
+  other_message.net.compressor_stride = 1;
+  CoreModel om(other_message);
+  EXPECT_EQ(om.init_from(path), copied);
 
   CoreConfig wider = small_config(Method::kCore);
   wider.net.feature_channels = 24;

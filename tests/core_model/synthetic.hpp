@@ -20,7 +20,8 @@ inline CoreConfig small_config(Method method) {
   c.net.message_channels = 8;
   c.net.seg_channels = 8;
   c.net.recon_channels = 8;
-  c.threads = 1;  // the suite runs beside other builds: no spinning second thread
+  c.net.compressor_stride = 2;  // the tests pin the strided message path (16 x 16)
+  c.threads = 1;                // the suite runs beside other builds: no spinning second thread
   c.train.progress = false;
   return c;
 }
