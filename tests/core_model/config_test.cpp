@@ -39,6 +39,14 @@ TEST(Config, PaperGridFileLoads) {
   EXPECT_EQ(c.threads, 2);
 }
 
+TEST(Config, WideMessageFileKeepsTheLiteGrid) {
+  const CoreConfig c = load_core_config_file(std::string(COOPSIM_SOURCE_DIR) +
+                                             "/core_model/configs/wide_message.yaml");
+  EXPECT_EQ(c.bev.grid.cols(), 256);
+  EXPECT_EQ(c.net.message_channels, c.net.feature_channels);
+  EXPECT_EQ(c.net.compressor_stride, 1);
+}
+
 TEST(Config, BadValuesNameTheFileAndKey) {
   EXPECT_NE(error_of("network: {feature_chanels: 8}").find("test.yaml: network.feature_chanels"),
             std::string::npos);

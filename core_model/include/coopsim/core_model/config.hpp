@@ -32,10 +32,9 @@ struct NetworkConfig {
   std::vector<int> encoder_strides = {2, 1, 1};  // 3x3 conv + BN + ReLU each
   int feature_channels = 32;                     // C
   int message_channels = 16;                     // C'
-  // 1 or 2: message grid = features / this. 1 by default: with a 1.6 m message grid
-  // (2, the paper code's) partner features barely helped after a CPU-sized training
-  // (weights/README.md: fcooper AP@0.5 0.453 vs 0.590 at 0.8 m); the paper's grid
-  // config keeps 2.
+  // 1 or 2: message grid = features / this. 1 by default: with the same training the
+  // 0.8 m message grid lifted core from AP@0.5 0.452 / AP@0.7 0.330 (1.6 m, the paper
+  // code's stride 2) to 0.525 / 0.355 (weights/README.md); the paper's grid keeps 2.
   int compressor_stride = 1;
   int collab_kernel = 3;    // l of the depthwise DConv (odd)
   int det_head_layers = 1;  // 3x3 conv + BN + ReLU before cls/reg
