@@ -34,6 +34,27 @@ inline std::string scaled(int value) {
   return std::to_string(value * time_scale());
 }
 
+// `coopsim agent MANIFEST --cavs CAV --steps N --out DIR` with the deadlines scaled
+// (time_scale()); callers append their DDS and model options.
+inline std::vector<std::string> agent_args(const std::string& bin, const std::string& manifest,
+                                           const std::string& cav, int steps,
+                                           const std::string& out_dir, int idle_timeout_s,
+                                           int gather_timeout_ms = 1000) {
+  return {bin,
+          "agent",
+          manifest,
+          "--cavs",
+          cav,
+          "--steps",
+          std::to_string(steps),
+          "--out",
+          out_dir,
+          "--idle-timeout-s",
+          scaled(idle_timeout_s),
+          "--gather-timeout-ms",
+          scaled(gather_timeout_ms)};
+}
+
 inline pid_t spawn(const std::vector<std::string>& args, const std::string& log) {
   std::vector<char*> argv;
   for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));

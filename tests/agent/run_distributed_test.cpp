@@ -36,19 +36,7 @@ TEST(RunDistributed, BridgePlusAgentProcessesEqualTheEmbeddedRun) {
   const auto common = common_args("215", "coopsim-agent-tests-dist");
   std::vector<pid_t> agents;
   for (const std::string cav : {"cav0", "fill11"}) {
-    std::vector<std::string> a = {kBin,
-                                  "agent",
-                                  manifest,
-                                  "--cavs",
-                                  cav,
-                                  "--steps",
-                                  "24",
-                                  "--out",
-                                  dir + "/" + cav,
-                                  "--idle-timeout-s",
-                                  scaled(30),
-                                  "--gather-timeout-ms",
-                                  scaled(1000)};
+    std::vector<std::string> a = agent_args(kBin, manifest, cav, 24, dir + "/" + cav, 30);
     a.insert(a.end(), common.begin(), common.end());
     agents.push_back(spawn(a, dir + "/" + cav + ".log"));
   }
@@ -93,10 +81,7 @@ TEST(RunDistributed, KillingOneAgentProcessLeavesTheRestRunning) {
   const auto common = common_args("216", "coopsim-agent-tests-dist-kill");
   std::vector<pid_t> agents;
   for (const std::string cav : {"cav0", "fill11"}) {
-    std::vector<std::string> a = {
-        kBin,       "agent", manifest,        "--cavs",           cav,       "--steps",
-        "30",       "--out", dir + "/" + cav, "--idle-timeout-s", scaled(5), "--gather-timeout-ms",
-        scaled(200)};
+    std::vector<std::string> a = agent_args(kBin, manifest, cav, 30, dir + "/" + cav, 5, 200);
     a.insert(a.end(), common.begin(), common.end());
     agents.push_back(spawn(a, dir + "/" + cav + ".log"));
   }

@@ -85,19 +85,7 @@ TEST(RunLiveServer, ServerOnTheDomainScoresADistributedRunLikeItsSummary) {
                                            "--weights", kWeights};
   std::vector<pid_t> agents;
   for (const std::string cav : {"cav0", "fill11"}) {
-    std::vector<std::string> a = {kBin,
-                                  "agent",
-                                  manifest,
-                                  "--cavs",
-                                  cav,
-                                  "--steps",
-                                  "26",
-                                  "--out",
-                                  dir + "/" + cav,
-                                  "--idle-timeout-s",
-                                  scaled(30),
-                                  "--gather-timeout-ms",
-                                  scaled(1000)};
+    std::vector<std::string> a = agent_args(kBin, manifest, cav, 26, dir + "/" + cav, 30);
     a.insert(a.end(), common.begin(), common.end());
     agents.push_back(spawn(a, dir + "/" + cav + ".log"));
   }

@@ -107,27 +107,10 @@ TEST(RunNetns, BridgeAndAgentsInTwoNamespacesEqualTheEmbeddedRun) {
   std::vector<pid_t> agents;
   for (const auto& [cav, ns, iface] : {std::tuple{std::string("cav0"), net.b(), net.veth_b()},
                                        std::tuple{std::string("fill11"), net.a(), net.veth_a()}}) {
-    std::vector<std::string> a = {"ip",
-                                  "netns",
-                                  "exec",
-                                  ns,
-                                  bin,
-                                  "agent",
-                                  manifest,
-                                  "--cavs",
-                                  cav,
-                                  "--steps",
-                                  "24",
-                                  "--out",
-                                  dir + "/" + cav,
-                                  "--threads",
-                                  "1",
-                                  "--weights",
-                                  "random",
-                                  "--idle-timeout-s",
-                                  scaled(60),
-                                  "--gather-timeout-ms",
-                                  scaled(1000)};
+    std::vector<std::string> a = {"ip", "netns", "exec", ns};
+    const auto agent = agent_args(bin, manifest, cav, 24, dir + "/" + cav, 60);
+    a.insert(a.end(), agent.begin(), agent.end());
+    for (const char* opt : {"--threads", "1", "--weights", "random"}) a.push_back(opt);
     const auto d = dds(iface);
     a.insert(a.end(), d.begin(), d.end());
     agents.push_back(spawn(a, dir + "/" + cav + ".log"));
