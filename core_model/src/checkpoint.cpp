@@ -2,7 +2,6 @@
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
-#include <set>
 
 #include "coopsim/common/error.hpp"
 
@@ -35,9 +34,11 @@ void save_checkpoint(const CoreModel::Impl& m, const std::string& path, const st
   }
 }
 
-std::string load_checkpoint(CoreModel::Impl& m, const std::string& path) {
+namespace {
+
+// Opens a coopsim checkpoint: the archive and its checked metadata (format, version).
+nlohmann::json read_meta(const std::string& path, torch::serialize::InputArchive& archive) {
   if (!std::filesystem::exists(path)) throw Error(path, "checkpoint not found");
-  torch::serialize::InputArchive archive;
   nlohmann::json meta;
   try {
     archive.load_from(path);
@@ -55,6 +56,16 @@ std::string load_checkpoint(CoreModel::Impl& m, const std::string& path) {
     throw Error(path, "checkpoint format version " +
                           std::to_string(meta.value("format_version", -1)) + ", this build reads " +
                           std::to_string(kCheckpointFormatVersion));
+  if (!meta.contains("shape") || !meta["shape"].is_object())
+    throw Error(path, "corrupt checkpoint metadata: no shape");
+  return meta;
+}
+
+}  // namespace
+
+std::string load_checkpoint(CoreModel::Impl& m, const std::string& path) {
+  torch::serialize::InputArchive archive;
+  nlohmann::json meta = read_meta(path, archive);
   const nlohmann::json want = nlohmann::json::parse(shape_json(m.config));
   // `late` is not a network of its own: it runs the single-agent network of `none` on
   // every CAV and exchanges boxes, so either method's checkpoint serves the other
@@ -109,32 +120,21 @@ std::size_t copy_matching(torch::nn::Module& module, torch::serialize::InputArch
 }  // namespace
 
 std::size_t init_from_checkpoint(CoreModel::Impl& m, const std::string& path) {
-  if (!std::filesystem::exists(path)) throw Error(path, "checkpoint not found");
   torch::serialize::InputArchive archive;
-  try {
-    archive.load_from(path);
-    c10::IValue v;
-    if (!archive.try_read(kMetaKey, v) || !v.isString())
-      throw Error(path, "not a coopsim checkpoint (no coopsim_meta)");
-    const nlohmann::json meta = nlohmann::json::parse(v.toStringRef());
-    const nlohmann::json want = nlohmann::json::parse(shape_json(m.config));
-    // The grid and the shapes of the shared modules (encoder, heads) must agree: they
-    // decide whether a shared tensor means the same thing in both networks. The
-    // method's own modules (message, collaboration, reconstruction) are not copied.
-    const std::set<std::string> own = {"method", "message_channels", "compressor_stride",
-                                       "collab_kernel", "recon_channels"};
-    for (auto it = want.begin(); it != want.end(); ++it) {
-      if (own.count(it.key())) continue;
-      const auto have = meta["shape"].find(it.key());
-      if (have == meta["shape"].end() || *have != it.value())
-        throw Error(path, "--init-from: " + it.key() + " differs (checkpoint " +
-                              (have == meta["shape"].end() ? "absent" : have->dump()) +
-                              ", config " + it.value().dump() + ")");
-    }
-  } catch (const c10::Error& e) {
-    throw Error(path, std::string("cannot read checkpoint: ") + e.what_without_backtrace());
-  } catch (const nlohmann::json::exception& e) {
-    throw Error(path, std::string("corrupt checkpoint metadata: ") + e.what());
+  const nlohmann::json meta = read_meta(path, archive);
+  // The grid and the shapes of the shared modules (encoder, heads) must agree: they decide
+  // whether a shared tensor means the same thing in both networks. Those are exactly the
+  // shape of the single-agent network; the method's own modules are not copied.
+  CoreConfig shared = m.config;
+  shared.method = Method::kNone;
+  const nlohmann::json want = nlohmann::json::parse(shape_json(shared));
+  for (auto it = want.begin(); it != want.end(); ++it) {
+    if (it.key() == "method") continue;
+    const auto have = meta["shape"].find(it.key());
+    if (have == meta["shape"].end() || *have != it.value())
+      throw Error(path, "--init-from: " + it.key() + " differs (checkpoint " +
+                            (have == meta["shape"].end() ? "absent" : have->dump()) + ", config " +
+                            it.value().dump() + ")");
   }
   return copy_matching(*m.net, archive);
 }
