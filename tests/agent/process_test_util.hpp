@@ -55,6 +55,24 @@ inline std::vector<std::string> agent_args(const std::string& bin, const std::st
           scaled(gather_timeout_ms)};
 }
 
+// The bridge options every distributed test passes after its mode (`bridge` or its alias
+// `run --external-agents`): process count, steps, output folder, no pictures, no
+// progress line, the barrier's deadline scaled (time_scale()).
+inline std::vector<std::string> bridge_args(int agent_processes, int steps,
+                                            const std::string& out_dir, int ready_timeout_ms) {
+  return {"--agent-processes",
+          std::to_string(agent_processes),
+          "--steps",
+          std::to_string(steps),
+          "--out",
+          out_dir,
+          "--png-frames",
+          "0",
+          "--no-progress",
+          "--ready-timeout-ms",
+          scaled(ready_timeout_ms)};
+}
+
 inline pid_t spawn(const std::vector<std::string>& args, const std::string& log) {
   std::vector<char*> argv;
   for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));

@@ -85,21 +85,11 @@ TEST(RunDistributed, KillingOneAgentProcessLeavesTheRestRunning) {
     a.insert(a.end(), common.begin(), common.end());
     agents.push_back(spawn(a, dir + "/" + cav + ".log"));
   }
-  std::vector<std::string> b = {kBin,
-                                "run",
-                                manifest,
-                                "--external-agents",
-                                "--agent-processes",
-                                "2",
-                                "--steps",
-                                "30",
-                                "--out",
-                                dir + "/bridge",
-                                "--png-frames",
-                                "0",
-                                "--no-progress",
-                                "--ready-timeout-ms",
-                                scaled(1500)};
+  std::vector<std::string> b = {kBin, "run", manifest, "--external-agents"};
+  {
+    const auto tail = bridge_args(2, 30, dir + "/bridge", 1500);
+    b.insert(b.end(), tail.begin(), tail.end());
+  }
   b.insert(b.end(), common.begin(), common.end());
   const pid_t bridge = spawn(b, dir + "/bridge.log");
   // Kill fill11's process once it has worked a few steps with its CAV present.

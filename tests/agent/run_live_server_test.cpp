@@ -91,21 +91,11 @@ TEST(RunLiveServer, ServerOnTheDomainScoresADistributedRunLikeItsSummary) {
   }
   // The bridge waits for 3 world subscribers: both agents and the server, so nobody
   // misses the first steps.
-  std::vector<std::string> b = {kBin,
-                                "run",
-                                manifest,
-                                "--external-agents",
-                                "--agent-processes",
-                                "3",
-                                "--steps",
-                                "26",
-                                "--out",
-                                dir + "/bridge",
-                                "--png-frames",
-                                "0",
-                                "--no-progress",
-                                "--ready-timeout-ms",
-                                scaled(2000)};
+  std::vector<std::string> b = {kBin, "run", manifest, "--external-agents"};
+  {
+    const auto tail = bridge_args(3, 26, dir + "/bridge", 2000);
+    b.insert(b.end(), tail.begin(), tail.end());
+  }
   b.insert(b.end(), common.begin(), common.end());
   EXPECT_EQ(wait_code(spawn(b, dir + "/bridge.log")), 0);
   for (pid_t p : agents) EXPECT_EQ(wait_code(p), 0);

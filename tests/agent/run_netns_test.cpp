@@ -115,24 +115,11 @@ TEST(RunNetns, BridgeAndAgentsInTwoNamespacesEqualTheEmbeddedRun) {
     a.insert(a.end(), d.begin(), d.end());
     agents.push_back(spawn(a, dir + "/" + cav + ".log"));
   }
-  std::vector<std::string> b = {"ip",
-                                "netns",
-                                "exec",
-                                net.a(),
-                                bin,
-                                "bridge",
-                                manifest,
-                                "--agent-processes",
-                                "2",
-                                "--steps",
-                                "24",
-                                "--out",
-                                dir + "/bridge",
-                                "--png-frames",
-                                "0",
-                                "--no-progress",
-                                "--ready-timeout-ms",
-                                scaled(2000)};
+  std::vector<std::string> b = {"ip", "netns", "exec", net.a(), bin, "bridge", manifest};
+  {
+    const auto tail = bridge_args(2, 24, dir + "/bridge", 2000);
+    b.insert(b.end(), tail.begin(), tail.end());
+  }
   const auto d = dds(net.veth_a());
   b.insert(b.end(), d.begin(), d.end());
   const int bridge_rc = wait_code(spawn(b, dir + "/bridge.log"));
