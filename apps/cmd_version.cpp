@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "coopsim/common/cpu_isa.hpp"
 
 namespace coopsim::cli {
 
@@ -14,7 +15,8 @@ void add_version_command(CLI::App& app) {
   sub->callback([] {
     std::cout << "coopsim " << COOPSIM_VERSION << "\n"
               << "spdlog " << SPDLOG_VER_MAJOR << "." << SPDLOG_VER_MINOR << "." << SPDLOG_VER_PATCH
-              << "\n";
+              << "\n"
+              << coopsim::cpu_isa_report() << "\n";
   });
 }
 

@@ -6,9 +6,19 @@
 #include <exception>
 
 #include "commands.hpp"
+#include "coopsim/common/cpu_isa.hpp"
 #include "coopsim/common/error.hpp"
 
 int main(int argc, char** argv) {
+  // COOPSIM_MAX_ISA caps every CPU-dispatched path (raycast, Embree, libtorch); it is
+  // checked before anything runs and handed to libtorch before its first kernel.
+  try {
+    coopsim::cpu_isa_in_use();
+    coopsim::export_library_isa_caps();
+  } catch (const coopsim::UsageError& e) {
+    std::fprintf(stderr, "coopsim: usage: %s\n", e.what());
+    return 2;
+  }
   CLI::App app{"coopsim: closed-loop cooperative perception (CORE) on SUMO traffic"};
   app.require_subcommand(1);
   app.set_version_flag("--version", COOPSIM_VERSION);

@@ -6,3 +6,6 @@ coopsim_add_component(NAME raycast
 # PCL is used by src/pcd_io.cpp only; its include paths stay private.
 target_include_directories(coopsim_raycast SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_compile_definitions(coopsim_raycast PRIVATE ${PCL_DEFINITIONS})
+# The caster's portable, AVX2 and AVX-512 passes must give the same bits: no variant
+# may fuse a multiply and an add that another keeps apart (GCC contracts by default).
+set_source_files_properties(src/lidar_caster.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)

@@ -1,6 +1,7 @@
 // Lidar throughput on a procedurally generated town, printed as tables with ratios:
 //   1. one 64 x 2048 sweep, 1 thread: bare rtcIntersect16 loop vs the full pipeline
-//      (self-mask, noise, drop-off, labels, compacted output) over the same rays;
+//      (self-mask, noise, drop-off, labels, compacted output) over the same rays, for
+//      each CPU path the machine has (portable, avx2, avx512) side by side;
 //   2. per-step vehicle update (transforms + top-level commit);
 //   3. 1..64 CAVs in one pass with 1 and 2 TBB threads.
 // Usage: bench_raycast [--quick | --sweep | --png FILE]  (--png: one CAV's BEV picture)
@@ -10,11 +11,14 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <functional>
+#include <memory>
 #include <vector>
 
+#include "coopsim/common/cpu_isa.hpp"
 #include "coopsim/raycast/cloud_io.hpp"
 #include "coopsim/raycast/lidar_caster.hpp"
 #include "coopsim/raycast/lidar_scene.hpp"
@@ -49,12 +53,6 @@ double cpu_seconds(const std::function<void()>& f) {
   const double t0 = thread_cpu_s();
   f();
   return thread_cpu_s() - t0;
-}
-
-double best_cpu_of(int reps, const std::function<void()>& f) {
-  double best = 1e30;
-  for (int i = 0; i < reps; ++i) best = std::min(best, cpu_seconds(f));
-  return best;
 }
 
 std::vector<SensorRequest> cav_sensors(const std::vector<VehicleInstance>& vehicles, int n,
@@ -97,27 +95,66 @@ int main(int argc, char** argv) {
   const double rays = static_cast<double>(caster.config().rays_per_sweep());
   const int reps = quick ? 3 : (sweep_only ? 200 : 15);
 
-  // 1. One sweep, one thread.
+  // 1. One sweep, one thread, for every CPU path this machine has (the caster's pass
+  // and Embree's kernels capped at the same level), side by side: the paths are
+  // interleaved rep by rep so that all see the same machine load.
   {
     tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
     const std::vector<SensorRequest> s = cav_sensors(vehicles, 1, 0);
-    std::vector<PointCloud> clouds;
-    caster.cast(scene, s, clouds);  // warm-up: allocates the output once
-    std::uint64_t hits = 0;
-    // Interleaved, so that both see the same machine load.
-    double t_bare = 1e30, t_full = 1e30;
-    for (int i = 0; i < reps; ++i) {
-      t_bare = std::min(t_bare, best_cpu_of(1, [&] { hits = caster.cast_bare(scene, s); }));
-      t_full = std::min(t_full, best_cpu_of(1, [&] { caster.cast(scene, s, clouds); }));
+    struct PathRun {
+      CpuIsa isa;
+      std::unique_ptr<LidarScene> scene;
+      std::unique_ptr<LidarCaster> caster;
+      std::vector<PointCloud> clouds;
+      std::uint64_t hits = 0;
+      double t_bare = 1e30, t_full = 1e30;
+    };
+    std::vector<PathRun> paths;
+    for (CpuIsa isa : {CpuIsa::kPortable, CpuIsa::kAvx2, CpuIsa::kAvx512}) {
+      if (!cpu_has_isa(isa)) continue;
+      PathRun p;
+      p.isa = isa;
+      p.scene = std::make_unique<LidarScene>(world, embree_isa_config(isa));
+      p.scene->set_vehicles(vehicles);
+      p.caster = std::make_unique<LidarCaster>(LidarConfig{}, isa);
+      p.caster->cast(*p.scene, s, p.clouds);  // warm-up: allocates the output once
+      paths.push_back(std::move(p));
     }
-    const double bare = rays / t_bare / 1e6, full = rays / t_full / 1e6;
-    std::printf("\n1 sweep 64 x 2048, 1 thread (best of %d, CPU time)   Mrays/s   ms/sweep\n",
-                reps);
-    std::printf("  bare rtcIntersect16 loop               %8.2f   %8.2f   (%.1f%% hits)\n", bare,
-                t_bare * 1e3, 100.0 * static_cast<double>(hits) / rays);
-    std::printf("  full pipeline                          %8.2f   %8.2f   (%zu points)\n", full,
-                t_full * 1e3, clouds[0].size());
-    std::printf("  ratio full / bare                      %8.3f   (target >= 0.8)\n", full / bare);
+    for (int i = 0; i < reps; ++i) {
+      for (PathRun& p : paths) {
+        p.t_bare =
+            std::min(p.t_bare, cpu_seconds([&] { p.hits = p.caster->cast_bare(*p.scene, s); }));
+        p.t_full = std::min(p.t_full, cpu_seconds([&] { p.caster->cast(*p.scene, s, p.clouds); }));
+      }
+    }
+    std::printf(
+        "\n1 sweep 64 x 2048, 1 thread (best of %d, CPU time), per CPU path (%s)\n"
+        "  path       bare Mrays/s  ms/sweep | full Mrays/s  ms/sweep  points | full/bare  "
+        "full vs %s\n",
+        reps, cpu_model_name().c_str(), cpu_isa_name(paths.back().isa));
+    const double best_full = paths.back().t_full;
+    for (const PathRun& p : paths) {
+      std::printf("  %-9s  %12.2f  %8.2f | %12.2f  %8.2f  %6zu | %9.3f  %8.3f\n",
+                  cpu_isa_name(p.isa), rays / p.t_bare / 1e6, p.t_bare * 1e3, rays / p.t_full / 1e6,
+                  p.t_full * 1e3, p.clouds[0].size(), p.t_bare / p.t_full, best_full / p.t_full);
+      // Embree's kernels round differently per level (tests/raycast: the caster's own
+      // passes are bit-identical over one Embree level): show how many points moved.
+      const PointCloud &a = paths.front().clouds[0], &b = p.clouds[0];
+      const bool same_count = a.size() == b.size();
+      std::size_t moved = same_count ? 0 : std::max(a.size(), b.size());
+      for (std::size_t i = 0; same_count && i < a.size(); ++i) {
+        if (std::abs(a.x[i] - b.x[i]) > 1e-4f || std::abs(a.y[i] - b.y[i]) > 1e-4f ||
+            std::abs(a.z[i] - b.z[i]) > 1e-4f)
+          ++moved;
+      }
+      if (&p != &paths.front()) {
+        std::printf("             vs %s: %zu points moved > 0.1 mm, %s\n",
+                    cpu_isa_name(paths.front().isa), moved,
+                    a.x == b.x ? "x bit-identical" : "last bits differ (Embree rounding)");
+      }
+    }
+    std::printf("  (%.1f%% of the rays hit; target full/bare >= 0.8)\n",
+                100.0 * static_cast<double>(paths.back().hits) / rays);
   }
 
   // 1b. The same bare loop with Embree's robust (watertight) mode on the static part.

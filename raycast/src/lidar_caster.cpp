@@ -7,7 +7,6 @@
 
 #include <atomic>
 #include <cmath>
-#include <cstdlib>
 #include <cstring>
 #include <string>
 
@@ -27,8 +26,8 @@ struct LidarCaster::Tables {
   std::vector<float> cos_el, sin_el, cos_az, sin_az, gauss;
   std::uint64_t drop_threshold = 0;  // drop when (hash >> 32) < threshold
   int packets_per_ring = 0;
-  std::size_t slot = 0;     // output slot per ring: whole packets, so padded lanes fit
-  bool use_avx512 = false;  // CPU has it and COOPSIM_RAYCAST_SIMD != "scalar"
+  std::size_t slot = 0;             // output slot per ring: whole packets, so padded lanes fit
+  CpuIsa path = CpuIsa::kPortable;  // which per-packet pass cast() runs
 };
 
 namespace {
@@ -140,7 +139,8 @@ std::uint64_t sweep_seed(std::uint64_t run_seed, std::int64_t sensor_id, std::in
                static_cast<std::uint64_t>(step));
 }
 
-LidarCaster::LidarCaster(LidarConfig config) : tables_(std::make_unique<Tables>()) {
+LidarCaster::LidarCaster(LidarConfig config, std::optional<CpuIsa> path)
+    : tables_(std::make_unique<Tables>()) {
   config.validate();
   Tables& t = *tables_;
   t.config = std::move(config);
@@ -160,9 +160,11 @@ LidarCaster::LidarCaster(LidarConfig config) : tables_(std::make_unique<Tables>(
     t.sin_az[static_cast<std::size_t>(i)] = static_cast<float>(std::sin(a));
   }
   t.gauss = gaussian_table(c.range_noise_sigma_m);
-  // COOPSIM_RAYCAST_SIMD=scalar forces the portable pass (tests compare the two).
-  const char* simd = std::getenv("COOPSIM_RAYCAST_SIMD");
-  t.use_avx512 = cpu_has_avx512() && !(simd && std::string(simd) == "scalar");
+  t.path = path.value_or(cpu_isa_in_use());
+  if (!cpu_has_isa(t.path)) {
+    throw Error("lidar caster", std::string("this CPU has no ") + cpu_isa_name(t.path) +
+                                    " (best: " + cpu_isa_name(cpu_isa_detected()) + ")");
+  }
   t.drop_threshold = static_cast<std::uint64_t>(std::llround(c.drop_probability * 4294967296.0));
 }
 
@@ -174,12 +176,18 @@ const LidarConfig& LidarCaster::config() const {
   return tables_->config;
 }
 
+CpuIsa LidarCaster::path() const {
+  return tables_->path;
+}
+
 namespace {
 
 // Casts rings [ring_begin, ring_end) of one sensor and writes the returns compacted
 // from index `first` (= ring_begin * slot) of `out`; returns the number of points
-// written. Instantiated for a scalar and an AVX-512 compaction pass (the tree is built
-// for baseline x86-64; the CPU picks at run time).
+// written. Instantiated three times, for baseline x86-64, x86-64-v3 (AVX2, FMA) and
+// AVX-512 (the tree is built for baseline x86-64; cpu_isa.hpp picks at run time).
+// The file is compiled with -ffp-contract=off, so no variant fuses a multiply and an
+// add that another keeps apart: the three give the same bits.
 template <class Compaction>
 inline __attribute__((always_inline)) std::size_t cast_rings_body(
     const LidarCaster::Tables& t, const LidarScene::Impl& s, const SensorFrame& f,
@@ -215,7 +223,10 @@ inline __attribute__((always_inline)) std::size_t cast_rings_body(
       // Pass 1, branch-free over the 16 lanes: keep flag, noisy range, label, id.
       for (int k = 0; k < kPacket; ++k) {
         const std::uint64_t h = ray_hash(seed, ray0 + static_cast<std::size_t>(c0 + k));
-        const bool hit = rh.hit.geomID[k] != RTC_INVALID_GEOMETRY_ID;  // false for invalid lanes
+        // A padding lane (past the ring's last azimuth) is never a point. Its geomID is
+        // not to be trusted: with a non-AVX-512 ISA Embree splits the 16-wide packet
+        // and may trace (and write) the inactive lanes too.
+        const bool hit = valid[k] != 0 && rh.hit.geomID[k] != RTC_INVALID_GEOMETRY_ID;
         lanes.keep[k] = hit & ((h >> 32) >= drop_threshold);
         lanes.range_m[k] = rh.ray.tfar[k] + gauss[h & gauss_mask];
         const unsigned inst = rh.hit.instID[0][k];
@@ -232,7 +243,13 @@ inline __attribute__((always_inline)) std::size_t cast_rings_body(
   return n - first;
 }
 
-__attribute__((target_clones("default", "arch=x86-64-v3"))) std::size_t cast_rings_scalar(
+std::size_t cast_rings_portable(const LidarCaster::Tables& t, const LidarScene::Impl& s,
+                                const SensorFrame& f, std::uint64_t seed, int ring_begin,
+                                int ring_end, PointCloud& out, std::size_t first) {
+  return cast_rings_body(t, s, f, seed, ring_begin, ring_end, out, first, ScalarCompaction{});
+}
+
+__attribute__((target("arch=x86-64-v3"))) std::size_t cast_rings_avx2(
     const LidarCaster::Tables& t, const LidarScene::Impl& s, const SensorFrame& f,
     std::uint64_t seed, int ring_begin, int ring_end, PointCloud& out, std::size_t first) {
   return cast_rings_body(t, s, f, seed, ring_begin, ring_end, out, first, ScalarCompaction{});
@@ -248,8 +265,15 @@ cast_rings_avx512(const LidarCaster::Tables& t, const LidarScene::Impl& s, const
 std::size_t cast_rings(const LidarCaster::Tables& t, const LidarScene::Impl& s,
                        const SensorFrame& f, std::uint64_t seed, int ring_begin, int ring_end,
                        PointCloud& out, std::size_t first) {
-  return t.use_avx512 ? cast_rings_avx512(t, s, f, seed, ring_begin, ring_end, out, first)
-                      : cast_rings_scalar(t, s, f, seed, ring_begin, ring_end, out, first);
+  switch (t.path) {
+    case CpuIsa::kAvx512:
+      return cast_rings_avx512(t, s, f, seed, ring_begin, ring_end, out, first);
+    case CpuIsa::kAvx2:
+      return cast_rings_avx2(t, s, f, seed, ring_begin, ring_end, out, first);
+    case CpuIsa::kPortable:
+      break;
+  }
+  return cast_rings_portable(t, s, f, seed, ring_begin, ring_end, out, first);
 }
 
 // Ring chunks per sensor: one (no compaction copy at all) when a single thread runs
@@ -326,7 +350,8 @@ std::uint64_t LidarCaster::cast_bare(const LidarScene& scene,
           for (int p = 0; p < t.packets_per_ring; ++p) {
             fill_packet(t, f, ring, p * kPacket, rh, valid);
             rtcIntersect16(valid, s.top_scene, &ctx, &rh);
-            for (int k = 0; k < kPacket; ++k) local += rh.hit.geomID[k] != RTC_INVALID_GEOMETRY_ID;
+            for (int k = 0; k < kPacket; ++k)
+              local += valid[k] != 0 && rh.hit.geomID[k] != RTC_INVALID_GEOMETRY_ID;
           }
         }
         hits += local;

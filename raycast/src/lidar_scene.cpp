@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "coopsim/common/cpu_isa.hpp"
 #include "coopsim/common/error.hpp"
 #include "lidar_scene_impl.hpp"
 #include "rotation.hpp"
@@ -85,8 +86,21 @@ LidarScene::Impl::~Impl() {
   if (static_scene) rtcReleaseScene(static_scene);
 }
 
+namespace {
+
+// Embree picks its traversal kernels by the CPU, like the caster: under a
+// COOPSIM_MAX_ISA cap it gets the same cap (unless the caller named an ISA itself).
+std::string capped_embree_config(const std::string& config) {
+  if (config.find("isa=") != std::string::npos) return config;
+  const std::string cap = embree_isa_config(cpu_isa_in_use());
+  if (cap.empty()) return config;
+  return config.empty() ? cap : config + "," + cap;
+}
+
+}  // namespace
+
 LidarScene::LidarScene(const StaticWorld& world, const std::string& embree_config)
-    : impl_(std::make_unique<Impl>(embree_config)) {
+    : impl_(std::make_unique<Impl>(capped_embree_config(embree_config))) {
   Impl& s = *impl_;
   const StaticMeshes meshes = build_static_meshes(world);
   s.stats = meshes.stats;

@@ -1,7 +1,7 @@
 #pragma once
 // The second per-packet pass of the lidar: branch-free compaction of the kept lanes
 // into the output cloud, as portable scalar code and as AVX-512 (compress in
-// registers). The caster picks one per CPU at run time (cpu_has_avx512()).
+// registers). The caster picks one per CPU at run time (common/cpu_isa.hpp).
 #include <immintrin.h>
 
 #include <cstddef>
@@ -100,11 +100,5 @@ struct Avx512Compaction {
 };
 
 #pragma GCC diagnostic pop
-
-inline bool cpu_has_avx512() {
-  __builtin_cpu_init();
-  return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&
-         __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512vl");
-}
 
 }  // namespace coopsim::raycast

@@ -13,15 +13,18 @@
 // The ego vehicle is transparent to its own lidar: rays start where they leave the
 // ego box, so the ego box is never hit (a zero-size box masks nothing, e.g. for a
 // roadside sensor). Noise is a pure function of (seed, ray index): same seed, same
-// cloud, whatever the thread count (on one CPU type: an AVX-512 pass is chosen at
-// run time and may differ from the scalar one in the last bit of the intensity).
+// cloud, whatever the thread count and whatever the CPU: the per-packet pass exists
+// as portable, AVX2 and AVX-512 code (picked by common/cpu_isa.hpp, COOPSIM_MAX_ISA
+// caps it) and all three give byte-identical clouds (tests/raycast compare them).
 //
 // Threading: cast() runs its own TBB pass; do not call LidarScene::set_vehicles()
 // while a cast on that scene is running. Errors: coopsim::Error (Embree errors).
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <vector>
 
+#include "coopsim/common/cpu_isa.hpp"
 #include "coopsim/common/geometry.hpp"
 #include "coopsim/common/point_cloud.hpp"
 #include "coopsim/raycast/lidar_config.hpp"
@@ -40,12 +43,15 @@ std::uint64_t sweep_seed(std::uint64_t run_seed, std::int64_t sensor_id, std::in
 
 class LidarCaster {
  public:
-  explicit LidarCaster(LidarConfig config);  // validates the config
+  // Validates the config. `path`: which per-packet pass to run; unset = the process's
+  // level (cpu_isa_in_use()). A level this CPU lacks throws coopsim::Error.
+  explicit LidarCaster(LidarConfig config, std::optional<CpuIsa> path = std::nullopt);
   ~LidarCaster();
   LidarCaster(LidarCaster&&) noexcept;
   LidarCaster& operator=(LidarCaster&&) noexcept;
 
   const LidarConfig& config() const;
+  CpuIsa path() const;  // the per-packet pass this caster runs
 
   // One sweep per sensor; clouds is resized to sensors.size() and each cloud
   // overwritten (its capacity is reused from step to step).
