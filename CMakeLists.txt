@@ -46,8 +46,11 @@ if(COOPSIM_BUILD_BENCH)
 endif()
 
 # --- Components: one library per folder, dependencies point one way ----------
-#   apps -> agent, server -> comm, core_model, raycast, sim_bridge -> common
-foreach(component common sim_bridge raycast dataset core_model comm server agent)
+#   apps -> jobs -> agent, server
+#   agent  -> sim_bridge, raycast, core_model, comm, dataset
+#   server -> comm, dataset
+#   core_model -> dataset;  every component -> common
+foreach(component common sim_bridge raycast dataset core_model comm server agent jobs)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${component}/CMakeLists.txt)
     add_subdirectory(${component})
   endif()

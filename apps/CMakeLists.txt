@@ -6,7 +6,7 @@ target_compile_options(coopsim PRIVATE ${COOPSIM_WARNINGS})
 target_compile_definitions(coopsim PRIVATE COOPSIM_VERSION="${PROJECT_VERSION}"
   COOPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(coopsim PRIVATE coopsim_common CLI11::CLI11 nlohmann_json::nlohmann_json)
-foreach(component sim_bridge raycast dataset core_model comm server agent)
+foreach(component sim_bridge raycast dataset core_model comm server agent jobs)
   if(TARGET coopsim_${component})
     target_link_libraries(coopsim PRIVATE coopsim_${component})
   endif()

@@ -1,28 +1,21 @@
 // `coopsim agent`: CAV agents of a distributed run in this process (the bridge and
 // scorer is `coopsim bridge --domain` on the same domain). Parsing and wiring
-// only: agent/run.hpp does it. SIGINT/SIGTERM stop after the current step.
+// only: agent/agent_process.hpp does it. SIGINT/SIGTERM stop after the current step.
 #include <nlohmann/json.hpp>
 
-#include <atomic>
-#include <csignal>
 #include <cstdio>
 #include <memory>
 #include <sstream>
 
 #include "commands.hpp"
-#include "coopsim/agent/run.hpp"
+#include "coopsim/agent/agent_process.hpp"
 #include "default_weights.hpp"
 #include "run_options.hpp"
+#include "stop_signals.hpp"
 
 namespace coopsim::cli {
 
 namespace {
-
-std::atomic<bool> g_agent_stop{false};
-
-extern "C" void on_agent_stop(int) {
-  g_agent_stop.store(true);
-}
 
 struct AgentArgs {
   agent::RunConfig config;
@@ -34,22 +27,8 @@ void agent_command(AgentArgs& a) {
   std::stringstream ss(a.cavs);
   for (std::string id; std::getline(ss, id, ',');)
     if (!id.empty()) a.config.hosted_cavs.push_back(id);
-  struct sigaction sa {
-  }, old_int{}, old_term{};
-  sa.sa_handler = on_agent_stop;
-  sigemptyset(&sa.sa_mask);
-  sigaction(SIGINT, &sa, &old_int);
-  sigaction(SIGTERM, &sa, &old_term);
-  nlohmann::json s;
-  try {
-    s = agent::run_agent_process(a.config, &g_agent_stop);
-  } catch (...) {
-    sigaction(SIGINT, &old_int, nullptr);
-    sigaction(SIGTERM, &old_term, nullptr);
-    throw;
-  }
-  sigaction(SIGINT, &old_int, nullptr);
-  sigaction(SIGTERM, &old_term, nullptr);
+  const StopSignals signals;
+  const nlohmann::json s = agent::run_agent_process(a.config, signals.flag());
   std::printf("agent summary: cavs %s, steps %d, messages sent %llu%s\n", a.cavs.c_str(),
               s["steps"].get<int>(),
               static_cast<unsigned long long>(s["messages_sent"].get<std::uint64_t>()),

@@ -1,17 +1,17 @@
 // `coopsim eval`: score a method offline on a dataset split; writes eval.json,
 // frames.jsonl, pr_curves.json and BEV PNGs (see server/eval_runner.hpp).
 // Model methods plug in here: construct their EvalMethod in make_method()
-// (eval_model_method.hpp); --append-to merges the summary into a shared file.
+// (jobs/eval_model_method.hpp); --append-to merges the summary into a shared file.
 #include <cstdio>
 #include <memory>
 
 #include "commands.hpp"
 #include "coopsim/common/error.hpp"
 #include "coopsim/common/geometry.hpp"
+#include "coopsim/jobs/eval_model_method.hpp"
 #include "coopsim/server/eval_gt_methods.hpp"
 #include "coopsim/server/eval_runner.hpp"
 #include "eval_append.hpp"
-#include "eval_model_method.hpp"
 #include "model_options.hpp"
 
 namespace coopsim::cli {
@@ -58,12 +58,12 @@ std::unique_ptr<server::EvalMethod> make_method(const EvalOptions& o, const CLI:
     throw UsageError("eval --weights", "method " + o.method + " needs --weights FILE");
   ModelOptions mo = o.model;
   mo.method = o.method;
-  ModelMethodConfig mc;
+  jobs::ModelMethodConfig mc;
   mc.model = resolve_model_config(mo, sub, "eval");
   mc.weights = o.weights;
   mc.max_partners = o.max_partners;
   mc.comm_range_m = o.config.partner_range_m;
-  return std::make_unique<ModelEvalMethod>(mc);
+  return std::make_unique<jobs::ModelEvalMethod>(mc);
 }
 
 }  // namespace

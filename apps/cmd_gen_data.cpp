@@ -1,16 +1,16 @@
 // `coopsim gen-data <scenario> --out DIR`: the OPV2V-layout training/evaluation dataset
-// of a scenario (agent/data_generator.hpp does the work; this is options and a table).
+// of a scenario (jobs/data_generation.hpp does the work; this is options and a table).
 #include <cstdio>
 #include <memory>
 
 #include "commands.hpp"
-#include "coopsim/agent/data_generator.hpp"
+#include "coopsim/jobs/data_generation.hpp"
 
 namespace coopsim::cli {
 
 namespace {
 
-void print_stats(const agent::GenDataStats& s) {
+void print_stats(const jobs::GenDataStats& s) {
   const double fps = s.wall_s > 0.0 ? s.cast_frames / s.wall_s : 0.0;
   std::printf(
       "gen-data: %lld steps, %lld sampled frames (%lld cast, cav-frames %lld written, %lld "
@@ -27,7 +27,7 @@ void print_stats(const agent::GenDataStats& s) {
 }  // namespace
 
 void add_gen_data_command(CLI::App& app) {
-  auto c = std::make_shared<agent::GenDataConfig>();
+  auto c = std::make_shared<jobs::GenDataConfig>();
   auto* sub = app.add_subcommand(
       "gen-data", "Generate an OPV2V-layout dataset (lidar, labels, ground truth, BEV masks)");
   sub->add_option("scenario", c->scenario_path, "scenario manifest (.yaml) or SUMO config")
@@ -36,21 +36,21 @@ void add_gen_data_command(CLI::App& app) {
   sub->add_option("--frames", c->max_frames, "sampled frames to produce (0 = to the end)")
       ->check(CLI::NonNegativeNumber);
   sub->add_option("--every", c->every_steps, "sample every K simulation steps")
-      ->check(CLI::Range(1, agent::GenDataConfig::Limits::kMaxEvery));
+      ->check(CLI::Range(1, jobs::GenDataConfig::Limits::kMaxEvery));
   sub->add_option("--seed", c->seed, "SUMO and lidar noise seed (default: the manifest's)");
   sub->add_option("--cav-rate", c->cav_rate,
                   "CAV penetration rate in (0, 1], overrides the manifest's CAV list");
   sub->add_option("--gt-range", c->gt_range_m, "ground-truth radius around each CAV, m")
-      ->check(CLI::Range(1e-3, agent::GenDataConfig::Limits::kMaxRangeM));
+      ->check(CLI::Range(1e-3, jobs::GenDataConfig::Limits::kMaxRangeM));
   sub->add_option("--mask-extent", c->mask_extent_m, "BEV mask square side, m (default 102.4)")
-      ->check(CLI::Range(1e-3, agent::GenDataConfig::Limits::kMaxMaskExtentM));
+      ->check(CLI::Range(1e-3, jobs::GenDataConfig::Limits::kMaxMaskExtentM));
   sub->add_option("--mask-size", c->mask_size_px, "BEV mask cells per side (default 256)")
-      ->check(CLI::Range(1, agent::GenDataConfig::Limits::kMaxMaskPx));
+      ->check(CLI::Range(1, jobs::GenDataConfig::Limits::kMaxMaskPx));
   sub->add_option("--vehicle-shape", c->vehicle_shape, "what the lidar sees of a vehicle: box, car")
       ->check(CLI::IsMember({"box", "car"}));
   sub->callback([c] {
     c->generator_version = COOPSIM_VERSION;
-    print_stats(agent::generate_dataset(*c));
+    print_stats(jobs::generate_dataset(*c));
   });
 }
 

@@ -1,179 +1,31 @@
-// `coopsim lidar <scenario> --step N [--vehicle ID] --out DIR [--seed S]`: the lidar of
-// every CAV (or one named vehicle) at one step, for looking at: per vehicle a PCD
-// (dataset's codec, the format gen-data writes, so the same tools read both) and a BEV
-// PNG coloured by label (raycast's renderer), plus lidar.json (vehicle, poses, points,
-// per-label counts, visibility; timings under their own key, the only part that
-// differs between two runs with the same seed).
+// `coopsim lidar <scenario> --step N [--vehicle ID] --out DIR [--seed S]`: options of
+// jobs::run_lidar_snapshot (jobs/lidar_snapshot.hpp says what it writes).
 #include <nlohmann/json.hpp>
 
-#include <cctype>
-#include <chrono>
-#include <filesystem>
-#include <fstream>
+#include <cstdio>
 #include <memory>
-#include <optional>
 
 #include "commands.hpp"
-#include "coopsim/agent/lidar_frame.hpp"
-#include "coopsim/common/error.hpp"
-#include "coopsim/dataset/pcd_io.hpp"
-#include "coopsim/raycast/cloud_io.hpp"
-#include "coopsim/sim_bridge/sim_bridge.hpp"
+#include "coopsim/jobs/lidar_snapshot.hpp"
 
 namespace coopsim::cli {
 
-namespace {
-
-struct LidarArgs {
-  std::string scenario, vehicle, out, vehicle_shape = "box";
-  int step = 0;
-  std::optional<std::uint64_t> seed;
-};
-
-using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
-
-// SUMO ids may hold characters a file name should not.
-std::string file_stem(const std::string& id) {
-  std::string s = id;
-  for (char& ch : s) {
-    const bool ok =
-        std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-' || ch == '.';
-    if (!ok) ch = '_';
-  }
-  return s;
-}
-
-nlohmann::json pose_json(const Pose& p) {
-  return {{"x_m", p.x_m},
-          {"y_m", p.y_m},
-          {"z_m", p.z_m},
-          {"yaw_deg", rad_to_deg(p.yaw_rad)},
-          {"pitch_deg", rad_to_deg(p.pitch_rad)},
-          {"roll_deg", rad_to_deg(p.roll_rad)}};
-}
-
-nlohmann::json label_counts(const PointCloud& cloud) {
-  static const char* kNames[] = {"none", "road", "lane_marking", "terrain", "building", "vehicle"};
-  std::int64_t n[6] = {0, 0, 0, 0, 0, 0};
-  for (const auto l : cloud.label) {
-    if (l < 6) ++n[l];
-  }
-  nlohmann::json j = nlohmann::json::object();
-  for (int i = 0; i < 6; ++i) j[kNames[i]] = n[i];
-  return j;
-}
-
-void run_lidar(const LidarArgs& a) {
-  const auto manifest = sim_bridge::load_scenario(a.scenario);
-  const std::string origin = manifest.manifest_path.empty() ? a.scenario : manifest.manifest_path;
-  if (a.step < 1) throw UsageError("--step", "must be >= 1");
-  if (a.step > manifest.duration_steps) {
-    throw Error(origin, "--step " + std::to_string(a.step) + " is beyond the scenario's end (" +
-                            std::to_string(manifest.duration_steps) + " steps)");
-  }
-  YamlReader lidar_yaml(manifest.lidar, origin, "lidar");
-  const raycast::LidarConfig lidar = raycast::load_lidar_config(lidar_yaml);
-  const std::uint64_t seed = a.seed.value_or(manifest.seed);
-  std::error_code ec;
-  std::filesystem::create_directories(a.out, ec);
-  if (ec) throw Error(a.out, "cannot create output directory: " + ec.message());
-
-  agent::LidarFrameCaster caster(sim_bridge::static_world_from_sumocfg(manifest.sumocfg_path),
-                                 lidar, seed,
-                                 agent::parse_vehicle_shape(a.vehicle_shape, "--vehicle-shape"));
-  sim_bridge::SimBridgeOptions opts;
-  opts.seed = seed;
-  sim_bridge::SimBridge bridge(manifest, opts);
-  auto t0 = Clock::now();
-  const sim_bridge::WorldState* world = nullptr;
-  while (world == nullptr || world->step < a.step) {
-    world = &bridge.step();
-    if (bridge.ended()) {
-      throw Error(origin, "SUMO ended the simulation at step " + std::to_string(world->step) +
-                              ", before --step " + std::to_string(a.step));
-    }
-    caster.observe(*world);
-  }
-  const double traci_s = since(t0);
-
-  std::vector<int> sensors;
-  if (a.vehicle.empty()) {
-    sensors = agent::LidarFrameCaster::cav_indices(*world);
-    if (sensors.empty()) throw Error(origin, "no CAV at step " + std::to_string(a.step));
-  } else {
-    for (std::size_t i = 0; i < world->vehicles.size(); ++i) {
-      if (world->vehicles[i].id == a.vehicle) sensors.push_back(static_cast<int>(i));
-    }
-    if (sensors.empty()) {
-      throw Error("--vehicle", "unknown vehicle id '" + a.vehicle + "' at step " +
-                                   std::to_string(a.step) + " (" +
-                                   std::to_string(world->vehicles.size()) + " vehicles there)");
-    }
-  }
-  agent::LidarFrame frame = caster.cast(*world, sensors);
-
-  t0 = Clock::now();
-  nlohmann::json vehicles = nlohmann::json::array();
-  for (std::size_t k = 0; k < sensors.size(); ++k) {
-    const auto& v = world->vehicles[static_cast<std::size_t>(sensors[k])];
-    const std::string stem = (std::filesystem::path(a.out) / file_stem(v.id)).string();
-    dataset::write_pcd(stem + ".pcd", frame.clouds[k]);
-    raycast::save_bev_png(stem + "_bev.png", frame.clouds[k]);
-    vehicles.push_back({{"vehicle", v.id},
-                        {"instance_id", frame.sensor_ids[k]},
-                        {"is_cav", v.is_cav},
-                        {"pose", pose_json(v.box.pose)},
-                        {"lidar_pose", pose_json(agent::lidar_pose(v.box, lidar))},
-                        {"points", frame.clouds[k].size()},
-                        {"label_counts", label_counts(frame.clouds[k])},
-                        {"pcd", file_stem(v.id) + ".pcd"},
-                        {"bev_png", file_stem(v.id) + "_bev.png"}});
-  }
-  nlohmann::json visible = nlohmann::json::object();
-  for (const auto& v : world->vehicles) {
-    const auto n = frame.visible(caster.ids().id_of(v.id));
-    if (n > 0) visible[v.id] = n;
-  }
-  const nlohmann::json j = {
-      {"scenario", manifest.name},
-      {"step", world->step},
-      {"sim_time_s", world->sim_time_s},
-      {"seed", seed},
-      {"vehicle_shape", a.vehicle_shape},
-      {"rays_per_sweep", lidar.rays_per_sweep()},
-      {"vehicles", vehicles},
-      {"visible_points", visible},
-      {"timings_s",
-       {{"traci", traci_s},
-        {"scene_update", frame.scene_update_s},
-        {"raycast", frame.raycast_s},
-        {"write", since(t0)}}},
-  };
-  bridge.close();
-  const std::string path = (std::filesystem::path(a.out) / "lidar.json").string();
-  std::ofstream f(path);
-  f << j.dump(2) << "\n";
-  if (!f) throw Error(path, "cannot write");
-  std::printf("lidar: step %d, %zu vehicle(s), raycast %.3f s -> %s\n", a.step, sensors.size(),
-              frame.raycast_s, a.out.c_str());
-}
-
-}  // namespace
-
 void add_lidar_command(CLI::App& app) {
-  auto a = std::make_shared<LidarArgs>();
+  auto a = std::make_shared<jobs::LidarSnapshotConfig>();
   auto* sub = app.add_subcommand("lidar", "Raycast the CAVs (or one vehicle) at one step");
   sub->add_option("scenario", a->scenario, "scenario manifest (.yaml) or SUMO config")->required();
   sub->add_option("--step", a->step, "simulation step to stop at (>= 1)")->required();
   sub->add_option("--vehicle", a->vehicle, "one vehicle id (default: every CAV)");
-  sub->add_option("--out", a->out, "output directory")->required();
+  sub->add_option("--out", a->out_dir, "output directory")->required();
   sub->add_option("--seed", a->seed, "SUMO and lidar noise seed (default: the manifest's)");
   sub->add_option("--vehicle-shape", a->vehicle_shape, "what the lidar sees of a vehicle: box, car")
-      ->check(CLI::IsMember({"box", "car"}));
-  sub->callback([a] { run_lidar(*a); });
+      ->check(CLI::IsMember({"box", "car"}))
+      ->capture_default_str();
+  sub->callback([a] {
+    const nlohmann::json j = jobs::run_lidar_snapshot(*a);
+    std::printf("lidar: step %d, %zu vehicle(s), raycast %.3f s -> %s\n", a->step,
+                j["vehicles"].size(), j["timings_s"]["raycast"].get<double>(), a->out_dir.c_str());
+  });
 }
 
 }  // namespace coopsim::cli

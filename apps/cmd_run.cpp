@@ -1,52 +1,24 @@
 // `coopsim run`: the embedded closed loop (SUMO child, all CAV agents, the scorer in one
-// process, DDS carrying every message). Parsing and wiring only: agent/run.hpp does it.
+// process, DDS carrying every message). Parsing and wiring only: jobs/run.hpp does it.
 // SIGINT/SIGTERM stop the run after the current step; summary.json is still written.
 #include <nlohmann/json.hpp>
 
-#include <atomic>
-#include <csignal>
 #include <cstdio>
 #include <memory>
 
 #include "commands.hpp"
-#include "coopsim/agent/run.hpp"
+#include "coopsim/jobs/run.hpp"
 #include "default_weights.hpp"
 #include "run_options.hpp"
+#include "stop_signals.hpp"
 
 namespace coopsim::cli {
 
 namespace {
 
-std::atomic<bool> g_run_stop{false};
-
-extern "C" void on_run_stop(int) {
-  g_run_stop.store(true);
-}
-
-// SIGINT/SIGTERM handlers for the run's lifetime, restored after it.
-class RunSignals {
- public:
-  RunSignals() {
-    g_run_stop.store(false);
-    struct sigaction sa {};
-    sa.sa_handler = on_run_stop;
-    sigemptyset(&sa.sa_mask);
-    sigaction(SIGINT, &sa, &old_int_);
-    sigaction(SIGTERM, &sa, &old_term_);
-  }
-  ~RunSignals() {
-    sigaction(SIGINT, &old_int_, nullptr);
-    sigaction(SIGTERM, &old_term_, nullptr);
-  }
-
- private:
-  struct sigaction old_int_ {
-  }, old_term_{};
-};
-
 void run_command(const agent::RunConfig& cfg) {
-  RunSignals signals;
-  const nlohmann::json s = agent::run_embedded(cfg, &g_run_stop);
+  const StopSignals signals;
+  const nlohmann::json s = jobs::run_embedded(cfg, signals.flag());
   auto num = [&](const char* a, const char* b) {
     return s.contains(a) && s[a].contains(b) && s[a][b].is_number() ? s[a][b].get<double>() : 0.0;
   };
@@ -60,6 +32,8 @@ void run_command(const agent::RunConfig& cfg) {
       static_cast<long long>(s["safety"]["collisions"].get<std::int64_t>()),
       static_cast<long long>(s["safety"]["hard_brakes"].get<std::int64_t>()),
       s["interrupted"].get<bool>() ? " (interrupted)" : "");
+  std::printf("dds: domain %u tag %s\n", s["dds"]["domain"].get<unsigned>(),
+              s["dds"]["tag"].get<std::string>().c_str());
   std::fflush(stdout);
 }
 

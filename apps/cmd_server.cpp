@@ -18,6 +18,7 @@
 #include "coopsim/server/dds_ingest.hpp"
 #include "coopsim/server/http_server.hpp"
 #include "coopsim/server/live_scorer_runs.hpp"
+#include "stop_signals.hpp"
 
 namespace coopsim::cli {
 
@@ -36,20 +37,13 @@ struct ServerArgs {
   double run_idle_s = 10.0;
 };
 
-volatile std::sig_atomic_t g_stop_signal = 0;
-
 void run_server(const ServerArgs& a) {
   server::HttpOptions options = server::parse_http_address(a.http, "--http");
   options.allow_writes = a.allow_writes;
   // Stop signals only set a flag: a signal handler may not call into the HTTP server,
   // and sigwait() is not enough because libraries linked into this binary (torch's
   // thread pools) start threads before main() that would take the signal instead.
-  g_stop_signal = 0;
-  struct sigaction sa {};
-  sa.sa_handler = [](int sig) { g_stop_signal = sig; };
-  sigemptyset(&sa.sa_mask);
-  sigaction(SIGINT, &sa, nullptr);
-  sigaction(SIGTERM, &sa, nullptr);
+  const StopSignals signals;
 
   server::LiveRuns runs(a.db, a.ap_every_steps);
   server::HttpServer http(runs, options);
@@ -73,7 +67,7 @@ void run_server(const ServerArgs& a) {
   std::fflush(stdout);
   std::atomic<bool> served{false};
   std::thread waiter([&] {
-    while (g_stop_signal == 0 && !served.load()) {
+    while (!signals.stopped() && !served.load()) {
       std::this_thread::sleep_for(std::chrono::milliseconds(50));
     }
     http.stop();

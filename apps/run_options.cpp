@@ -4,7 +4,9 @@ namespace coopsim::cli {
 
 CLI::Option* add_dds_options(CLI::App* sub, agent::RunConfig& c) {
   CLI::Option* domain = sub->add_option("--domain", c.domain_id, "DDS domain id (0..232)");
-  sub->add_option("--domain-tag", c.domain_tag, "DDS discovery tag (only equal tags match)");
+  sub->add_option("--domain-tag", c.domain_tag,
+                  "DDS discovery tag (only equal tags match; an embedded run without one "
+                  "gets a unique tag, printed in its summary)");
   sub->add_option("--dds-interface", c.dds_interface,
                   "network interface for DDS (default lo; \"\": Cyclone's choice)")
       ->capture_default_str();

@@ -42,7 +42,8 @@ function(coopsim_add_test_suite)
   set(target tests_${ARG_NAME})
   add_executable(${target} ${srcs})
   target_compile_options(${target} PRIVATE ${COOPSIM_WARNINGS})
-  target_link_libraries(${target} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
+  target_link_libraries(${target} PRIVATE ${ARG_LIBS} coopsim_test_support GTest::gtest
+                        GTest::gtest_main)
   target_compile_definitions(${target} PRIVATE
     COOPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     COOPSIM_BINARY_DIR="${PROJECT_BINARY_DIR}")

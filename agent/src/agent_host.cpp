@@ -1,10 +1,10 @@
-#include "agent_host.hpp"
+#include "coopsim/agent/agent_host.hpp"
 
 #include <oneapi/tbb/parallel_for.h>
 
 #include <chrono>
 
-#include "agent_wire.hpp"
+#include "coopsim/agent/agent_wire.hpp"
 
 namespace coopsim::agent {
 

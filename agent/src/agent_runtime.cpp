@@ -4,7 +4,7 @@
 #include <chrono>
 #include <cmath>
 
-#include "agent_wire.hpp"
+#include "coopsim/agent/agent_wire.hpp"
 #include "coopsim/comm/validation.hpp"
 #include "coopsim/common/error.hpp"
 
@@ -100,11 +100,7 @@ void CavAgent::publish(const AgentStepInput& in) {
   const auto t1 = Clock::now();
   if (method_ == core_model::Method::kLate) {
     own_ = model_.fuse(encoded_, {}, &ctx_.mask_grid);
-    comm::BoxesMsg m;
-    m.agent = id_;
-    m.step = in.step;
-    m.pose = to_wire(in.sensor_pose);
-    m.boxes = to_wire(own_.boxes);
+    const comm::BoxesMsg m = to_boxes_msg(own_.boxes, in.sensor_pose, id_, in.step);
     boxes_out_.write(m);
     r.bytes_out = comm::wire_bytes(m);
     r.messages_out = 1;

@@ -1,4 +1,4 @@
-#include "agent_wire.hpp"
+#include "coopsim/agent/agent_wire.hpp"
 
 #include <cstring>
 
@@ -180,6 +180,16 @@ PointCloud from_points_msg(const comm::PointsMsg& m) {
   for (size_t i = 0; i < m.x_m.size(); ++i)
     c.push_back(m.x_m[i], m.y_m[i], m.z_m[i], 0.0f, SemanticLabel::kNone, kNoInstance, 0);
   return c;
+}
+
+comm::BoxesMsg to_boxes_msg(const std::vector<BevBox>& boxes, const Pose& pose,
+                            const std::string& agent, std::int64_t step) {
+  comm::BoxesMsg m;
+  m.agent = agent;
+  m.step = step;
+  m.pose = to_wire(pose);
+  m.boxes = to_wire(boxes);
+  return m;
 }
 
 }  // namespace coopsim::agent

@@ -3,7 +3,7 @@
 #include <chrono>
 #include <map>
 
-#include "agent_wire.hpp"
+#include "coopsim/agent/agent_wire.hpp"
 
 namespace coopsim::agent {
 

@@ -13,15 +13,15 @@
 #include <fstream>
 #include <map>
 
-#include "agent_host.hpp"
-#include "agent_wire.hpp"
-#include "coopsim/agent/run.hpp"
+#include "coopsim/agent/agent_host.hpp"
+#include "coopsim/agent/agent_process.hpp"
+#include "coopsim/agent/agent_wire.hpp"
+#include "coopsim/agent/run_setup.hpp"
 #include "coopsim/comm/inbox.hpp"
 #include "coopsim/comm/participant.hpp"
 #include "coopsim/comm/validation.hpp"
 #include "coopsim/common/error.hpp"
 #include "coopsim/sim_bridge/scenario_manifest.hpp"
-#include "run_setup.hpp"
 
 namespace coopsim::agent {
 

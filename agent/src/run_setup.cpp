@@ -1,8 +1,12 @@
-#include "run_setup.hpp"
+#include "coopsim/agent/run_setup.hpp"
 
-#include <filesystem>
+#include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
 
 #include "coopsim/comm/connectivity_config.hpp"
 #include "coopsim/common/yaml_config.hpp"
@@ -56,6 +60,25 @@ comm::ParticipantConfig participant_config(const RunConfig& cfg) {
   dds.peers = cfg.dds_peers;
   if (!dds.peers.empty()) dds.multicast = false;
   return dds;
+}
+
+}  // namespace coopsim::agent
+
+namespace coopsim::agent {
+
+std::string unique_run_tag() {
+  char host[64] = {0};
+  if (gethostname(host, sizeof host - 1) != 0) std::snprintf(host, sizeof host, "host");
+  std::string h;
+  for (const char* c = host; *c; ++c)  // the tag goes into Cyclone's XML: keep it plain
+    h += std::isalnum(static_cast<unsigned char>(*c)) || *c == '-' ? *c : '_';
+  const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
+                      std::chrono::system_clock::now().time_since_epoch())
+                      .count();
+  char tag[160];
+  std::snprintf(tag, sizeof tag, "coopsim-run-%s-%ld-%llx", h.c_str(), static_cast<long>(getpid()),
+                static_cast<unsigned long long>(ns));
+  return tag;
 }
 
 }  // namespace coopsim::agent

@@ -1,4 +1,4 @@
-#include "run_world_glue.hpp"
+#include "coopsim/agent/run_world_glue.hpp"
 
 #include <cmath>
 

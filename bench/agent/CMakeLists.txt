@@ -1,1 +1,1 @@
-coopsim_add_benchmarks(LIBS coopsim_agent nlohmann_json::nlohmann_json)
+coopsim_add_benchmarks(LIBS coopsim_jobs coopsim_agent nlohmann_json::nlohmann_json)

@@ -12,7 +12,7 @@
 #include <filesystem>
 #include <string>
 
-#include "coopsim/agent/data_generator.hpp"
+#include "coopsim/jobs/data_generation.hpp"
 
 namespace {
 
@@ -21,7 +21,7 @@ void row(const char* name, double s, double frames, double wall_s) {
               frames > 0 ? 1e3 * s / frames : 0.0, wall_s > 0 ? 100.0 * s / wall_s : 0.0);
 }
 
-void table(const char* title, const coopsim::agent::GenDataStats& s) {
+void table(const char* title, const coopsim::jobs::GenDataStats& s) {
   // Per frame: per cast frame, or per sampled frame when nothing was cast (resume).
   const double f = static_cast<double>(s.cast_frames > 0 ? s.cast_frames : s.sampled_frames);
   std::printf(
@@ -44,7 +44,7 @@ void table(const char* title, const coopsim::agent::GenDataStats& s) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  coopsim::agent::GenDataConfig c;
+  coopsim::jobs::GenDataConfig c;
   c.scenario_path = std::string(COOPSIM_SOURCE_DIR) + "/scenarios/urban_grid/scenario.yaml";
   c.out_dir = (std::filesystem::temp_directory_path() / "coopsim_bench_gen_data").string();
   c.max_frames = 40;
@@ -68,8 +68,8 @@ int main(int argc, char** argv) {
   setenv("SUMO_HOME", "/usr/share/sumo", 0);
   std::filesystem::remove_all(c.out_dir);
   try {
-    const auto fresh = coopsim::agent::generate_dataset(c);
-    const auto resume = coopsim::agent::generate_dataset(c);
+    const auto fresh = coopsim::jobs::generate_dataset(c);
+    const auto resume = coopsim::jobs::generate_dataset(c);
     std::printf("bench_gen_data: %s, %d frames every %d steps, hdl64 (64 x 2048)\n",
                 c.scenario_path.c_str(), c.max_frames, c.every_steps);
     table("fresh run", fresh);

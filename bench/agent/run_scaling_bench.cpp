@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "coopsim/agent/run.hpp"
+#include "coopsim/jobs/run.hpp"
 
 int main(int argc, char** argv) {
   coopsim::agent::RunConfig base;
@@ -56,7 +56,7 @@ int main(int argc, char** argv) {
     coopsim::agent::RunConfig c = base;
     c.cavs = n;
     c.out_dir = "/tmp/coopsim_bench_run_" + std::to_string(n);
-    const nlohmann::json s = coopsim::agent::run_embedded(c);
+    const nlohmann::json s = coopsim::jobs::run_embedded(c);
     const auto& st = s["mean_agent_stage_ms"];
     auto g = [&](const char* k) { return st.contains(k) ? st[k].get<double>() : 0.0; };
     std::printf("%5d %5u %6d %8.3f %9.1f %9.1f %9.1f %9.1f %9.1f %9.1f %9.1f %9.1f %8.1f\n", n,

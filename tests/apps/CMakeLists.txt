@@ -1,6 +1,8 @@
-# CLI tests of `coopsim train` / `coopsim eval` with model methods: they run the built
-# binary on synthetic datasets.
-coopsim_add_test_suite(NAME apps LIBS coopsim_dataset coopsim_common nlohmann_json::nlohmann_json TIMEOUT 120)
+# CLI tests: the built `coopsim` binary run as a user runs it (train/eval on synthetic
+# datasets, gen-data layout and resume, lidar snapshots, CPU levels).
+coopsim_add_test_suite(NAME apps LIBS coopsim_dataset coopsim_sim_bridge coopsim_raycast
+  coopsim_common nlohmann_json::nlohmann_json
+  TIMEOUT 300)
 if(TARGET tests_apps AND TARGET coopsim)
   add_dependencies(tests_apps coopsim)
 endif()

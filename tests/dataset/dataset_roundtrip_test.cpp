@@ -10,13 +10,13 @@
 #include "coopsim/dataset/dataset_writer.hpp"
 #include "coopsim/dataset/layout.hpp"
 #include "coopsim/dataset/synthetic.hpp"
-#include "temp_dir.hpp"
+#include "coopsim/test_support/temp_dir.hpp"
 
 using namespace coopsim;
 using namespace coopsim::dataset;
 
 TEST(DatasetRoundTrip, ListsAndReadsBackEverything) {
-  test::TempDir dir;
+  test_support::TempDir dir;
   SyntheticSpec spec;
   spec.num_cavs = 3;
   spec.num_frames = 4;
@@ -106,7 +106,7 @@ TEST(DatasetRoundTrip, SyntheticGroundTruthHasTheDocumentedValues) {
 }
 
 TEST(DatasetRoundTrip, FrameWithNoOtherVehiclesAndNegativeYaw) {
-  test::TempDir dir;
+  test_support::TempDir dir;
   FrameRecord r;
   r.cav_id = 7;
   r.frame = 123456;

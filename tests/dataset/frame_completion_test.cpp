@@ -11,7 +11,7 @@
 #include "coopsim/dataset/dataset_writer.hpp"
 #include "coopsim/dataset/layout.hpp"
 #include "coopsim/dataset/synthetic.hpp"
-#include "temp_dir.hpp"
+#include "coopsim/test_support/temp_dir.hpp"
 
 using namespace coopsim;
 using namespace coopsim::dataset;
@@ -36,7 +36,7 @@ std::string read_all(const std::string& p) {
 }  // namespace
 
 TEST(FrameCompletion, MissingMarkerMeansIncomplete) {
-  test::TempDir dir;
+  test_support::TempDir dir;
   SyntheticSpec spec;
   spec.num_cavs = 1;
   write_synthetic_dataset(dir.str(), spec);
@@ -63,7 +63,7 @@ TEST(FrameCompletion, MissingMarkerMeansIncomplete) {
 }
 
 TEST(FrameCompletion, EmptyCloudIsRejectedAndLeavesNothing) {
-  test::TempDir dir;
+  test_support::TempDir dir;
   DatasetWriter writer(dir.str());
   FrameRecord r = make_synthetic_frames(SyntheticSpec{})[0].record;
   r.cloud.clear();
@@ -73,7 +73,7 @@ TEST(FrameCompletion, EmptyCloudIsRejectedAndLeavesNothing) {
 }
 
 TEST(FrameCompletion, MissingKeysNameFileAndKey) {
-  test::TempDir dir;
+  test_support::TempDir dir;
   SyntheticSpec spec;
   spec.num_cavs = 1;
   spec.num_frames = 1;

@@ -8,7 +8,7 @@
 
 #include "coopsim/common/error.hpp"
 #include "coopsim/dataset/pcd_io.hpp"
-#include "temp_dir.hpp"
+#include "coopsim/test_support/temp_dir.hpp"
 
 using namespace coopsim;
 using namespace coopsim::dataset;
@@ -49,7 +49,7 @@ T field_value(const pcl::PCLPointCloud2& pc, const std::string& name, std::size_
 }  // namespace
 
 TEST(PcdIo, OwnRoundTripIsExact) {
-  test::TempDir dir;
+  test_support::TempDir dir;
   const auto c = sample_cloud();
   write_pcd(dir / "a.pcd", c);
   expect_same(read_pcd(dir / "a.pcd"), c);
@@ -63,7 +63,7 @@ TEST(PcdIo, OwnRoundTripIsExact) {
 }
 
 TEST(PcdIo, PclReadsOurBinaryFile) {
-  test::TempDir dir;
+  test_support::TempDir dir;
   const auto c = sample_cloud();
   write_pcd(dir / "a.pcd", c);
   pcl::PCLPointCloud2 pc;
@@ -92,7 +92,7 @@ TEST(PcdIo, PclReadsOurBinaryFile) {
 }
 
 TEST(PcdIo, WeReadPclBinaryAndAscii) {
-  test::TempDir dir;
+  test_support::TempDir dir;
   pcl::PointCloud<pcl::PointXYZI> typed;
   for (int i = 0; i < 4; ++i) {
     pcl::PointXYZI p;
@@ -118,7 +118,7 @@ TEST(PcdIo, WeReadPclBinaryAndAscii) {
 }
 
 TEST(PcdIo, BadFilesNameTheFile) {
-  test::TempDir dir;
+  test_support::TempDir dir;
   auto expect_error = [&](const std::string& path, const std::string& what) {
     try {
       read_pcd(path);
@@ -149,7 +149,7 @@ TEST(PcdIo, BadFilesNameTheFile) {
 }
 
 TEST(PcdIo, ForeignValuesOutOfRangeAreErrorsNotCasts) {
-  test::TempDir dir;
+  test_support::TempDir dir;
   {
     std::ofstream(dir / "neg.pcd")
         << "VERSION 0.7\nFIELDS x y z label\nSIZE 4 4 4 4\nTYPE F F F I\n"

@@ -10,8 +10,8 @@
 #include <regex>
 #include <string>
 
-#include "../dataset/temp_dir.hpp"
 #include "coopsim/server/http_server.hpp"
+#include "coopsim/test_support/temp_dir.hpp"
 #include "synthetic_run.hpp"
 
 namespace coopsim::server {
@@ -48,7 +48,7 @@ std::string element_text(const std::string& dom, const std::string& id) {
 
 TEST(DashboardChromium, ShowsTheRunAndUpdatesAfterMoreSteps) {
   if (!have_chromium()) GTEST_SKIP() << "chromium is not installed (apt-get install chromium)";
-  test::TempDir dir;
+  test_support::TempDir dir;
   LiveRuns runs(dir / "runs.db");
   RunInfo info;
   info.scenario = "synthetic";

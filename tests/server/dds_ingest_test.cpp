@@ -14,10 +14,10 @@
 #include <limits>
 #include <thread>
 
-#include "../dataset/temp_dir.hpp"
 #include "coopsim/comm/endpoint.hpp"
 #include "coopsim/server/dds_ingest.hpp"
 #include "coopsim/server/run_store.hpp"
+#include "coopsim/test_support/temp_dir.hpp"
 
 namespace coopsim::server {
 namespace {
@@ -81,7 +81,7 @@ BucketMetrics all_row(const std::string& db, std::int64_t id) {
 }
 
 TEST(DdsIngest, WireStepsBecomeScoredRunsAndMalformedSamplesAreDropped) {
-  test::TempDir dir;
+  test_support::TempDir dir;
   const std::string db = dir / "runs.db";
   LiveRuns runs(db, 1);
   DdsIngestOptions o;

@@ -6,9 +6,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "../dataset/temp_dir.hpp"
 #include "coopsim/common/error.hpp"
 #include "coopsim/server/http_server.hpp"
+#include "coopsim/test_support/temp_dir.hpp"
 #include "synthetic_run.hpp"
 
 namespace coopsim::server {
@@ -48,7 +48,7 @@ class HttpApi : public ::testing::Test {
     if (!res) return {-1, json()};
     return {res->status, json::parse(res->body)};
   }
-  test::TempDir dir_;
+  test_support::TempDir dir_;
   std::unique_ptr<LiveRuns> runs_;
   std::int64_t id_ = 0;
   std::unique_ptr<HttpServer> server_;

@@ -7,11 +7,11 @@
 #include <fstream>
 #include <sstream>
 
-#include "../dataset/temp_dir.hpp"
 #include "coopsim/common/error.hpp"
 #include "coopsim/server/live_scorer_runs.hpp"
 #include "coopsim/server/plot.hpp"
 #include "coopsim/server/report.hpp"
+#include "coopsim/test_support/temp_dir.hpp"
 #include "synthetic_run.hpp"
 
 namespace coopsim::server {
@@ -88,7 +88,7 @@ std::string slurp(const std::string& path) {
 }
 
 TEST(Report, MarkdownAndPlotsFromTheStore) {
-  test::TempDir dir;
+  test_support::TempDir dir;
   const std::string db = dir / "coopsim_runs.db";
   LiveRuns runs(db);
   const auto a = store_run(runs, "core", R"({"ratio":0.81})", 1.0, true);
@@ -135,7 +135,7 @@ int run_cli(const std::string& args) {
 }
 
 TEST(Report, CliExitCodes) {
-  test::TempDir dir;
+  test_support::TempDir dir;
   const std::string db = dir / "coopsim_runs.db";
   {
     LiveRuns runs(db);

@@ -9,10 +9,10 @@
 #include <chrono>
 #include <thread>
 
-#include "../dataset/temp_dir.hpp"
 #include "coopsim/common/error.hpp"
 #include "coopsim/server/live_scorer_runs.hpp"
 #include "coopsim/server/run_store.hpp"
+#include "coopsim/test_support/temp_dir.hpp"
 #include "synthetic_run.hpp"
 
 namespace coopsim::server {
@@ -28,7 +28,7 @@ RunInfo synthetic_info() {
 }
 
 TEST(RunStore, StoresRunsStepsAndBuckets) {
-  test::TempDir dir;
+  test_support::TempDir dir;
   const std::string db = dir / "runs.db";
   LiveRuns runs(db);
   const std::int64_t id = runs.start(synthetic_info());
@@ -76,7 +76,7 @@ TEST(RunStore, StoresRunsStepsAndBuckets) {
 }
 
 TEST(RunStore, FinishStoresExactBucketsWhenApIsRefreshedEveryNSteps) {
-  test::TempDir dir;
+  test_support::TempDir dir;
   LiveRuns runs(dir / "runs.db", 4);
   const auto id = runs.start(synthetic_info());
   for (int k = 0; k < 10; ++k) runs.ingest(id, test::synthetic_step(k));
@@ -91,7 +91,7 @@ TEST(RunStore, FinishStoresExactBucketsWhenApIsRefreshedEveryNSteps) {
 }
 
 TEST(RunStore, UnknownRunsAndDeadRunsAreErrors) {
-  test::TempDir dir;
+  test_support::TempDir dir;
   LiveRuns runs(dir / "runs.db");
   EXPECT_THROW(runs.resume(42), Error);
   EXPECT_THROW(runs.ingest(42, test::synthetic_step(0)), Error);
@@ -104,7 +104,7 @@ TEST(RunStore, UnknownRunsAndDeadRunsAreErrors) {
 // A child process scores steps slowly; the parent reads concurrently through its own
 // connection, SIGKILLs the child mid-run, then resumes the run and goes on.
 TEST(RunStore, SigkillLosesNoCommittedStepAndTheRunResumes) {
-  test::TempDir dir;
+  test_support::TempDir dir;
   const std::string db = dir / "runs.db";
   std::int64_t id = 0;
   {

@@ -13,9 +13,9 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
-#include "../dataset/temp_dir.hpp"
 #include "coopsim/server/live_scorer.hpp"
 #include "coopsim/server/run_store.hpp"
+#include "coopsim/test_support/temp_dir.hpp"
 #include "synthetic_run.hpp"
 
 namespace coopsim::server {
@@ -53,7 +53,7 @@ ServerProcess start_server(const std::string& db) {
 }
 
 TEST(ServerProcess, SigkillDuringPostsThenResumeByRunId) {
-  test::TempDir dir;
+  test_support::TempDir dir;
   const std::string db = dir / "runs.db";
   ServerProcess first = start_server(db);
   ASSERT_GT(first.port, 0) << "the server did not print its port";

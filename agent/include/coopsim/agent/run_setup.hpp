@@ -1,0 +1,44 @@
+#pragma once
+// Everything a run derives from its RunConfig before the first step, identically in
+// the embedded run, the distributed bridge and each `coopsim agent`: the manifest, the
+// lidar (manifest block, then --lidar / --azimuth-steps), the connectivity (manifest
+// block, then --comm-range / --loss / --latency / --budget / --budget-policy), the
+// static world and the agents' shared context.
+#include <cstdint>
+#include <string>
+
+#include "coopsim/agent/agent_runtime.hpp"
+#include "coopsim/agent/run_config.hpp"
+#include "coopsim/comm/participant.hpp"
+#include "coopsim/raycast/lidar_config.hpp"
+#include "coopsim/sim_bridge/scenario_manifest.hpp"
+#include "coopsim/sim_bridge/seg_masks.hpp"
+#include "coopsim/sim_bridge/static_world.hpp"
+
+namespace coopsim::agent {
+
+struct RunSetup {
+  sim_bridge::ScenarioManifest manifest;
+  std::uint64_t seed = 0;
+  raycast::LidarConfig lidar;
+  sim_bridge::StaticWorld world;
+  sim_bridge::SegConfig seg;  // the scorer's grid (100 m, 256 px): agents report on it
+  AgentContext ctx;
+};
+
+// `agents_in_process`: how many CAVs this process runs in parallel (torch threads =
+// threads / that, at least 1, so the cores are used once).
+RunSetup make_run_setup(const RunConfig& cfg, int agents_in_process);
+
+// The run's output folder, created (coopsim::Error naming it when that fails).
+void create_output_dir(const std::string& dir);
+// The DDS participant settings of a run (domain id, discovery tag, interface and
+// peers from the CLI; peers mean unicast discovery).
+comm::ParticipantConfig participant_config(const RunConfig& cfg);
+
+// A DDS discovery tag no other run on this host can match: host name, process id and
+// the start time in nanoseconds. An embedded run with no --domain-tag gets one, so two
+// runs on one machine (same domain, default 0) never see each other's samples.
+std::string unique_run_tag();
+
+}  // namespace coopsim::agent

@@ -1,0 +1,125 @@
+#include "coopsim/jobs/eval_model_method.hpp"
+
+#include <nlohmann/json.hpp>
+#include <utility>
+
+#include "coopsim/agent/agent_wire.hpp"
+#include "coopsim/comm/validation.hpp"
+#include "coopsim/common/error.hpp"
+#include "coopsim/core_model/dataset_source.hpp"
+#include "coopsim/core_model/model.hpp"
+
+namespace coopsim::jobs {
+
+namespace cm = coopsim::core_model;
+
+namespace {
+
+// A binary class mask of the model ([row][col], 0/1) as a 0/255 PNG-orientation Image.
+Image to_png_mask(const cm::Perception& p, cm::SegClass c) {
+  const int rows = p.mask_grid.rows(), cols = p.mask_grid.cols();
+  Image img(cols, rows, 1, 0);
+  const std::vector<std::uint8_t> m = p.mask(c);
+  for (int r = 0; r < rows; ++r)
+    for (int col = 0; col < cols; ++col)
+      if (m[static_cast<std::size_t>(r) * cols + col]) *img.at(col, rows - 1 - r) = 255;
+  return img;
+}
+
+std::string cav_name(std::int64_t id) {
+  return "cav_" + std::to_string(id);
+}
+
+std::string link_name(std::int64_t from, std::int64_t to) {
+  return cav_name(from) + "->" + cav_name(to);
+}
+
+}  // namespace
+
+ModelEvalMethod::ModelEvalMethod(const ModelMethodConfig& config) : config_(config) {
+  if (config.weights.empty()) throw UsageError("eval --weights", "model methods need --weights");
+  model_ = std::make_unique<cm::CoreModel>(config.model);
+  model_->load(config.weights);
+}
+
+ModelEvalMethod::~ModelEvalMethod() = default;
+
+std::string ModelEvalMethod::name() const {
+  return cm::method_name(config_.model.method);
+}
+
+std::string ModelEvalMethod::settings_json() const {
+  nlohmann::json j;
+  j["weights"] = config_.weights;
+  j["ratio"] = config_.model.compression.ratio();
+  j["comm_range_m"] = config_.comm_range_m;
+  j["max_partners"] = config_.max_partners;
+  j["config"] = nlohmann::json::parse(cm::config_json(config_.model));
+  return j.dump();
+}
+
+server::MethodOutput ModelEvalMethod::infer(const server::EvalFrame& f) {
+  const Pose& ego_pose = f.ego.lidar_pose;
+  std::vector<Pose> poses;
+  for (const auto& r : f.others) poses.push_back(r.lidar_pose);
+  std::vector<const dataset::FrameRecord*> partners;
+  for (const std::size_t k :
+       select_partners(ego_pose, poses, config_.comm_range_m, config_.max_partners))
+    partners.push_back(&f.others[k]);
+
+  server::MethodOutput out;
+  const auto step = static_cast<std::uint64_t>(f.frame);
+  const auto ego_id = static_cast<std::uint32_t>(f.ego.cav_id);
+  cm::Perception p;
+  switch (config_.model.method) {
+    case cm::Method::kNone:
+      p = model_->fuse(model_->encode(f.ego.cloud, ego_pose, ego_id, step), {}, &f.mask_grid);
+      break;
+    case cm::Method::kEarly: {
+      std::vector<cm::PosedCloud> clouds;
+      for (const auto* r : partners) {
+        clouds.push_back({&r->cloud, r->lidar_pose});
+        const comm::PointsMsg sent = agent::to_points_msg(
+            r->cloud, r->lidar_pose, cav_name(r->cav_id), static_cast<std::int64_t>(step));
+        out.messages.push_back({link_name(r->cav_id, f.ego.cav_id), comm::wire_bytes(sent)});
+      }
+      p = model_->fuse(model_->encode_early(f.ego.cloud, ego_pose, clouds), {}, &f.mask_grid);
+      break;
+    }
+    case cm::Method::kLate: {
+      p = model_->fuse(model_->encode(f.ego.cloud, ego_pose, ego_id, step), {}, &f.mask_grid);
+      std::vector<std::pair<Pose, std::vector<BevBox>>> boxes;
+      for (const auto* r : partners) {
+        const cm::Encoded e =
+            model_->encode(r->cloud, r->lidar_pose, static_cast<std::uint32_t>(r->cav_id), step);
+        boxes.push_back({r->lidar_pose, model_->fuse(e, {}).boxes});
+        const comm::BoxesMsg sent =
+            agent::to_boxes_msg(boxes.back().second, r->lidar_pose, cav_name(r->cav_id),
+                                static_cast<std::int64_t>(step));
+        out.messages.push_back({link_name(r->cav_id, f.ego.cav_id), comm::wire_bytes(sent)});
+      }
+      p.boxes = cm::late_fuse(ego_pose, p.boxes, boxes, config_.model.detection);
+      break;
+    }
+    default: {  // intermediate fusion: encode every partner, send its sparse message
+      std::vector<cm::SparseMessage> msgs;
+      for (const auto* r : partners) {
+        cm::Encoded e =
+            model_->encode(r->cloud, r->lidar_pose, static_cast<std::uint32_t>(r->cav_id), step);
+        const comm::FeatureMsg sent = agent::to_feature_msg(e.message, cav_name(r->cav_id));
+        out.messages.push_back({link_name(r->cav_id, f.ego.cav_id), comm::wire_bytes(sent)});
+        msgs.push_back(std::move(e.message));
+      }
+      p = model_->fuse(model_->encode(f.ego.cloud, ego_pose, ego_id, step), msgs, &f.mask_grid);
+      break;
+    }
+  }
+  out.boxes = std::move(p.boxes);
+  out.has_masks = true;
+  out.masks.vehicle = to_png_mask(p, cm::kSegVehicle);
+  out.masks.road = to_png_mask(p, cm::kSegRoad);
+  out.masks.lane = to_png_mask(p, cm::kSegLane);
+  return out;
+}
+
+}  // namespace coopsim::jobs

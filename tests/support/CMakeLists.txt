@@ -1,0 +1,10 @@
+# Helpers every suite shares (paths of the tree and the built binary, temporary
+# folders, file reading, the real `coopsim` binary run or spawned as a child). A
+# library, not copies in each suite; product code never links it.
+add_library(coopsim_test_support STATIC src/paths.cpp src/files.cpp src/process.cpp
+            src/temp_dir.cpp)
+target_include_directories(coopsim_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_compile_options(coopsim_test_support PRIVATE ${COOPSIM_WARNINGS})
+target_compile_definitions(coopsim_test_support PRIVATE
+  COOPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" COOPSIM_BINARY_DIR="${PROJECT_BINARY_DIR}")
+target_link_libraries(coopsim_test_support PUBLIC GTest::gtest nlohmann_json::nlohmann_json)
