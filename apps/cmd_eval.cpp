@@ -22,7 +22,7 @@ struct EvalOptions {
   server::EvalConfig config;
   std::string method, weights, append_to, append_key;
   std::string egos = "first";
-  int max_partners = 7;
+  int max_partners = PartnerRule::kDefaultMaxPartners;
   ModelOptions model;
   bool per_frame = false;
   double eval_range_m = 51.2, eval_radius_m = 0.0;

@@ -28,8 +28,8 @@ struct TrainOptions {
   int epochs = 20, patience = 3;
   bool resume = false, quiet = false, gt_partners_only = false;
   std::size_t max_samples = 0, max_val_samples = 0;
-  int max_partners = 7;
-  double comm_range_m = 70.0;
+  int max_partners = PartnerRule::kDefaultMaxPartners;  // common/partners.hpp
+  double comm_range_m = PartnerRule::kDefaultRangeM;
 };
 
 void copy_into_place(const fs::path& from, const fs::path& to) {

@@ -4,10 +4,6 @@
 
 namespace coopsim::cli {
 
-namespace {
-constexpr const char* kMethods[] = {"none", "early", "late", "fcooper", "core", "core_norecon"};
-}
-
 void add_model_options(CLI::App& sub, ModelOptions& o, bool with_seed) {
   sub.add_option("--config", o.config_path, "core_model config yaml (default: built-in lite grid)");
   sub.add_option("--threads", o.threads, "Torch threads")
@@ -21,7 +17,7 @@ void add_model_options(CLI::App& sub, ModelOptions& o, bool with_seed) {
 }
 
 bool is_model_method(const std::string& name) {
-  for (const char* m : kMethods)
+  for (const std::string& m : core_model::method_names())
     if (name == m) return true;
   return false;
 }

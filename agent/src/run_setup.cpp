@@ -13,9 +13,21 @@
 
 namespace coopsim::agent {
 
+namespace {
+
+int expected_cavs(const RunConfig& cfg, const sim_bridge::ScenarioManifest& m) {
+  if (cfg.cavs) return *cfg.cavs;
+  if (m.cavs.mode == sim_bridge::CavMode::kIds) return static_cast<int>(m.cavs.ids.size());
+  if (m.cavs.mode == sim_bridge::CavMode::kCount) return m.cavs.count;
+  return 8;
+}
+
+}  // namespace
+
 RunSetup make_run_setup(const RunConfig& cfg, int agents_in_process) {
   RunSetup s;
   s.manifest = sim_bridge::load_scenario(cfg.scenario);
+  if (agents_in_process < 0) agents_in_process = expected_cavs(cfg, s.manifest);
   s.seed = cfg.seed.value_or(s.manifest.seed);
   YamlReader lidar_yaml(s.manifest.lidar, s.manifest.manifest_path, "lidar");
   s.lidar = raycast::load_lidar_config(lidar_yaml);

@@ -1,24 +1,28 @@
 #include "coopsim/comm/connectivity_config.hpp"
 
+#include "coopsim/common/error.hpp"
+
 namespace coopsim::comm {
 
 namespace {
 
-constexpr double kMaxRangeM = 10000.0;
-constexpr uint32_t kMaxPartners = 1000, kMaxLatencySteps = 1000;
+constexpr double kMaxRangeM = PartnerRule::kMaxRangeM;
+constexpr uint32_t kMaxPartners = PartnerRule::kMaxPartners, kMaxLatencySteps = 1000;
+
+std::string joined(const std::vector<std::string>& names) {
+  std::string s;
+  for (const auto& n : names) s += (s.empty() ? "" : " | ") + n;
+  return s;
+}
 constexpr int64_t kMaxStep = int64_t(1) << 40;
 
 void load_loss(YamlReader r, LossConfig& loss) {
-  std::string model = "none";
+  std::string model = to_string(LossModel::none);
   r.get("model", model);
-  if (model == "none") {
-    loss.model = LossModel::none;
-  } else if (model == "bernoulli") {
-    loss.model = LossModel::bernoulli;
-  } else if (model == "gilbert_elliott") {
-    loss.model = LossModel::gilbert_elliott;
-  } else {
-    r.fail("model", "unknown loss model '" + model + "' (none | bernoulli | gilbert_elliott)");
+  try {
+    loss.model = loss_model_from_string(model, "model");
+  } catch (const Error&) {
+    r.fail("model", "unknown loss model '" + model + "' (" + joined(loss_model_names()) + ")");
   }
   r.get("p", loss.p, 0.0, 1.0);
   r.get("p_good_to_bad", loss.p_good_to_bad, 0.0, 1.0);
@@ -62,6 +66,48 @@ Outage load_outage(YamlReader r) {
 
 }  // namespace
 
+const char* to_string(LossModel m) {
+  switch (m) {
+    case LossModel::none:
+      return "none";
+    case LossModel::bernoulli:
+      return "bernoulli";
+    case LossModel::gilbert_elliott:
+      return "gilbert_elliott";
+  }
+  return "none";
+}
+
+const char* to_string(BudgetPolicy p) {
+  return p == BudgetPolicy::lower_ratio ? "lower_ratio" : "drop";
+}
+
+const std::vector<std::string>& loss_model_names() {
+  static const std::vector<std::string> names = {to_string(LossModel::none),
+                                                 to_string(LossModel::bernoulli),
+                                                 to_string(LossModel::gilbert_elliott)};
+  return names;
+}
+
+const std::vector<std::string>& budget_policy_names() {
+  static const std::vector<std::string> names = {to_string(BudgetPolicy::drop),
+                                                 to_string(BudgetPolicy::lower_ratio)};
+  return names;
+}
+
+LossModel loss_model_from_string(const std::string& name, const std::string& where) {
+  for (LossModel m : {LossModel::none, LossModel::bernoulli, LossModel::gilbert_elliott})
+    if (name == to_string(m)) return m;
+  throw Error(where, "unknown loss model '" + name + "' (" + joined(loss_model_names()) + ")");
+}
+
+BudgetPolicy budget_policy_from_string(const std::string& name, const std::string& where) {
+  for (BudgetPolicy p : {BudgetPolicy::drop, BudgetPolicy::lower_ratio})
+    if (name == to_string(p)) return p;
+  throw Error(where,
+              "unknown budget policy '" + name + "' (" + joined(budget_policy_names()) + ")");
+}
+
 ConnectivityConfig load_connectivity(YamlReader& r) {
   ConnectivityConfig c;
   r.get("range_m", c.range_m, 0.0, kMaxRangeM);
@@ -69,14 +115,13 @@ ConnectivityConfig load_connectivity(YamlReader& r) {
   load_loss(r.child("loss"), c.loss);
   r.get("latency_steps", c.latency_steps, 0u, kMaxLatencySteps);
   r.get("budget_bytes_per_step", c.budget_bytes_per_step, uint64_t(0), uint64_t(1) << 40);
-  std::string policy = "drop";
+  std::string policy = to_string(BudgetPolicy::drop);
   r.get("budget_policy", policy);
-  if (policy == "drop") {
-    c.budget_policy = BudgetPolicy::drop;
-  } else if (policy == "lower_ratio") {
-    c.budget_policy = BudgetPolicy::lower_ratio;
-  } else {
-    r.fail("budget_policy", "unknown policy '" + policy + "' (drop | lower_ratio)");
+  try {
+    c.budget_policy = budget_policy_from_string(policy, "budget_policy");
+  } catch (const Error&) {
+    r.fail("budget_policy",
+           "unknown policy '" + policy + "' (" + joined(budget_policy_names()) + ")");
   }
   if (r.has("outages")) {
     r.mark_seen("outages");

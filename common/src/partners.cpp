@@ -4,7 +4,18 @@
 #include <cmath>
 #include <utility>
 
+#include "coopsim/common/error.hpp"
+
 namespace coopsim {
+
+void check_partner_rule(double range_m, int max_partners, const std::string& where) {
+  if (!(range_m >= 0.0 && range_m <= PartnerRule::kMaxRangeM))
+    throw Error(where + ": range_m",
+                "must be in [0, " + std::to_string(PartnerRule::kMaxRangeM) + "] m");
+  if (max_partners < 0 || max_partners > PartnerRule::kMaxPartners)
+    throw Error(where + ": max_partners",
+                "must be in [0, " + std::to_string(PartnerRule::kMaxPartners) + "]");
+}
 
 std::vector<std::size_t> select_partners(const Pose& ego, const std::vector<Pose>& candidates,
                                          double range_m, int max_partners) {

@@ -31,6 +31,11 @@ Method method_from_name(const std::string& name) {
               "unknown fusion method (none, early, late, fcooper, core, core_norecon)");
 }
 
+const std::vector<std::string>& method_names() {
+  static const std::vector<std::string> names(std::begin(kMethodNames), std::end(kMethodNames));
+  return names;
+}
+
 std::string method_name(Method m) {
   return kMethodNames[static_cast<int>(m)];
 }

@@ -50,10 +50,7 @@ std::vector<std::uint8_t> seg_labels_from_masks(const Image& road, const Image& 
 DatasetSampleSource::DatasetSampleSource(const DatasetSourceConfig& config, const BevGrid& bev_grid)
     : config_(config), bev_grid_(bev_grid) {
   if (config.roots.empty()) throw Error("dataset source", "no dataset folder given");
-  if (!(config.comm_range_m > 0.0 && config.comm_range_m <= 1000.0))
-    throw Error("dataset source: comm_range_m", "must be in (0, 1000]");
-  if (config.max_partners < 0 || config.max_partners > 64)
-    throw Error("dataset source: max_partners", "must be in [0, 64]");
+  check_partner_rule(config.comm_range_m, config.max_partners, "dataset source");
   std::vector<Item> all;
   for (std::size_t r = 0; r < config.roots.size(); ++r) {
     const dataset::DatasetReader reader(config.roots[r]);

@@ -54,11 +54,327 @@ double ms_since(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
 
-int expected_cavs(const RunConfig& cfg, const sim_bridge::ScenarioManifest& m) {
-  if (cfg.cavs) return *cfg.cavs;
-  if (m.cavs.mode == sim_bridge::CavMode::kIds) return static_cast<int>(m.cavs.ids.size());
-  if (m.cavs.mode == sim_bridge::CavMode::kCount) return m.cavs.count;
-  return 8;
+// What one simulation step carries from stage to stage.
+struct StepState {
+  Clock::time_point t0;
+  const sim_bridge::WorldState* world = nullptr;
+  comm::WorldMsg world_msg;
+  HostStep host;                       // the CAVs present, their clouds, inputs, results
+  std::set<std::string> cav_ids;       // every CAV of the step
+  std::map<std::string, size_t> slot;  // CAV id -> index in host.cavs
+  std::vector<Pose> sensor_poses;      // [slot]
+  std::vector<std::string> late;       // CAVs the barrier did not hear in time
+  std::map<std::string, comm::PerceptionMsg> perceptions;  // received on DDS
+  std::map<std::string, server::SegCounts> seg_counts;     // for the live store
+};
+
+// One embedded run (or the bridge + scorer of a distributed one), stage by stage:
+//
+//   open (constructor)   setup, DDS participant, barrier, scorer inbox, live store,
+//                        SUMO, the agent host, the jsonl files
+//   per step:
+//     advance_sumo        TraCI step -> WorldState
+//     publish_world       coopsim_world (with the run's scenario, method and seed)
+//     perceive            every CAV's lidar in one cast, then the agents' two phases
+//                         (only the cast when the agents run in other processes)
+//     barrier_and_control lockstep on coopsim_ready, the CAVs' speeds to SUMO
+//     collect_perception  each ready CAV's perception from DDS
+//     score               scorer + perception.jsonl + BEV pictures + live store
+//     log_links           connectivity.jsonl and timings.jsonl, totals
+//   finish               summary.json
+class EmbeddedRun {
+ public:
+  EmbeddedRun(const RunConfig& cfg, const RunSetup& setup)
+      : cfg_(cfg),
+        setup_(setup),
+        out_(cfg.out_dir),
+        steps_(cfg.steps.value_or(setup.manifest.duration_steps)),
+        participant_((create_output_dir(cfg.out_dir), participant_config(cfg))),
+        lockstep_(participant_, cfg.ready_timeout_ms),
+        perception_in_(participant_, {}, "scorer"),
+        live_(cfg, setup.manifest.name, setup.seed),  // before SUMO: a bad --http fails early
+        bridge_((wait_for_agent_processes(), setup.manifest), bridge_options()),
+        host_(setup.world, setup.lidar, setup.ctx, participant_, cfg.threads,
+              setup.manifest.step_length_s),
+        perception_log_(out_ / "perception.jsonl"),
+        connectivity_log_(out_ / "connectivity.jsonl"),
+        timings_log_(out_ / "timings.jsonl"),
+        scorer_(setup.world, setup.seg),
+        progress_("run " + cfg.method, static_cast<std::uint64_t>(steps_), "steps") {
+    for (int i = 1; i <= cfg.png_frames; ++i) png_steps_.insert(i * steps_ / (cfg.png_frames + 1));
+  }
+
+  int steps() const { return steps_; }
+
+  // One simulation step through every stage; false when SUMO ended the simulation.
+  bool step() {
+    StepState st;
+    st.t0 = Clock::now();
+    if (!advance_sumo(st)) return false;
+    publish_world(st);
+    perceive(st);
+    barrier_and_control(st);
+    collect_perception(st);
+    score(st);
+    log_links(st);
+    tot_.step_ms += ms_since(st.t0);
+    ++done_;
+    report_progress(st);
+    return true;
+  }
+
+  json finish(const std::string& error, bool interrupted);
+
+ private:
+  void wait_for_agent_processes() {
+    if (!cfg_.external_agents || cfg_.agent_processes <= 0) return;
+    if (!lockstep_.wait_for_agents(static_cast<std::uint32_t>(cfg_.agent_processes), 60000))
+      throw Error("coopsim bridge --domain",
+                  "fewer than " + std::to_string(cfg_.agent_processes) +
+                      " agent processes subscribed to coopsim_world within 60 s");
+    // Let the agents' participants discover each other's feature endpoints too.
+    std::this_thread::sleep_for(std::chrono::seconds(1));
+  }
+
+  sim_bridge::SimBridgeOptions bridge_options() const {
+    sim_bridge::SimBridgeOptions o;
+    o.seed = setup_.seed;
+    o.cav_count = cfg_.cavs;
+    o.closed_loop = !cfg_.open_loop;
+    o.log_path = (out_ / "sumo.log").string();
+    return o;
+  }
+
+  bool advance_sumo(StepState& st) {
+    st.world = &bridge_.step();
+    if (bridge_.ended()) return false;
+    sim_time_s_ = st.world->sim_time_s;
+    return true;
+  }
+
+  void publish_world(StepState& st) {
+    st.world_msg = to_world_msg(*st.world);
+    st.world_msg.scenario = setup_.manifest.name;  // so `coopsim server --domain` names the run
+    st.world_msg.method = cfg_.method;
+    st.world_msg.seed = setup_.seed;
+    lockstep_.publish_world(st.world_msg);
+  }
+
+  void perceive(StepState& st) {
+    for (const auto& v : st.world->vehicles)
+      if (v.is_cav) {
+        st.host.cavs.push_back(&v);
+        st.cav_ids.insert(v.id);
+      }
+    if (cfg_.external_agents)
+      host_.cast(*st.world, st.host);
+    else
+      host_.run(*st.world, st.cav_ids, st.host);
+    tot_.raycast_ms += st.host.raycast_ms;
+    for (size_t i = 0; i < st.host.cavs.size(); ++i) {
+      st.slot[st.host.cavs[i]->id] = i;
+      st.sensor_poses.push_back(sensor_pose(st.host.cavs[i]->box, setup_.lidar));
+    }
+  }
+
+  void barrier_and_control(StepState& st) {
+    const int step = st.world->step;
+    st.late = lockstep_.wait_ready(step, st.cav_ids);
+    tot_.late_ready += st.late.size();
+    if (!st.late.empty())
+      spdlog::warn("step {}: {} agent(s) not ready in time", step, st.late.size());
+    if (const auto now_lost = lockstep_.lost_agents(); now_lost != lost_) {
+      for (const auto& id : now_lost)
+        if (!lost_.count(id))
+          spdlog::warn(
+              "step {}: agent {} missed {} barriers in a row: not waited for until it answers "
+              "again",
+              step, id, LockstepBarrier::kLostAfterMisses);
+      lost_ = now_lost;
+    }
+    for (const auto& c : lockstep_.take_controls(step, st.cav_ids))
+      if (!cfg_.open_loop && bridge_.is_cav(c.agent) && st.world->find(c.agent))
+        bridge_.set_cav_speed(c.agent, c.speed_mps);
+  }
+
+  // A ready agent has published its perception before its ready, but between processes
+  // the large perception sample may arrive after the small ready one: wait for each
+  // ready agent's perception (same deadline as the barrier).
+  void collect_perception(StepState& st) {
+    const std::set<std::string> late(st.late.begin(), st.late.end());
+    size_t want = 0;
+    for (const auto& id : st.cav_ids) want += late.count(id) ? 0 : 1;
+    const auto deadline = Clock::now() + std::chrono::milliseconds(cfg_.ready_timeout_ms);
+    std::vector<comm::PerceptionMsg> got;
+    while (true) {
+      got.clear();
+      perception_in_.take_valid(comm::ValidationContext{st.world->step, &st.cav_ids}, got);
+      for (auto& pm : got)
+        if (pm.step == st.world->step && st.slot.count(pm.agent))
+          st.perceptions[pm.agent] = std::move(pm);
+      if (st.perceptions.size() >= want || Clock::now() >= deadline) break;
+      perception_in_.wait(std::chrono::milliseconds(20));
+    }
+  }
+
+  void score(StepState& st) {
+    const sim_bridge::WorldState& w = *st.world;
+    const std::set<std::string>& visible = st.host.visible;
+    for (const auto& [agent_id, pm] : st.perceptions) {
+      const size_t i = st.slot.at(pm.agent);
+      const AgentStepResult* r = i < st.host.results.size() ? &st.host.results[i] : nullptr;
+      json line = scorer_.add(pm, st.sensor_poses[i], w, visible,
+                              live_.on() ? &st.seg_counts[pm.agent] : nullptr);
+      line["step"] = w.step;
+      line["agent"] = pm.agent;
+      line["partners_used"] = pm.partners_used;
+      line["bytes_in"] = pm.bytes_in;
+      line["bytes_out"] = pm.bytes_out;
+      line["speed_mps"] = st.host.cavs[i]->speed_mps;
+      if (r) {
+        line["commanded_speed_mps"] = r->plan.speed_mps;
+        line["lead_gap_m"] = r->plan.gap_m;
+      }
+      json boxes = json::array();
+      for (const auto& b : pm.boxes)
+        boxes.push_back({b.x_m, b.y_m, b.z_m, b.l_m, b.w_m, b.h_m, b.yaw_rad, b.score});
+      line["boxes"] = boxes;
+      perception_log_.write(line);
+      if (i == 0 && png_steps_.count(done_ + 1)) write_picture(st, pm, i);
+    }
+    scorer_.add_safety(w, setup_.manifest.step_length_s, cfg_.planner.corridor_half_width_m);
+    if (live_.on()) {
+      LiveStepExtras extras;
+      extras.step_s = setup_.manifest.step_length_s;
+      extras.wall_time_s = ms_since(st.t0) / 1000.0;
+      extras.collisions = static_cast<int>(w.collisions.size());
+      extras.loss_p = setup_.ctx.connectivity.loss.p;
+      extras.latency_steps = static_cast<int>(setup_.ctx.connectivity.latency_steps);
+      live_.add_step(st.world_msg, st.perceptions, visible, st.seg_counts, extras);
+    }
+  }
+
+  void write_picture(const StepState& st, const comm::PerceptionMsg& pm, size_t i) {
+    const BevPicture pic =
+        bev_picture_of(pm, BevFrameSource{&st.slot, &st.host.clouds, &st.sensor_poses},
+                       setup_.ctx.model.bev.grid, setup_.ctx.mask_grid,
+                       ground_truth(*st.world, pm.agent, st.sensor_poses[i], st.host.visible));
+    write_bev_png(
+        (out_ / ("bev_" + std::to_string(st.world->step) + "_" + pm.agent + ".png")).string(), pic);
+  }
+
+  void log_links(const StepState& st) {
+    const int step = st.world->step;
+    const std::vector<AgentStepResult>& results = st.host.results;
+    json links = json::array(), drops = json::object();
+    for (size_t i = 0; i < results.size(); ++i) {
+      const AgentStepResult& r = results[i];
+      const std::string& id = st.host.cavs[i]->id;
+      for (const LinkRecord& l : r.links) {
+        links.push_back({{"receiver", id},
+                         {"sender", l.sender},
+                         {"capture_step", l.capture_step},
+                         {"outcome", comm::to_string(l.outcome)},
+                         {"distance_m", l.distance_m}});
+      }
+      tot_.add_agent_step(id, r);
+      json t = {{"step", step}, {"agent", id}, {"raycast_all_ms", st.host.raycast_ms}};
+      for (const auto& [stage, ms] : r.timings_ms) t[stage] = ms;
+      timings_log_.write(t);
+      if (r.drops.total()) drops[id] = drops_json(r.drops);
+    }
+    connectivity_log_.write({{"step", step},
+                             {"links", links},
+                             {"invalid_dropped", drops},
+                             {"expected", results.empty() ? 0 : results[0].expected},
+                             {"not_ready", st.late}});
+    perception_log_.flush();
+    connectivity_log_.flush();
+    timings_log_.flush();
+  }
+
+  void report_progress(const StepState& st) {
+    if (!cfg_.progress) return;
+    const double wall = std::chrono::duration<double>(Clock::now() - t_run_).count();
+    char extra[200];
+    std::snprintf(extra, sizeof extra, "t=%.1fs rtf=%.3f msgs=%llu KB/msg=%.1f AP@0.7=%.3f",
+                  st.world->sim_time_s, wall > 0 ? st.world->sim_time_s / wall : 0.0,
+                  static_cast<unsigned long long>(tot_.messages_out),
+                  tot_.bytes_per_message.count() ? tot_.bytes_per_message.mean() / 1024.0 : 0.0,
+                  scorer_.ap(0.7).value);
+    progress_.update(static_cast<std::uint64_t>(done_), extra);
+  }
+
+  const RunConfig& cfg_;
+  const RunSetup& setup_;
+  const fs::path out_;
+  const int steps_;
+  comm::Participant participant_;
+  LockstepBarrier lockstep_;
+  comm::Inbox<comm::PerceptionMsg> perception_in_;
+  RunLive live_;
+  sim_bridge::SimBridge bridge_;
+  AgentHost host_;
+  Jsonl perception_log_, connectivity_log_, timings_log_;
+  RunScorer scorer_;
+  RunTotals tot_;
+  std::set<int> png_steps_;
+  ProgressLine progress_;
+  const Clock::time_point t_run_ = Clock::now();
+  int done_ = 0;
+  double sim_time_s_ = 0.0;
+  std::set<std::string> lost_;  // agents the barrier gave up waiting for
+};
+
+json EmbeddedRun::finish(const std::string& error, bool interrupted) {
+  if (cfg_.progress) progress_.finish();
+  const double wall_s = std::chrono::duration<double>(Clock::now() - t_run_).count();
+  const comm::ConnectivityConfig& conn = setup_.ctx.connectivity;
+  const raycast::LidarConfig& lidar = setup_.lidar;
+  json summary = scorer_.summary();
+  summary["scenario"] = setup_.manifest.name;
+  summary["method"] = cfg_.method;
+  summary["closed_loop"] = !cfg_.open_loop;
+  summary["steps"] = done_;
+  summary["steps_requested"] = steps_;
+  summary["seed"] = setup_.seed;
+  summary["sim_time_s"] = sim_time_s_;
+  summary["wall_s"] = wall_s;
+  summary["real_time_factor"] = wall_s > 0 ? sim_time_s_ / wall_s : 0.0;
+  summary["threads"] = cfg_.threads;
+  summary["dds"] = {{"domain", cfg_.domain_id}, {"tag", cfg_.domain_tag}};
+  summary["cpu"] = {{"model", cpu_model_name()},
+                    {"isa_detected", cpu_isa_name(cpu_isa_detected())},
+                    {"isa_in_use", cpu_isa_name(cpu_isa_in_use())},
+                    {"isa_capped", cpu_isa_capped()}};
+  summary["torch_threads_per_agent"] = setup_.ctx.torch_threads;
+  summary["cavs_seen"] = host_.agents_created();
+  summary["external_agents"] = cfg_.external_agents;
+  summary["lidar"] = {{"channels", lidar.channels()}, {"azimuth_steps", lidar.azimuth_steps}};
+  summary["connectivity"] = {{"range_m", conn.range_m},
+                             {"max_partners", conn.max_partners},
+                             {"loss_p", conn.loss.p},
+                             {"loss_model", static_cast<int>(conn.loss.model)},
+                             {"latency_steps", conn.latency_steps},
+                             {"budget_bytes_per_step", conn.budget_bytes_per_step},
+                             {"budget_policy", comm::to_string(conn.budget_policy)},
+                             {"outages", conn.outages.size()}};
+  tot_.add_to_summary(summary, done_);
+  summary["interrupted"] = interrupted;
+  summary["ended_by_sumo"] = bridge_.ended();
+  summary["bridge_collisions"] = bridge_.stats().collisions;
+  if (!error.empty()) summary["error"] = error;
+  if (live_.on()) live_.finish(!error.empty() ? "failed" : interrupted ? "interrupted" : "done");
+  try {
+    bridge_.close();
+  } catch (const std::exception& e) {
+    spdlog::warn("closing SUMO: {}", e.what());
+  }
+  const fs::path p = out_ / "summary.json";
+  std::ofstream f(p);
+  f << summary.dump(2) << '\n';
+  if (!f) throw Error(p.string(), "cannot write the summary");
+  return summary;
 }
 
 }  // namespace
@@ -69,265 +385,16 @@ json run_embedded(const RunConfig& config, const std::atomic<bool>* stop) {
   // bridge of a distributed run keeps the tag it was given (its agents need it).
   RunConfig cfg = config;
   if (cfg.domain_tag.empty() && !cfg.external_agents) cfg.domain_tag = unique_run_tag();
-  const sim_bridge::ScenarioManifest probe = sim_bridge::load_scenario(cfg.scenario);
-  const RunSetup setup = make_run_setup(cfg, expected_cavs(cfg, probe));
-  const sim_bridge::ScenarioManifest& manifest = setup.manifest;
-  const int steps = cfg.steps.value_or(manifest.duration_steps);
-  const std::uint64_t seed = setup.seed;
-  const raycast::LidarConfig& lidar = setup.lidar;
-  const comm::ConnectivityConfig& conn = setup.ctx.connectivity;
-  const sim_bridge::StaticWorld& world = setup.world;
-  const AgentContext& ctx = setup.ctx;
-  const sim_bridge::SegConfig& seg_config = setup.seg;
-  const fs::path out(cfg.out_dir);
-  create_output_dir(cfg.out_dir);
-  comm::Participant participant(participant_config(cfg));
-  LockstepBarrier lockstep(participant, cfg.ready_timeout_ms);
-  comm::Inbox<comm::PerceptionMsg> perception_in(participant, {}, "scorer");
-  RunLive live(cfg, manifest.name, seed);  // before SUMO: a bad --http fails early
-
-  sim_bridge::SimBridgeOptions bopts;
-  bopts.seed = seed;
-  bopts.cav_count = cfg.cavs;
-  bopts.closed_loop = !cfg.open_loop;
-  bopts.log_path = (out / "sumo.log").string();
-  if (cfg.external_agents && cfg.agent_processes > 0) {
-    if (!lockstep.wait_for_agents(static_cast<std::uint32_t>(cfg.agent_processes), 60000))
-      throw Error("coopsim bridge --domain",
-                  "fewer than " + std::to_string(cfg.agent_processes) +
-                      " agent processes subscribed to coopsim_world within 60 s");
-    // Let the agents' participants discover each other's feature endpoints too.
-    std::this_thread::sleep_for(std::chrono::seconds(1));
-  }
-  sim_bridge::SimBridge bridge(manifest, bopts);
-  AgentHost host(world, lidar, ctx, participant, cfg.threads, manifest.step_length_s);
-
-  Jsonl perception_log(out / "perception.jsonl"), connectivity_log(out / "connectivity.jsonl"),
-      timings_log(out / "timings.jsonl");
-  RunScorer scorer(world, seg_config);
-  RunTotals tot;
-  std::vector<int> png_steps;
-  for (int i = 1; i <= cfg.png_frames; ++i) png_steps.push_back(i * steps / (cfg.png_frames + 1));
-  ProgressLine progress("run " + cfg.method, static_cast<std::uint64_t>(steps), "steps");
-  const auto t_run = Clock::now();
+  const RunSetup setup = make_run_setup(cfg);
+  EmbeddedRun run(cfg, setup);
   std::string error;
   int done = 0;
-  double sim_time_s = 0.0;
-  std::set<std::string> lost;  // agents the barrier gave up waiting for
   try {
-    while (done < steps && !(stop && stop->load())) {
-      const auto t_step = Clock::now();
-      const sim_bridge::WorldState& w = bridge.step();
-      if (bridge.ended()) break;
-      sim_time_s = w.sim_time_s;
-      comm::WorldMsg world_msg = to_world_msg(w);
-      world_msg.scenario = manifest.name;  // so a `coopsim server --domain` can name the run
-      world_msg.method = cfg.method;
-      world_msg.seed = seed;
-      lockstep.publish_world(world_msg);
-
-      // Every CAV's lidar in one parallel cast, then the agents (unless they run in
-      // other processes: then this is the bridge and scorer of a distributed run).
-      HostStep hs;
-      std::set<std::string> cav_ids;
-      for (const auto& v : w.vehicles)
-        if (v.is_cav) {
-          hs.cavs.push_back(&v);
-          cav_ids.insert(v.id);
-        }
-      if (cfg.external_agents)
-        host.cast(w, hs);
-      else
-        host.run(w, cav_ids, hs);
-      tot.raycast_ms += hs.raycast_ms;
-      const double raycast_ms = hs.raycast_ms;
-      const std::vector<PointCloud>& clouds = hs.clouds;
-      const std::set<std::string>& visible = hs.visible;
-      std::vector<AgentStepInput> inputs(hs.cavs.size());
-      std::vector<Pose> sensor_poses;
-      for (size_t i = 0; i < hs.cavs.size(); ++i) {
-        inputs[i].sensor_pose = sensor_pose(hs.cavs[i]->box, lidar);
-        sensor_poses.push_back(inputs[i].sensor_pose);
-      }
-      const std::vector<AgentStepResult>& results = hs.results;
-      std::vector<std::string> order;
-      for (const auto* v : hs.cavs) order.push_back(v->id);
-
-      // Lockstep barrier: every live agent's ready, or the timeout (reported).
-      const std::vector<std::string> late = lockstep.wait_ready(w.step, cav_ids);
-      tot.late_ready += late.size();
-      if (!late.empty())
-        spdlog::warn("step {}: {} agent(s) not ready in time", w.step, late.size());
-      if (const auto now_lost = lockstep.lost_agents(); now_lost != lost) {
-        for (const auto& id : now_lost)
-          if (!lost.count(id))
-            spdlog::warn(
-                "step {}: agent {} missed {} barriers in a row: not waited for until it "
-                "answers again",
-                w.step, id, LockstepBarrier::kLostAfterMisses);
-        lost = now_lost;
-      }
-      for (const auto& c : lockstep.take_controls(w.step, cav_ids))
-        if (!cfg.open_loop && bridge.is_cav(c.agent) && w.find(c.agent))
-          bridge.set_cav_speed(c.agent, c.speed_mps);
-
-      // Scoring of what the agents published.
-      std::map<std::string, size_t> slot;
-      for (size_t i = 0; i < order.size(); ++i) slot[order[i]] = i;
-      // A ready agent has published its perception before its ready, but between
-      // processes the large perception sample may arrive after the small ready one:
-      // wait for each ready agent's perception (same deadline as the barrier).
-      std::map<std::string, comm::PerceptionMsg> this_step;
-      {
-        const std::set<std::string> late_set(late.begin(), late.end());
-        size_t want = 0;
-        for (const auto& id : cav_ids) want += late_set.count(id) ? 0 : 1;
-        const auto deadline = Clock::now() + std::chrono::milliseconds(cfg.ready_timeout_ms);
-        std::vector<comm::PerceptionMsg> got;
-        while (true) {
-          got.clear();
-          perception_in.take_valid(comm::ValidationContext{w.step, &cav_ids}, got);
-          for (auto& pm : got)
-            if (pm.step == w.step && slot.count(pm.agent)) this_step[pm.agent] = std::move(pm);
-          if (this_step.size() >= want || Clock::now() >= deadline) break;
-          perception_in.wait(std::chrono::milliseconds(20));
-        }
-      }
-      std::map<std::string, server::SegCounts> seg_counts;
-      for (const auto& [agent_id, pm] : this_step) {
-        auto s = slot.find(pm.agent);
-        const size_t i = s->second;
-        const AgentStepResult* r = i < results.size() ? &results[i] : nullptr;
-        json line = scorer.add(pm, inputs[i].sensor_pose, w, visible,
-                               live.on() ? &seg_counts[pm.agent] : nullptr);
-        line["step"] = w.step;
-        line["agent"] = pm.agent;
-        line["partners_used"] = pm.partners_used;
-        line["bytes_in"] = pm.bytes_in;
-        line["bytes_out"] = pm.bytes_out;
-        line["speed_mps"] = hs.cavs[i]->speed_mps;
-        if (r) {
-          line["commanded_speed_mps"] = r->plan.speed_mps;
-          line["lead_gap_m"] = r->plan.gap_m;
-        }
-        json boxes = json::array();
-        for (const auto& b : pm.boxes)
-          boxes.push_back({b.x_m, b.y_m, b.z_m, b.l_m, b.w_m, b.h_m, b.yaw_rad, b.score});
-        line["boxes"] = boxes;
-        perception_log.write(line);
-        if (!png_steps.empty() && i == 0 &&
-            std::find(png_steps.begin(), png_steps.end(), done + 1) != png_steps.end()) {
-          const BevPicture pic = bev_picture_of(
-              pm, BevFrameSource{&slot, &clouds, &sensor_poses}, ctx.model.bev.grid, ctx.mask_grid,
-              ground_truth(w, pm.agent, inputs[i].sensor_pose, visible));
-          write_bev_png(
-              (out / ("bev_" + std::to_string(w.step) + "_" + pm.agent + ".png")).string(), pic);
-        }
-      }
-      scorer.add_safety(w, manifest.step_length_s, cfg.planner.corridor_half_width_m);
-      if (live.on()) {
-        LiveStepExtras extras;
-        extras.step_s = manifest.step_length_s;
-        extras.wall_time_s = ms_since(t_step) / 1000.0;
-        extras.collisions = static_cast<int>(w.collisions.size());
-        extras.loss_p = conn.loss.p;
-        extras.latency_steps = static_cast<int>(conn.latency_steps);
-        live.add_step(world_msg, this_step, visible, seg_counts, extras);
-      }
-
-      // Connectivity and timings of the step.
-      json links = json::array();
-      for (size_t i = 0; i < results.size(); ++i) {
-        const AgentStepResult& r = results[i];
-        const std::string& id = order[i];
-        for (const LinkRecord& l : r.links) {
-          links.push_back({{"receiver", id},
-                           {"sender", l.sender},
-                           {"capture_step", l.capture_step},
-                           {"outcome", comm::to_string(l.outcome)},
-                           {"distance_m", l.distance_m}});
-        }
-        tot.add_agent_step(id, r);
-        json t = {{"step", w.step}, {"agent", id}, {"raycast_all_ms", raycast_ms}};
-        for (const auto& [stage, ms] : r.timings_ms) t[stage] = ms;
-        timings_log.write(t);
-      }
-      json drops = json::object();
-      for (size_t i = 0; i < results.size(); ++i)
-        if (results[i].drops.total()) drops[order[i]] = drops_json(results[i].drops);
-      connectivity_log.write({{"step", w.step},
-                              {"links", links},
-                              {"invalid_dropped", drops},
-                              {"expected", results.empty() ? 0 : results[0].expected},
-                              {"not_ready", late}});
-      perception_log.flush();
-      connectivity_log.flush();
-      timings_log.flush();
-      tot.step_ms += ms_since(t_step);
-      ++done;
-
-      const double wall = std::chrono::duration<double>(Clock::now() - t_run).count();
-      const server::ApResult ap = scorer.ap(0.7);
-      char extra[200];
-      std::snprintf(
-          extra, sizeof extra, "t=%.1fs rtf=%.3f msgs=%llu KB/msg=%.1f AP@0.7=%.3f", w.sim_time_s,
-          wall > 0 ? w.sim_time_s / wall : 0.0, static_cast<unsigned long long>(tot.messages_out),
-          tot.bytes_per_message.count() ? tot.bytes_per_message.mean() / 1024.0 : 0.0, ap.value);
-      if (cfg.progress) progress.update(static_cast<std::uint64_t>(done), extra);
-    }
+    while (done < run.steps() && !(stop && stop->load()) && run.step()) ++done;
   } catch (const Error& e) {
-    error = e.what();
+    error = e.what();  // kept in the summary; everything written so far stays
   }
-  if (cfg.progress) progress.finish();
-  const double wall_s = std::chrono::duration<double>(Clock::now() - t_run).count();
-
-  json summary = scorer.summary();
-  summary["scenario"] = manifest.name;
-  summary["method"] = cfg.method;
-  summary["closed_loop"] = !cfg.open_loop;
-  summary["steps"] = done;
-  summary["steps_requested"] = steps;
-  summary["seed"] = seed;
-  summary["sim_time_s"] = sim_time_s;
-  summary["wall_s"] = wall_s;
-  summary["real_time_factor"] = wall_s > 0 ? sim_time_s / wall_s : 0.0;
-  summary["threads"] = cfg.threads;
-  summary["dds"] = {{"domain", cfg.domain_id}, {"tag", cfg.domain_tag}};
-  summary["cpu"] = {{"model", cpu_model_name()},
-                    {"isa_detected", cpu_isa_name(cpu_isa_detected())},
-                    {"isa_in_use", cpu_isa_name(cpu_isa_in_use())},
-                    {"isa_capped", cpu_isa_capped()}};
-  summary["torch_threads_per_agent"] = ctx.torch_threads;
-  summary["cavs_seen"] = host.agents_created();
-  summary["external_agents"] = cfg.external_agents;
-  summary["lidar"] = {{"channels", lidar.channels()}, {"azimuth_steps", lidar.azimuth_steps}};
-  summary["connectivity"] = {
-      {"range_m", conn.range_m},
-      {"max_partners", conn.max_partners},
-      {"loss_p", conn.loss.p},
-      {"loss_model", static_cast<int>(conn.loss.model)},
-      {"latency_steps", conn.latency_steps},
-      {"budget_bytes_per_step", conn.budget_bytes_per_step},
-      {"budget_policy", conn.budget_policy == comm::BudgetPolicy::drop ? "drop" : "lower_ratio"},
-      {"outages", conn.outages.size()}};
-  tot.add_to_summary(summary, done);
-  summary["interrupted"] = stop && stop->load();
-  summary["ended_by_sumo"] = bridge.ended();
-  summary["bridge_collisions"] = bridge.stats().collisions;
-  if (!error.empty()) summary["error"] = error;
-  if (live.on())
-    live.finish(!error.empty() ? "failed" : (stop && stop->load()) ? "interrupted" : "done");
-  try {
-    bridge.close();
-  } catch (const std::exception& e) {
-    spdlog::warn("closing SUMO: {}", e.what());
-  }
-  {
-    const fs::path p = out / "summary.json";
-    std::ofstream f(p);
-    f << summary.dump(2) << '\n';
-    if (!f) throw Error(p.string(), "cannot write the summary");
-  }
+  json summary = run.finish(error, stop && stop->load());
   if (!error.empty()) throw Error(cfg.external_agents ? "coopsim bridge" : "coopsim run", error);
   return summary;
 }

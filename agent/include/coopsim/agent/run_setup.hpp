@@ -27,8 +27,9 @@ struct RunSetup {
 };
 
 // `agents_in_process`: how many CAVs this process runs in parallel (torch threads =
-// threads / that, at least 1, so the cores are used once).
-RunSetup make_run_setup(const RunConfig& cfg, int agents_in_process);
+// threads / that, at least 1, so the cores are used once); -1: the CAVs the run
+// expects (--cavs, else the manifest's selection). The manifest is read once, here.
+RunSetup make_run_setup(const RunConfig& cfg, int agents_in_process = -1);
 
 // The run's output folder, created (coopsim::Error naming it when that fails).
 void create_output_dir(const std::string& dir);

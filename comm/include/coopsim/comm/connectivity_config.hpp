@@ -17,12 +17,22 @@
 #include <string>
 #include <vector>
 
+#include "coopsim/common/partners.hpp"
 #include "coopsim/common/yaml_config.hpp"
 
 namespace coopsim::comm {
 
 enum class LossModel : uint8_t { none, bernoulli, gilbert_elliott };
 enum class BudgetPolicy : uint8_t { drop, lower_ratio };
+
+// The one string table of each enum (manifests, the CLI, summaries).
+const char* to_string(LossModel m);
+const char* to_string(BudgetPolicy p);
+const std::vector<std::string>& loss_model_names();     // none, bernoulli, gilbert_elliott
+const std::vector<std::string>& budget_policy_names();  // drop, lower_ratio
+// Parse one; coopsim::Error naming `where` and the accepted names when unknown.
+LossModel loss_model_from_string(const std::string& name, const std::string& where);
+BudgetPolicy budget_policy_from_string(const std::string& name, const std::string& where);
 
 struct LossConfig {
   LossModel model = LossModel::none;
@@ -42,8 +52,8 @@ struct Outage {
 };
 
 struct ConnectivityConfig {
-  double range_m = 70.0;      // [0, 10000]
-  uint32_t max_partners = 7;  // [0, 1000]
+  double range_m = PartnerRule::kDefaultRangeM;  // common/partners.hpp
+  uint32_t max_partners = PartnerRule::kDefaultMaxPartners;
   LossConfig loss;
   uint32_t latency_steps = 0;          // [0, 1000]
   uint64_t budget_bytes_per_step = 0;  // 0 = unlimited

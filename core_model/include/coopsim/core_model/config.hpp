@@ -16,6 +16,7 @@ namespace coopsim::core_model {
 enum class Method { kNone, kEarly, kLate, kFCooper, kCore, kCoreNoRecon };
 Method method_from_name(const std::string& name);  // throws Error on unknown names
 std::string method_name(Method m);
+const std::vector<std::string>& method_names();  // the one table: none, early, late, ...
 
 enum class WireQuant { kFp16, kInt8 };
 

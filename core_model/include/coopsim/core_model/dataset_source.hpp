@@ -37,8 +37,8 @@ namespace coopsim::core_model {
 struct DatasetSourceConfig {
   std::vector<std::string> roots;  // dataset folders (OPV2V layout), concatenated
   std::string split = "train";
-  double comm_range_m = 70.0;  // (0, 1000]
-  int max_partners = 7;        // [0, 64]
+  double comm_range_m = PartnerRule::kDefaultRangeM;  // common/partners.hpp's rule
+  int max_partners = PartnerRule::kDefaultMaxPartners;
   // 0: every sample; else an evenly strided subset of this many over all roots and
   // scenarios (deterministic, so every scenario stays represented).
   std::size_t max_samples = 0;

@@ -17,6 +17,7 @@
 #include <memory>
 #include <string>
 
+#include "coopsim/common/partners.hpp"
 #include "coopsim/core_model/config.hpp"
 #include "coopsim/server/eval_method.hpp"
 
@@ -27,10 +28,10 @@ class CoreModel;
 namespace coopsim::jobs {
 
 struct ModelMethodConfig {
-  core_model::CoreConfig model;  // method, grid, ratio already applied
-  std::string weights;           // checkpoint path (required)
-  double comm_range_m = 70.0;
-  int max_partners = 7;
+  core_model::CoreConfig model;                       // method, grid, ratio already applied
+  std::string weights;                                // checkpoint path (required)
+  double comm_range_m = PartnerRule::kDefaultRangeM;  // common/partners.hpp
+  int max_partners = PartnerRule::kDefaultMaxPartners;
 };
 
 class ModelEvalMethod : public server::EvalMethod {

@@ -25,6 +25,7 @@
 #include <string>
 #include <vector>
 
+#include "coopsim/common/partners.hpp"
 #include "coopsim/server/ap_accumulator.hpp"
 #include "coopsim/server/comm_stats.hpp"
 #include "coopsim/server/eval_method.hpp"
@@ -46,8 +47,8 @@ struct EvalConfig {
   // The ego's scene: the CAVs within partner_range_m, nearest first, at most
   // max_partners (the model methods' partner rule). Their records join the GT union
   // and they make the by-partners buckets.
-  double partner_range_m = 70.0;
-  int max_partners = 7;
+  double partner_range_m = PartnerRule::kDefaultRangeM;  // common/partners.hpp
+  int max_partners = PartnerRule::kDefaultMaxPartners;
   // 0: every evaluation frame; else an evenly strided subset of this many (deterministic).
   std::size_t max_frames = 0;
 };
