@@ -1,5 +1,6 @@
 #include "coopsim/agent/agent_wire.hpp"
 
+#include <algorithm>
 #include <cstring>
 
 #include "coopsim/comm/quantization.hpp"
@@ -69,9 +70,24 @@ core_model::SparseMessage from_feature_msg(const comm::FeatureMsg& f, std::uint3
   m.cell_indices = f.cell_indices;
   m.quant = f.quantization == comm::Quantization::fp16 ? core_model::WireQuant::kFp16
                                                        : core_model::WireQuant::kInt8;
-  // Re-quantizing the dequantized values is exact for fp16 with scale 1 (our senders).
-  m.set_values(comm::dequantize_features(f));
-  m.validate(where);
+  // The receiving inbox validated the message (comm/validation.hpp: lengths, index
+  // range, finite values): it is not checked again here, and the values are taken as
+  // they came, without a dequantize -> requantize round (fp16 bits, or int8 with the
+  // sender's scales). Only an fp16 message with non-unit scales (not what coopsim
+  // sends) is rescaled, which needs the round.
+  const bool unit_scales =
+      std::all_of(f.scales.begin(), f.scales.end(), [](float s) { return s == 1.0f; });
+  if (m.quant == core_model::WireQuant::kInt8) {
+    m.values_int8.resize(f.values.size());
+    std::memcpy(m.values_int8.data(), f.values.data(), f.values.size());
+    m.channel_scale = f.scales;
+  } else if (unit_scales) {
+    m.values_fp16.resize(f.values.size() / 2);
+    for (size_t i = 0; i < m.values_fp16.size(); ++i)  // little-endian on the wire
+      m.values_fp16[i] = static_cast<std::uint16_t>(f.values[2 * i] | (f.values[2 * i + 1] << 8));
+  } else {
+    m.set_values(comm::dequantize_features(f));
+  }
   return m;
 }
 

@@ -2,10 +2,12 @@
 // the PCL reader, determinism and the error paths.
 #include <gtest/gtest.h>
 
+#include <pcl/io/pcd_io.h>
 #include <nlohmann/json.hpp>
 
 #include "coopsim/dataset/pcd_io.hpp"
 #include "coopsim/raycast/cloud_io.hpp"
+#include "coopsim/test_support/pcl_fields.hpp"
 #include "gen_data_test_util.hpp"
 
 namespace coopsim::cli::test {
@@ -56,14 +58,15 @@ TEST_F(LidarCli, PcdLoadsWithDatasetReaderAndPcl) {
   for (const auto& v : json_["vehicles"]) {
     const auto path = (fs::path(dir_a_) / v["pcd"].get<std::string>()).string();
     const PointCloud ours = dataset::read_pcd(path);
-    const PointCloud pcl = raycast::load_pcd(path);  // PCL's loader
+    pcl::PCLPointCloud2 pcl;  // PCL's loader as the reference
+    ASSERT_EQ(pcl::io::loadPCDFile(path, pcl), 0) << path;
     ASSERT_EQ(ours.size(), v["points"].get<std::size_t>());
-    ASSERT_EQ(pcl.size(), ours.size());
+    ASSERT_EQ(std::size_t{pcl.width} * pcl.height, ours.size());
     std::int64_t road = 0, vehicle = 0;
     for (std::size_t i = 0; i < ours.size(); ++i) {
-      ASSERT_EQ(ours.x[i], pcl.x[i]);
-      ASSERT_EQ(ours.label[i], pcl.label[i]);
-      ASSERT_EQ(ours.instance[i], pcl.instance[i]);
+      ASSERT_EQ(ours.x[i], test_support::pcl_field<float>(pcl, "x", i));
+      ASSERT_EQ(ours.label[i], test_support::pcl_field<std::uint8_t>(pcl, "label", i));
+      ASSERT_EQ(ours.instance[i], test_support::pcl_field<std::int32_t>(pcl, "instance", i));
       road += ours.label[i] == static_cast<std::uint8_t>(SemanticLabel::kRoad);
       vehicle += ours.label[i] == static_cast<std::uint8_t>(SemanticLabel::kVehicle);
       // Vehicle points carry an instance, others none.

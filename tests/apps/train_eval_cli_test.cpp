@@ -1,6 +1,6 @@
 // `coopsim train` and the model methods of `coopsim eval`, run as the built binary on
-// a tiny synthetic dataset (dataset/synthetic.hpp: 2 CAVs 15 m apart) with a small grid
-// so that two epochs take seconds.
+// a tiny synthetic dataset (test_support/synthetic_dataset.hpp: 2 CAVs 15 m apart) with a small
+// grid so that two epochs take seconds.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -10,7 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "coopsim/dataset/synthetic.hpp"
+#include "coopsim/test_support/synthetic_dataset.hpp"
 
 namespace fs = std::filesystem;
 using nlohmann::json;

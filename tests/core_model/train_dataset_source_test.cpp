@@ -10,7 +10,7 @@
 #include "coopsim/core_model/config.hpp"
 #include "coopsim/core_model/dataset_source.hpp"
 #include "coopsim/dataset/dataset_reader.hpp"
-#include "coopsim/dataset/synthetic.hpp"
+#include "coopsim/test_support/synthetic_dataset.hpp"
 
 namespace fs = std::filesystem;
 using namespace coopsim;

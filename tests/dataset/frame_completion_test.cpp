@@ -10,7 +10,7 @@
 #include "coopsim/dataset/dataset_reader.hpp"
 #include "coopsim/dataset/dataset_writer.hpp"
 #include "coopsim/dataset/layout.hpp"
-#include "coopsim/dataset/synthetic.hpp"
+#include "coopsim/test_support/synthetic_dataset.hpp"
 #include "coopsim/test_support/temp_dir.hpp"
 
 using namespace coopsim;

@@ -3,6 +3,8 @@
 #include <pcl/io/pcd_io.h>
 #include <pcl/point_types.h>
 
+#include "coopsim/test_support/pcl_fields.hpp"
+
 #include <cstring>
 #include <fstream>
 
@@ -32,18 +34,6 @@ void expect_same(const PointCloud& a, const PointCloud& b) {
   EXPECT_EQ(a.label, b.label);
   EXPECT_EQ(a.instance, b.instance);
   EXPECT_EQ(a.ring, b.ring);
-}
-
-template <class T>
-T field_value(const pcl::PCLPointCloud2& pc, const std::string& name, std::size_t point) {
-  for (const auto& f : pc.fields) {
-    if (f.name != name) continue;
-    T v;
-    std::memcpy(&v, &pc.data[point * pc.point_step + f.offset], sizeof(T));
-    return v;
-  }
-  ADD_FAILURE() << "no field " << name;
-  return T{};
 }
 
 }  // namespace
@@ -77,11 +67,11 @@ TEST(PcdIo, PclReadsOurBinaryFile) {
   EXPECT_EQ(pc.fields[5].datatype, pcl::PCLPointField::INT32);
   EXPECT_EQ(pc.fields[6].datatype, pcl::PCLPointField::UINT16);
   for (std::size_t i = 0; i < c.size(); ++i) {
-    EXPECT_EQ(field_value<float>(pc, "x", i), c.x[i]);
-    EXPECT_EQ(field_value<float>(pc, "intensity", i), c.intensity[i]);
-    EXPECT_EQ(field_value<std::uint8_t>(pc, "label", i), c.label[i]);
-    EXPECT_EQ(field_value<std::int32_t>(pc, "instance", i), c.instance[i]);
-    EXPECT_EQ(field_value<std::uint16_t>(pc, "ring", i), c.ring[i]);
+    EXPECT_EQ(test_support::pcl_field<float>(pc, "x", i), c.x[i]);
+    EXPECT_EQ(test_support::pcl_field<float>(pc, "intensity", i), c.intensity[i]);
+    EXPECT_EQ(test_support::pcl_field<std::uint8_t>(pc, "label", i), c.label[i]);
+    EXPECT_EQ(test_support::pcl_field<std::int32_t>(pc, "instance", i), c.instance[i]);
+    EXPECT_EQ(test_support::pcl_field<std::uint16_t>(pc, "ring", i), c.ring[i]);
   }
   // The typed PCL path (what OpenCOOD-like C++ tools use) maps x y z intensity by name.
   pcl::PointCloud<pcl::PointXYZI> typed;

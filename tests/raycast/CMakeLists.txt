@@ -1,4 +1,4 @@
-coopsim_add_test_suite(NAME raycast LIBS coopsim_raycast embree TBB::tbb)
+coopsim_add_test_suite(NAME raycast LIBS coopsim_raycast coopsim_dataset embree TBB::tbb)
 # The Embree error-callback test reaches the private device wrapper.
 target_include_directories(tests_raycast PRIVATE ${PROJECT_SOURCE_DIR}/raycast/src)
 # The whole suite again with every CPU-dispatched path capped (common/cpu_isa.hpp): the

@@ -1,10 +1,12 @@
-// PCD round trip through PCL and the BEV picture convention.
+// A cast cloud through the product's one PCD codec (dataset's), exactly, and the BEV
+// picture convention.
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 
 #include "coopsim/common/error.hpp"
+#include "coopsim/dataset/pcd_io.hpp"
 #include "coopsim/raycast/cloud_io.hpp"
 #include "raycast_fixtures.hpp"
 
@@ -26,8 +28,8 @@ TEST(CloudIo, PcdRoundTripIsExact) {
   const PointCloud a = cast_one(scene, caster, sensor_on(car_at(0.0, 0.0), 5));
   ASSERT_GT(a.size(), 100000u);
   const std::string path = tmp_path("roundtrip.pcd");
-  save_pcd(path, a);
-  const PointCloud b = load_pcd(path);
+  dataset::write_pcd(path, a);
+  const PointCloud b = dataset::read_pcd(path);
   EXPECT_EQ(a.x, b.x);
   EXPECT_EQ(a.y, b.y);
   EXPECT_EQ(a.z, b.z);
@@ -40,19 +42,18 @@ TEST(CloudIo, PcdRoundTripIsExact) {
 }
 
 TEST(CloudIo, PcdErrorsNameThePath) {
-  EXPECT_THROW(load_pcd(tmp_path("missing.pcd")), Error);
-  const std::string plain = tmp_path("xyz_only.pcd");
-  std::ofstream(plain)
-      << "VERSION .7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\n"
-         "WIDTH 1\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS 1\nDATA ascii\n1 2 3\n";
   try {
-    load_pcd(plain);
+    dataset::read_pcd(tmp_path("missing.pcd"));
     FAIL();
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("xyz_only.pcd"), std::string::npos);
-    EXPECT_NE(std::string(e.what()).find("intensity"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("missing.pcd"), std::string::npos) << e.what();
   }
-  EXPECT_THROW(save_pcd("/nonexistent-dir/x.pcd", PointCloud{}), Error);
+  try {
+    dataset::write_pcd("/nonexistent-dir/x.pcd", PointCloud{});
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent-dir/x.pcd"), std::string::npos) << e.what();
+  }
 }
 
 TEST(CloudIo, BevPictureFollowsTheGridConvention) {

@@ -8,7 +8,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "coopsim/dataset/synthetic.hpp"
+#include "coopsim/test_support/synthetic_dataset.hpp"
 
 namespace fs = std::filesystem;
 using nlohmann::json;

@@ -9,8 +9,8 @@
 #include <set>
 
 #include "coopsim/common/error.hpp"
-#include "coopsim/dataset/synthetic.hpp"
 #include "coopsim/server/eval_runner.hpp"
+#include "coopsim/test_support/synthetic_dataset.hpp"
 
 namespace fs = std::filesystem;
 using namespace coopsim;

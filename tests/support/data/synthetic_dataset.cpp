@@ -1,4 +1,4 @@
-#include "coopsim/dataset/synthetic.hpp"
+#include "coopsim/test_support/synthetic_dataset.hpp"
 
 #include <map>
 #include <random>
