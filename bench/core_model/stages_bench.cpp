@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "coopsim/agent/agent_wire.hpp"
+#include "coopsim/comm/validation.hpp"
 #include "coopsim/core_model/model.hpp"
 
 using namespace coopsim;
@@ -75,7 +77,7 @@ Row run(int threads, int frames, int partners, Method method) {
     sum.dw += t.decompress_warp_ms, sum.fuse += t.fuse_ms, sum.heads += t.heads_ms,
         sum.nms += t.nms_ms;
     sum.total += t.total_ms();
-    sum.bytes = e.message.wire_bytes();
+    sum.bytes = comm::wire_bytes(agent::to_feature_msg(e.message, "cav_0"));  // as sent
     sum.boxes = p.boxes.size();
   }
   for (double* v : {&sum.bev, &sum.encode, &sum.compress, &sum.dw, &sum.fuse, &sum.heads, &sum.nms,

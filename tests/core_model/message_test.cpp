@@ -46,19 +46,11 @@ TEST(Fp16, KnownBitPatternsAndRoundingToEven) {
     ASSERT_EQ(float_to_half(half_to_float(static_cast<std::uint16_t>(h))), h);
 }
 
-TEST(SparseMessage, Fp16RoundTripIsByteExactAndWithinTheBound) {
+TEST(SparseMessage, Fp16ValuesWithinTheBound) {
   std::vector<float> v;
   const SparseMessage m = make_message(WireQuant::kFp16, 64, 64, 3318, &v);
-  const std::vector<std::uint8_t> bytes = m.serialize();
-  EXPECT_EQ(bytes.size(), m.wire_bytes());
-  EXPECT_EQ(bytes.size(), 92u + 3318u * 2 + 3318u * 16 * 2);  // header + u16 idx + fp16
-  const SparseMessage r = SparseMessage::deserialize(bytes);
-  EXPECT_EQ(r.cell_indices, m.cell_indices);
-  EXPECT_EQ(r.sender_id, 7u);
-  EXPECT_EQ(r.step, 1234567890123ull);
-  EXPECT_EQ(r.sender_pose.yaw_rad, -1.25);
-  EXPECT_EQ(r.serialize(), bytes);
-  const std::vector<float> back = r.values();
+  EXPECT_EQ(m.values_fp16.size(), 3318u * 16);
+  const std::vector<float> back = m.values();
   ASSERT_EQ(back.size(), v.size());
   for (size_t i = 0; i < v.size(); ++i) {
     const float bound = std::fabs(v[i]) >= std::ldexp(1.0f, -14) ? std::ldexp(std::fabs(v[i]), -11)
@@ -67,36 +59,25 @@ TEST(SparseMessage, Fp16RoundTripIsByteExactAndWithinTheBound) {
   }
 }
 
-TEST(SparseMessage, Int8RoundTripWithinHalfAScaleStep) {
+TEST(SparseMessage, Int8ValuesWithinHalfAScaleStep) {
   std::vector<float> v;
-  SparseMessage m = make_message(WireQuant::kInt8, 300, 300, 5000, &v);  // 90000 cells: u32 idx
-  EXPECT_TRUE(m.wide_indices());
-  const std::vector<std::uint8_t> bytes = m.serialize();
-  EXPECT_EQ(bytes.size(), m.wire_bytes());
-  EXPECT_EQ(bytes.size(), 92u + 5000u * 4 + 5000u * 16 + 16u * 4);
-  const SparseMessage r = SparseMessage::deserialize(bytes);
-  EXPECT_EQ(r.cell_indices, m.cell_indices);
-  const std::vector<float> back = r.values();
+  const SparseMessage m = make_message(WireQuant::kInt8, 300, 300, 5000, &v);
+  ASSERT_EQ(m.channel_scale.size(), 16u);
+  const std::vector<float> back = m.values();
   for (size_t i = 0; i < v.size(); ++i)
-    ASSERT_LE(std::fabs(back[i] - v[i]), 0.5f * r.channel_scale[i % 16] * 1.0001f) << i;
+    ASSERT_LE(std::fabs(back[i] - v[i]), 0.5f * m.channel_scale[i % 16] * 1.0001f) << i;
 }
 
-TEST(SparseMessage, MalformedBytesAreRefused) {
+TEST(SparseMessage, InconsistentMessagesAndHugeValuesAreRefused) {
   std::vector<float> v;
   const SparseMessage m = make_message(WireQuant::kFp16, 64, 64, 100, &v);
-  std::vector<std::uint8_t> bytes = m.serialize();
-  auto truncated = bytes;
-  truncated.pop_back();
-  EXPECT_THROW(SparseMessage::deserialize(truncated), Error);
-  auto extra = bytes;
-  extra.push_back(0);
-  EXPECT_THROW(SparseMessage::deserialize(extra), Error);
-  auto bad_magic = bytes;
-  bad_magic[0] ^= 1;
-  EXPECT_THROW(SparseMessage::deserialize(bad_magic), Error);
-  auto bad_index = bytes;  // first index (offset 92) -> 0xffff >= 4096 cells
-  bad_index[92] = bad_index[93] = 0xff;
-  EXPECT_THROW(SparseMessage::deserialize(bad_index), Error);
+  EXPECT_NO_THROW(m.validate("test"));
+  SparseMessage bad_index = m;  // past rows x cols
+  bad_index.cell_indices.back() = 64 * 64;
+  EXPECT_THROW(bad_index.validate("test"), Error);
+  SparseMessage short_values = m;
+  short_values.values_fp16.pop_back();
+  EXPECT_THROW(short_values.validate("test"), Error);
   SparseMessage big = m;
   std::vector<float> huge(v.size(), 1e6f);
   EXPECT_THROW(big.set_values(huge), Error);  // beyond fp16: refused, not clamped

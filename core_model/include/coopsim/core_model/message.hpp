@@ -7,9 +7,9 @@
 //                   |v| >= 2^-14, <= 2^-25 below; |v| > 65504 is refused (Error).
 //   int8:           q = round(v / s_c), s_c = max_points |v_c| / 127 per channel;
 //                   |error| <= s_c / 2.
-// serialize() is byte-exact and little-endian; wire_bytes() equals its size.
-// deserialize() validates everything (lengths, index range, finite values) and throws
-// coopsim::Error: a receiver catches it, drops and counts the message.
+// It has no serialization of its own: on the wire it is comm's FeatureMsg (agent's
+// wire adapter maps the fields, comm validates what arrives and counts its bytes), the
+// one wire form and byte count of runs, eval and the server.
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -35,11 +35,6 @@ struct SparseMessage {
   std::vector<float> channel_scale;         // int8 only: s_c per channel
 
   size_t points() const { return cell_indices.size(); }
-  // uint16 indices on the wire when the grid has <= 65536 cells, else uint32.
-  bool wide_indices() const { return static_cast<std::uint32_t>(rows) * cols > 65536u; }
-  size_t wire_bytes() const;
-  std::vector<std::uint8_t> serialize() const;
-  static SparseMessage deserialize(const std::vector<std::uint8_t>& bytes);
 
   // Fills the values from floats ([point][channel]) with this->quant.
   void set_values(const std::vector<float>& values);
