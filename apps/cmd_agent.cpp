@@ -53,8 +53,10 @@ void add_agent_command(CLI::App& app) {
   sub->add_option("--weights", c.weights,
                   "checkpoint (default: weights/<method>.pt if shipped; \"random\": untrained)");
   sub->add_option("--threads", c.threads, "worker threads")->capture_default_str();
-  sub->add_option("--gather-timeout-ms", c.gather_timeout_ms, "wait for partners' messages");
-  sub->add_option("--idle-timeout-s", c.idle_timeout_s, "stop after no world for this long");
+  sub->add_option("--gather-timeout-ms", c.gather_timeout_ms, "wait for partners' messages")
+      ->capture_default_str();
+  sub->add_option("--idle-timeout-s", c.idle_timeout_s, "stop after no world for this long")
+      ->capture_default_str();
   sub->callback([a] { agent_command(*a); });
 }
 

@@ -34,20 +34,26 @@ void add_gen_data_command(CLI::App& app) {
       ->required();
   sub->add_option("--out", c->out_dir, "dataset root directory")->required();
   sub->add_option("--frames", c->max_frames, "sampled frames to produce (0 = to the end)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   sub->add_option("--every", c->every_steps, "sample every K simulation steps")
-      ->check(CLI::Range(1, jobs::GenDataConfig::Limits::kMaxEvery));
+      ->check(CLI::Range(1, jobs::GenDataConfig::Limits::kMaxEvery))
+      ->capture_default_str();
   sub->add_option("--seed", c->seed, "SUMO and lidar noise seed (default: the manifest's)");
   sub->add_option("--cav-rate", c->cav_rate,
                   "CAV penetration rate in (0, 1], overrides the manifest's CAV list");
   sub->add_option("--gt-range", c->gt_range_m, "ground-truth radius around each CAV, m")
-      ->check(CLI::Range(1e-3, jobs::GenDataConfig::Limits::kMaxRangeM));
-  sub->add_option("--mask-extent", c->mask_extent_m, "BEV mask square side, m (default 102.4)")
-      ->check(CLI::Range(1e-3, jobs::GenDataConfig::Limits::kMaxMaskExtentM));
-  sub->add_option("--mask-size", c->mask_size_px, "BEV mask cells per side (default 256)")
-      ->check(CLI::Range(1, jobs::GenDataConfig::Limits::kMaxMaskPx));
+      ->check(CLI::Range(1e-3, jobs::GenDataConfig::Limits::kMaxRangeM))
+      ->capture_default_str();
+  sub->add_option("--mask-extent", c->mask_extent_m, "BEV mask square side, m")
+      ->check(CLI::Range(1e-3, jobs::GenDataConfig::Limits::kMaxMaskExtentM))
+      ->capture_default_str();
+  sub->add_option("--mask-size", c->mask_size_px, "BEV mask cells per side")
+      ->check(CLI::Range(1, jobs::GenDataConfig::Limits::kMaxMaskPx))
+      ->capture_default_str();
   sub->add_option("--vehicle-shape", c->vehicle_shape, "what the lidar sees of a vehicle: box, car")
-      ->check(CLI::IsMember({"box", "car"}));
+      ->check(CLI::IsMember({"box", "car"}))
+      ->capture_default_str();
   sub->callback([c] {
     c->generator_version = COOPSIM_VERSION;
     print_stats(jobs::generate_dataset(*c));

@@ -55,8 +55,10 @@ void add_run_command(CLI::App& app) {
       ->capture_default_str();
   sub->add_flag("--open-loop", c->open_loop, "keep SUMO's control of the CAVs");
   sub->add_option("--png-frames", c->png_frames, "BEV pictures to write")->capture_default_str();
-  sub->add_option("--gather-timeout-ms", c->gather_timeout_ms, "wait for partners' messages");
-  sub->add_option("--ready-timeout-ms", c->ready_timeout_ms, "lockstep barrier timeout");
+  sub->add_option("--gather-timeout-ms", c->gather_timeout_ms, "wait for partners' messages")
+      ->capture_default_str();
+  sub->add_option("--ready-timeout-ms", c->ready_timeout_ms, "lockstep barrier timeout")
+      ->capture_default_str();
   sub->add_flag("!--no-progress", c->progress, "no progress line");
   sub->add_flag("--external-agents", c->external_agents,
                 "distributed: be the bridge + scorer (alias of `coopsim bridge --domain`)");

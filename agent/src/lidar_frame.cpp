@@ -16,17 +16,6 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 
 }  // namespace
 
-Pose lidar_pose(const VehicleBox& box, const raycast::LidarConfig& config) {
-  // Yaw-only mount transform: SUMO's nets here are flat (pitch, roll 0), and the
-  // mount height is measured from the ground under the box centre (lidar_config.hpp).
-  Pose p = box.pose;
-  const double c = std::cos(p.yaw_rad), s = std::sin(p.yaw_rad);
-  p.x_m += c * config.mount_x_m - s * config.mount_y_m;
-  p.y_m += s * config.mount_x_m + c * config.mount_y_m;
-  p.z_m += config.mount_z_m;
-  return p;
-}
-
 LidarFrameCaster::LidarFrameCaster(const sim_bridge::StaticWorld& world,
                                    raycast::LidarConfig config, std::uint64_t run_seed,
                                    raycast::VehicleShape shape)

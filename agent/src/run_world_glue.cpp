@@ -21,15 +21,4 @@ double SpeedLimits::at(Vec2 p, double fallback_mps) const {
   return fallback_mps;
 }
 
-Pose sensor_pose(const VehicleBox& box, const raycast::LidarConfig& lidar) {
-  Pose p = box.pose;
-  const double c = std::cos(p.yaw_rad), s = std::sin(p.yaw_rad);
-  p.x_m += c * lidar.mount_x_m - s * lidar.mount_y_m;
-  p.y_m += s * lidar.mount_x_m + c * lidar.mount_y_m;
-  p.z_m += lidar.mount_z_m;
-  p.pitch_rad = 0.0;
-  p.roll_rad = 0.0;
-  return p;
-}
-
 }  // namespace coopsim::agent

@@ -20,7 +20,7 @@ dataset::FrameRecord make_frame_record(const sim_bridge::WorldState& world, Lida
   r.frame = static_cast<int>(world.step);
   r.time_s = world.sim_time_s;
   r.ego_pose = cav.box.pose;
-  r.lidar_pose = lidar_pose(cav.box, lidar);
+  r.lidar_pose = sensor_pose(cav.box, lidar);
   r.ego_speed_mps = cav.speed_mps;
   const double range2 = gt_range_m * gt_range_m;
   for (std::size_t i = 0; i < world.vehicles.size(); ++i) {

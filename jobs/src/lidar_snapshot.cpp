@@ -123,7 +123,7 @@ nlohmann::json run_lidar_snapshot(const LidarSnapshotConfig& a) {
                         {"instance_id", frame.sensor_ids[k]},
                         {"is_cav", v.is_cav},
                         {"pose", pose_json(v.box.pose)},
-                        {"lidar_pose", pose_json(agent::lidar_pose(v.box, lidar))},
+                        {"lidar_pose", pose_json(raycast::sensor_pose(v.box, lidar))},
                         {"points", frame.clouds[k].size()},
                         {"label_counts", label_counts(frame.clouds[k])},
                         {"pcd", file_stem(v.id) + ".pcd"},

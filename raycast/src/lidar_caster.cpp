@@ -44,13 +44,12 @@ struct SensorFrame {
 SensorFrame make_frame(const LidarConfig& c, const SensorRequest& s) {
   SensorFrame f;
   const VehicleBox& b = s.ego;
-  const auto r = pose_rotation(b.pose);
+  const Pose sensor = sensor_pose(b, c);
+  const auto r = pose_rotation(sensor);
   const double m[3] = {c.mount_x_m, c.mount_y_m, c.mount_z_m};
-  const double p[3] = {b.pose.x_m, b.pose.y_m, b.pose.z_m};
-  for (int i = 0; i < 3; ++i) {
-    f.org[i] =
-        static_cast<float>(p[i] + r[3 * i] * m[0] + r[3 * i + 1] * m[1] + r[3 * i + 2] * m[2]);
-  }
+  f.org[0] = static_cast<float>(sensor.x_m);
+  f.org[1] = static_cast<float>(sensor.y_m);
+  f.org[2] = static_cast<float>(sensor.z_m);
   for (int i = 0; i < 9; ++i) f.rot[i] = static_cast<float>(r[i]);
   const double half[3] = {0.5 * b.length_m, 0.5 * b.width_m, 0.0};
   const double lo[3] = {-half[0], -half[1], 0.0}, hi[3] = {half[0], half[1], b.height_m};
@@ -133,6 +132,17 @@ RTCIntersectContext coherent_context() {
 }
 
 }  // namespace
+
+Pose sensor_pose(const VehicleBox& vehicle, const LidarConfig& lidar) {
+  Pose p = vehicle.pose;
+  const double c = std::cos(p.yaw_rad), s = std::sin(p.yaw_rad);
+  p.x_m += c * lidar.mount_x_m - s * lidar.mount_y_m;
+  p.y_m += s * lidar.mount_x_m + c * lidar.mount_y_m;
+  p.z_m += lidar.mount_z_m;
+  p.pitch_rad = 0.0;
+  p.roll_rad = 0.0;
+  return p;
+}
 
 std::uint64_t sweep_seed(std::uint64_t run_seed, std::int64_t sensor_id, std::int64_t step) {
   return mix64(mix64(mix64(run_seed) + static_cast<std::uint64_t>(sensor_id)) +

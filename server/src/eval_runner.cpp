@@ -86,20 +86,11 @@ void write_text_atomic(const std::string& path, const std::string& text) {
   if (ec) throw Error(path, "cannot rename into place: " + ec.message());
 }
 
-}  // namespace
-
-EvalSummary run_eval(const EvalConfig& cfg, EvalMethod& method) {
-  if (cfg.png_frames < 0) throw Error("eval", "png_frames < 0");
-  const dataset::DatasetReader reader(cfg.data_dir);
-  const fs::path split_dir = fs::path(cfg.data_dir) / cfg.split;
-  if (!fs::is_directory(split_dir))
-    throw Error(split_dir.string(), "split not found in the dataset");
-  std::error_code ec;
-  fs::create_directories(cfg.out_dir, ec);
-  if (ec) throw Error(cfg.out_dir, "cannot create output folder: " + ec.message());
-
+// Stage 1: the ego-frames to score, in order (every CAV as ego, or the first), each
+// with the other CAVs whose frame is complete; strided down to max_frames.
+std::vector<WorkItem> plan_work(const EvalConfig& cfg, const dataset::DatasetReader& reader,
+                                std::map<std::string, BevGrid>& grids) {
   std::vector<WorkItem> work;
-  std::map<std::string, BevGrid> grids;
   for (const auto& scenario : reader.scenarios(cfg.split)) {
     const auto cavs = reader.cavs(cfg.split, scenario);
     if (cavs.empty()) continue;
@@ -123,77 +114,71 @@ EvalSummary run_eval(const EvalConfig& cfg, EvalMethod& method) {
       strided.push_back(work[k * work.size() / cfg.max_frames]);
     work = std::move(strided);
   }
-  if (work.empty()) throw Error(split_dir.string(), "no complete frames to evaluate");
+  return work;
+}
 
-  DetectionAccumulator det(cfg.area, cfg.thresholds);
-  // The same frames split by partners in range: "0" (alone), "1+" (something to fuse).
-  std::map<std::string, DetectionAccumulator> det_by_partners;
-  std::map<std::string, std::size_t> frames_by_partners;
-  SegIouAccumulator seg;
-  ByteStats bytes;
-  EvalSummary summary;
-  const std::string frames_path = (fs::path(cfg.out_dir) / "frames.jsonl").string();
-  std::ofstream frames_out(frames_path, std::ios::trunc);
-  if (!frames_out) throw Error(frames_path, "cannot open for writing");
-  ProgressLine progress("eval " + method.name(), work.size(), "frames");
-
-  for (std::size_t i = 0; i < work.size(); ++i) {
-    const WorkItem& w = work[i];
-    EvalFrame f;
-    f.split = cfg.split;
-    f.scenario = w.scenario;
-    f.frame = w.frame;
-    f.area = cfg.area;
-    f.mask_grid = grids[w.scenario];
-    f.ego = reader.load_frame(cfg.split, w.scenario, w.ego, w.frame, method.needs_clouds());
-    for (const auto cav : w.others)
-      f.others.push_back(
-          reader.load_frame(cfg.split, w.scenario, cav, w.frame, method.needs_clouds()));
-    const std::vector<std::size_t> partners =
-        scene_partners(f, cfg.partner_range_m, cfg.max_partners);
-    f.gt = union_gt(f, cfg.area, partners);
-    f.has_gt_masks = has_masks(cfg.data_dir, cfg.split, w.scenario, w.ego, w.frame);
-    if (f.has_gt_masks) {
-      f.gt_masks = reader.load_masks(cfg.split, w.scenario, w.ego, w.frame);
-      for (const Image* m : {&f.gt_masks.road, &f.gt_masks.lane, &f.gt_masks.vehicle}) {
-        if (m->width != f.mask_grid.cols() || m->height != f.mask_grid.rows()) {
-          throw Error(
-              dataset::frame_file(cfg.data_dir, cfg.split, w.scenario, w.ego, w.frame, "_*.png"),
-              "mask is " + std::to_string(m->width) + "x" + std::to_string(m->height) +
-                  " but data_protocol.yaml's mask_grid is " + std::to_string(f.mask_grid.cols()) +
-                  "x" + std::to_string(f.mask_grid.rows()));
-        }
-      }
+// Stage 2: one ego-frame read: the ego's and the others' records, the scene partners,
+// the scene's GT union and the GT masks (checked against the protocol's grid).
+EvalFrame load_eval_frame(const EvalConfig& cfg, const dataset::DatasetReader& reader,
+                          const WorkItem& w, const BevGrid& mask_grid, bool clouds,
+                          std::vector<std::size_t>& partners) {
+  EvalFrame f;
+  f.split = cfg.split;
+  f.scenario = w.scenario;
+  f.frame = w.frame;
+  f.area = cfg.area;
+  f.mask_grid = mask_grid;
+  f.ego = reader.load_frame(cfg.split, w.scenario, w.ego, w.frame, clouds);
+  for (const auto cav : w.others)
+    f.others.push_back(reader.load_frame(cfg.split, w.scenario, cav, w.frame, clouds));
+  partners = scene_partners(f, cfg.partner_range_m, cfg.max_partners);
+  f.gt = union_gt(f, cfg.area, partners);
+  f.has_gt_masks = has_masks(cfg.data_dir, cfg.split, w.scenario, w.ego, w.frame);
+  if (!f.has_gt_masks) return f;
+  f.gt_masks = reader.load_masks(cfg.split, w.scenario, w.ego, w.frame);
+  for (const Image* m : {&f.gt_masks.road, &f.gt_masks.lane, &f.gt_masks.vehicle}) {
+    if (m->width != f.mask_grid.cols() || m->height != f.mask_grid.rows()) {
+      throw Error(
+          dataset::frame_file(cfg.data_dir, cfg.split, w.scenario, w.ego, w.frame, "_*.png"),
+          "mask is " + std::to_string(m->width) + "x" + std::to_string(m->height) +
+              " but data_protocol.yaml's mask_grid is " + std::to_string(f.mask_grid.cols()) + "x" +
+              std::to_string(f.mask_grid.rows()));
     }
+  }
+  return f;
+}
 
-    const MethodOutput out = method.infer(f);
-    const std::string where = w.scenario + "/" + dataset::frame_stem(w.frame);
+// Stage 3: everything scored over the frames (detection overall and by partners in
+// range, segmentation, bytes), fed one method output at a time.
+struct EvalScores {
+  EvalScores(const EvalConfig& cfg) : cfg(cfg), det(cfg.area, cfg.thresholds) {}
+
+  // Scores one frame; returns its frames.jsonl line.
+  nlohmann::json add(const WorkItem& w, std::size_t index, const EvalFrame& f,
+                     const MethodOutput& out, std::size_t in_range, const std::string& method) {
+    const std::string where =
+        "eval " + method + " " + w.scenario + "/" + dataset::frame_stem(w.frame);
     FrameCounts counts;
     try {
       counts = det.add_frame(out.boxes, f.gt);
-    } catch (const Error& e) {
-      throw Error("eval " + method.name() + " " + where, e.what());
-    }
-    if (out.has_masks && f.has_gt_masks) {
-      try {
+      if (out.has_masks && f.has_gt_masks) {
         seg.add(SegClass::kVehicle, out.masks.vehicle, f.gt_masks.vehicle);
         seg.add(SegClass::kRoad, out.masks.road, f.gt_masks.road);
         seg.add(SegClass::kLane, out.masks.lane, f.gt_masks.lane);
-      } catch (const Error& e) {
-        throw Error("eval " + method.name() + " " + where, e.what());
       }
+    } catch (const Error& e) {
+      throw Error(where, e.what());
     }
-    const std::size_t in_range = partners.size();
+    // The same frames split by partners in range: "0" (alone), "1+" (something to fuse).
     const std::string bucket = in_range == 0 ? "0" : "1+";
     det_by_partners.try_emplace(bucket, cfg.area, cfg.thresholds)
         .first->second.add_frame(out.boxes, f.gt);
     ++frames_by_partners[bucket];
     std::uint64_t frame_bytes = 0;
     for (const auto& m : out.messages) {
-      bytes.add_message(m.link, static_cast<std::int64_t>(i), m.bytes);
+      bytes.add_message(m.link, static_cast<std::int64_t>(index), m.bytes);
       frame_bytes += m.bytes;
     }
-
     nlohmann::json line{{"scenario", w.scenario},
                         {"frame", w.frame},
                         {"ego", w.ego},
@@ -210,31 +195,36 @@ EvalSummary run_eval(const EvalConfig& cfg, EvalMethod& method) {
       line["fp"][k] = counts.fp[t];
       line["ignored"][k] = counts.ignored[t];
     }
-    frames_out << line.dump() << "\n" << std::flush;  // results as they come
-
-    if (static_cast<int>(i) < cfg.png_frames) {
-      const std::string png = (fs::path(cfg.out_dir) /
-                               ("bev_" + w.scenario + "_" + dataset::frame_stem(w.frame) + ".png"))
-                                  .string();
-      write_eval_png(png, f, out);
-      summary.png_paths.push_back(png);
-    }
-    progress.update(i + 1);
+    return line;
   }
-  progress.finish();
 
+  // Stage 4: eval.json's content (and the PR curves into `curves`), filling `summary`.
+  nlohmann::json to_json_summary(const EvalMethod& method, std::size_t frames, EvalSummary& summary,
+                                 nlohmann::json& curves) const;
+
+  const EvalConfig& cfg;
+  DetectionAccumulator det;
+  std::map<std::string, DetectionAccumulator> det_by_partners;
+  std::map<std::string, std::size_t> frames_by_partners;
+  SegIouAccumulator seg;
+  ByteStats bytes;
+};
+
+nlohmann::json EvalScores::to_json_summary(const EvalMethod& method, std::size_t frames,
+                                           EvalSummary& summary, nlohmann::json& curves) const {
   nlohmann::json j;
   j["method"] = method.name();
   j["method_settings"] = nlohmann::json::parse(method.settings_json());
   j["data"] = cfg.data_dir;
   j["split"] = cfg.split;
-  j["frames"] = work.size();
+  j["frames"] = frames;
   j["ego_rule"] = cfg.egos == EgoRule::kAll ? "every CAV in turn"
                                             : "first CAV (numeric order) of each scenario";
   for (const auto& [bucket, acc] : det_by_partners) {
-    nlohmann::json b{{"frames", frames_by_partners[bucket]}};
+    const std::size_t n = frames_by_partners.at(bucket);
+    nlohmann::json b{{"frames", n}};
     EvalSummary::Bucket& sb = summary.by_partners[bucket];
-    sb.frames = frames_by_partners[bucket];
+    sb.frames = n;
     for (const double t : cfg.thresholds) {
       sb.ap.push_back(acc.ap(t, cfg.sorting));
       b["ap"][threshold_key(t)] = to_json(sb.ap.back());
@@ -243,7 +233,6 @@ EvalSummary run_eval(const EvalConfig& cfg, EvalMethod& method) {
   }
   j["eval_area"] = to_json(cfg.area);
   j["ap_sorting"] = cfg.sorting == ApSorting::kGlobal ? "global" : "per_frame";
-  nlohmann::json curves;
   for (const double t : cfg.thresholds) {
     const std::string k = threshold_key(t);
     const ApResult global = det.ap(t, ApSorting::kGlobal),
@@ -271,6 +260,52 @@ EvalSummary run_eval(const EvalConfig& cfg, EvalMethod& method) {
     j["bytes_per_message"] = nullptr;
     j["bytes_reason"] = "method sent no messages";
   }
+  return j;
+}
+
+}  // namespace
+
+EvalSummary run_eval(const EvalConfig& cfg, EvalMethod& method) {
+  if (cfg.png_frames < 0) throw Error("eval", "png_frames < 0");
+  const dataset::DatasetReader reader(cfg.data_dir);
+  const fs::path split_dir = fs::path(cfg.data_dir) / cfg.split;
+  if (!fs::is_directory(split_dir))
+    throw Error(split_dir.string(), "split not found in the dataset");
+  std::error_code ec;
+  fs::create_directories(cfg.out_dir, ec);
+  if (ec) throw Error(cfg.out_dir, "cannot create output folder: " + ec.message());
+
+  std::map<std::string, BevGrid> grids;
+  const std::vector<WorkItem> work = plan_work(cfg, reader, grids);
+  if (work.empty()) throw Error(split_dir.string(), "no complete frames to evaluate");
+
+  EvalScores scores(cfg);
+  EvalSummary summary;
+  const std::string frames_path = (fs::path(cfg.out_dir) / "frames.jsonl").string();
+  std::ofstream frames_out(frames_path, std::ios::trunc);
+  if (!frames_out) throw Error(frames_path, "cannot open for writing");
+  ProgressLine progress("eval " + method.name(), work.size(), "frames");
+  for (std::size_t i = 0; i < work.size(); ++i) {
+    const WorkItem& w = work[i];
+    std::vector<std::size_t> partners;
+    const EvalFrame f =
+        load_eval_frame(cfg, reader, w, grids[w.scenario], method.needs_clouds(), partners);
+    const MethodOutput out = method.infer(f);
+    const nlohmann::json line = scores.add(w, i, f, out, partners.size(), method.name());
+    frames_out << line.dump() << "\n" << std::flush;  // results as they come
+    if (static_cast<int>(i) < cfg.png_frames) {
+      const std::string png = (fs::path(cfg.out_dir) /
+                               ("bev_" + w.scenario + "_" + dataset::frame_stem(w.frame) + ".png"))
+                                  .string();
+      write_eval_png(png, f, out);
+      summary.png_paths.push_back(png);
+    }
+    progress.update(i + 1);
+  }
+  progress.finish();
+
+  nlohmann::json curves;
+  nlohmann::json j = scores.to_json_summary(method, work.size(), summary, curves);
   nlohmann::json pngs = nlohmann::json::array();
   for (const auto& p : summary.png_paths) pngs.push_back(fs::path(p).filename().string());
   j["pngs"] = pngs;

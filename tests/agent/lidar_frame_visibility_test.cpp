@@ -108,7 +108,7 @@ TEST_F(LidarFrameVisibility, LidarPoseAddsTheMount) {
   VehicleBox box;
   box.pose.x_m = 3.0;
   box.pose.yaw_rad = kPi / 2;  // facing north: forward mount goes to +y
-  const Pose p = lidar_pose(box, cfg);
+  const Pose p = sensor_pose(box, cfg);
   EXPECT_NEAR(p.x_m, 3.0, 1e-12);
   EXPECT_NEAR(p.y_m, 1.0, 1e-12);
   EXPECT_NEAR(p.z_m, 1.9, 1e-12);

@@ -36,7 +36,9 @@ TEST(SegGolden, UrbanGridMasksMatchTheGoldens) {
   ego.x_m = 205.0;
   ego.y_m = 195.2;
   ego.yaw_rad = deg_to_rad(20.0);
-  const SegMasks m = render_seg_masks(w, ego, vehicles);
+  SegConfig at_100m;  // the goldens were rendered on a 100 m grid (the default was then)
+  at_100m.extent_m = 100.0;
+  const SegMasks m = render_seg_masks(w, ego, vehicles, at_100m);
   const std::pair<const char*, const BevMask*> masks[] = {
       {"road", &m.road}, {"lane", &m.lane}, {"vehicle", &m.vehicle}};
   for (const auto& [name, mask] : masks) {

@@ -15,6 +15,13 @@ namespace {
 const std::string kData = std::string(COOPSIM_SOURCE_DIR) + "/tests/data/";
 constexpr double kCell = 100.0 / 256.0;
 
+// The analytic counts below are for a 100 m grid (the model's 102.4 m is the default).
+SegConfig grid_100m() {
+  SegConfig c;
+  c.extent_m = 100.0;
+  return c;
+}
+
 StaticWorld tiny() {
   return load_static_world(kData + "tiny.net.xml", {kData + "tiny.poly.xml"});
 }
@@ -29,7 +36,7 @@ TEST(SegMasks, RoadMaskCountsAlongTheStraightRoad) {
   const StaticWorld w = tiny();
   Pose ego;
   ego.x_m = 50.0;
-  const SegMasks m = render_seg_masks(w, ego, {});
+  const SegMasks m = render_seg_masks(w, ego, {}, grid_100m());
   ASSERT_EQ(m.road.grid.rows(), 256);
   // Rows whose centre y is in [-6.4, 3.2): r = 112..135, in every column (x 0..100).
   for (int c = 0; c < 256; ++c) {
@@ -45,7 +52,7 @@ TEST(SegMasks, RotatedEgoTurnsTheRoadIntoColumns) {
   Pose ego;
   ego.x_m = 50.0;
   ego.yaw_rad = kPi / 2;  // facing north: world y becomes ego x
-  const SegMasks m = render_seg_masks(w, ego, {});
+  const SegMasks m = render_seg_masks(w, ego, {}, grid_100m());
   EXPECT_EQ(m.road.count(), 256 * 24);
   for (int r = 0; r < 256; r += 17) {
     EXPECT_EQ(m.road.at(r, 111), 0);
@@ -59,7 +66,7 @@ TEST(SegMasks, LaneMaskHasSolidAndDashedLines) {
   const StaticWorld w = tiny();
   Pose ego;
   ego.x_m = 50.0;
-  const SegMasks m = render_seg_masks(w, ego, {});
+  const SegMasks m = render_seg_masks(w, ego, {}, grid_100m());
   auto row_hit = [&](double y_m, int col) {  // the line's cell or its neighbour
     const int r = cell_index(y_m);
     return m.lane.at(r, col) || m.lane.at(r - 1, col) || m.lane.at(r + 1, col);
@@ -100,7 +107,7 @@ TEST(SegMasks, VehicleBoxesAtKnownCells) {
   v.pose.y_m = -4.8;
   v.length_m = 4.5;
   v.width_m = 1.8;
-  SegMasks m = render_seg_masks(w, ego, {v});
+  SegMasks m = render_seg_masks(w, ego, {v}, grid_100m());
   // x in [7.75, 12.25): cols 148..158 (11); y in [-5.7, -3.9): rows 113..117 (5).
   EXPECT_EQ(m.vehicle.count(), 55);
   EXPECT_EQ(m.vehicle.at(115, 148), 1);
@@ -109,7 +116,7 @@ TEST(SegMasks, VehicleBoxesAtKnownCells) {
   EXPECT_EQ(m.vehicle.at(115, 159), 0);
   // The same box turned by 90 deg: 5 cols x 11 rows around the same centre.
   v.pose.yaw_rad = kPi / 2;
-  m = render_seg_masks(w, ego, {v});
+  m = render_seg_masks(w, ego, {v}, grid_100m());
   EXPECT_EQ(m.vehicle.count(), 55);
   EXPECT_EQ(m.vehicle.at(cell_index(-4.8), cell_index(10.0)), 1);
 }
@@ -118,7 +125,7 @@ TEST(SegMasks, PngOrientationPutsPlusYUp) {
   const StaticWorld w = tiny();
   Pose ego;
   ego.x_m = 50.0;
-  const SegMasks m = render_seg_masks(w, ego, {});
+  const SegMasks m = render_seg_masks(w, ego, {}, grid_100m());
   const Image img = m.road.to_image();
   // Grid row 112 (y just above -6.4) is image row 255 - 112 = 143.
   EXPECT_EQ(img.at(10, 255 - 112)[0], 255);
@@ -152,9 +159,9 @@ TEST(SegMasks, ConfigFromYamlWithLimits) {
   const StaticWorld w = tiny();
   Pose ego;
   ego.x_m = 50.0;
-  SegConfig solid;
+  SegConfig solid = grid_100m();
   solid.lane_dashed = false;
   EXPECT_GT(render_seg_masks(w, ego, {}, solid).lane.count(),
-            render_seg_masks(w, ego, {}).lane.count());
+            render_seg_masks(w, ego, {}, grid_100m()).lane.count());
   EXPECT_EQ(w.marking_polygons().size(), 4u + 12u);  // four solid lines + 12 dashes
 }

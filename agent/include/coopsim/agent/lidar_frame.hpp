@@ -37,9 +37,8 @@ struct LidarFrame {
   }
 };
 
-// The lidar mount of a vehicle in the world (its pose moved by the mount offset; yaw,
-// pitch, roll of the vehicle): the origin of its cloud.
-Pose lidar_pose(const VehicleBox& box, const raycast::LidarConfig& config);
+// The origin of a vehicle's cloud: raycast::sensor_pose, the one mount transform.
+using raycast::sensor_pose;
 
 class LidarFrameCaster {
  public:

@@ -22,7 +22,7 @@ struct RunSetup {
   std::uint64_t seed = 0;
   raycast::LidarConfig lidar;
   sim_bridge::StaticWorld world;
-  sim_bridge::SegConfig seg;  // the scorer's grid (100 m, 256 px): agents report on it
+  sim_bridge::SegConfig seg;  // the scorer's grid (the model's, 102.4 m): agents report on it
   AgentContext ctx;
 };
 

@@ -1,10 +1,11 @@
 #pragma once
 // What `coopsim run` needs of the world beyond world_scene.hpp's lidar adapter: the
-// speed limit under a vehicle (for the planner) and the lidar's pose on its vehicle.
+// speed limit under a vehicle (for the planner).
 #include <map>
 #include <string>
 
 #include "coopsim/common/geometry.hpp"
+#include "coopsim/raycast/lidar_caster.hpp"
 #include "coopsim/raycast/lidar_config.hpp"
 #include "coopsim/sim_bridge/static_world.hpp"
 
@@ -23,7 +24,8 @@ class SpeedLimits {
   std::map<std::string, double> lane_speed_;
 };
 
-// World pose of the lidar mounted on `box` (yaw only; z above the box's ground).
-Pose sensor_pose(const VehicleBox& box, const raycast::LidarConfig& lidar);
+// The lidar's pose on its vehicle: raycast::sensor_pose (lidar_caster.hpp), the one
+// mount transform.
+using raycast::sensor_pose;
 
 }  // namespace coopsim::agent

@@ -37,6 +37,13 @@ struct SensorRequest {
   std::uint64_t seed = 0;  // per-sensor, per-step; see sweep_seed()
 };
 
+// The one sensor pose of the product (the caster's ray frame, the agents' and the
+// scorer's sensor frame, datasets' lidar_pose): the mount offset (mount_x/y/z_m of
+// lidar_config.hpp) applied in the vehicle's yaw frame, pitch and roll 0 - a levelled
+// lidar, the frame the BEV grid and every box transform assume. (SUMO's networks here
+// are flat; on a sloped 3D network the sweep stays level.)
+Pose sensor_pose(const VehicleBox& vehicle, const LidarConfig& lidar);
+
 // Seed of one sensor's sweep at one step, derived from the run seed by hashing, so
 // sensors and steps draw independent noise.
 std::uint64_t sweep_seed(std::uint64_t run_seed, std::int64_t sensor_id, std::int64_t step);

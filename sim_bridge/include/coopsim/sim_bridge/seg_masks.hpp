@@ -15,7 +15,9 @@
 namespace coopsim::sim_bridge {
 
 struct SegConfig {
-  double extent_m = 100.0;    // square side, centred on the ego
+  // The model's input grid (common/bev_grid.hpp: 102.4 m, 256 cells of 0.4 m), the
+  // one mask grid of runs, gen-data and the scorer.
+  double extent_m = 102.4;    // square side, centred on the ego
   int size_px = 256;          // cells per side
   double lane_width_m = 0.2;  // painted width in the mask; never thinner than a cell
   bool lane_dashed = true;    // paint dashes as dashes (false: continuous lines)
