@@ -144,7 +144,7 @@ void add_eval_command(CLI::App& app) {
     }
     for (std::size_t c = 0; c < server::kNumSegClasses; ++c) {
       const auto& r = s.seg[c];
-      const char* name = server::seg_class_name(static_cast<server::SegClass>(c));
+      const char* name = seg_class_name(kScoredSegClasses[c]);
       if (r.defined)
         std::printf(" IoU(%s) %.4f", name, r.iou);
       else

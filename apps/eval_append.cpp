@@ -23,8 +23,8 @@ nlohmann::json ap_at(const std::vector<server::ApResult>& ap, const std::vector<
   throw Error("eval --append-to", "IoU threshold " + std::to_string(t) + " was not scored");
 }
 
-nlohmann::json iou_of(const server::EvalSummary& s, server::SegClass c) {
-  const auto& r = s.seg[static_cast<std::size_t>(c)];
+nlohmann::json iou_of(const server::EvalSummary& s, SegClass c) {
+  const auto& r = s.seg[scored_index(c)];
   return r.defined ? nlohmann::json(r.iou) : nlohmann::json(nullptr);
 }
 
@@ -70,9 +70,9 @@ void append_eval_summary(const std::string& path, const server::EvalSummary& s,
                                 {"ap50", ap_at(b.ap, thresholds, 0.5)},
                                 {"ap70", ap_at(b.ap, thresholds, 0.7)}};
   }
-  m["iou_vehicle"] = iou_of(s, server::SegClass::kVehicle);
-  m["iou_road"] = iou_of(s, server::SegClass::kRoad);
-  m["iou_lane"] = iou_of(s, server::SegClass::kLane);
+  m["iou_vehicle"] = iou_of(s, SegClass::kVehicle);
+  m["iou_road"] = iou_of(s, SegClass::kRoad);
+  m["iou_lane"] = iou_of(s, SegClass::kLane);
   m["kb_per_message"] = s.bytes_per_message ? s.bytes_per_message->mean / 1024.0 : 0.0;
   m["messages"] = s.bytes_per_message ? s.bytes_per_message->count : 0;
   m["frames"] = s.frames;

@@ -268,9 +268,8 @@ AgentStepResult CavAgent::collaborate(const AgentStepInput& in) {
   pm.boxes = to_wire(p.boxes);
   const auto rows = static_cast<std::uint32_t>(p.mask_grid.rows());
   const auto cols = static_cast<std::uint32_t>(p.mask_grid.cols());
-  for (std::uint8_t c : {core_model::kSegVehicle, core_model::kSegRoad, core_model::kSegLane})
-    pm.segmentation.push_back(
-        encode_rle(p.mask(static_cast<core_model::SegClass>(c)), rows, cols, c));
+  for (const SegClass c : kScoredSegClasses)
+    pm.segmentation.push_back(encode_rle(p.mask(c), rows, cols, seg_label(c)));
   pm.partners_used = r.partners_used;
   pm.bytes_in = r.bytes_in;
   pm.bytes_out = r.bytes_out;

@@ -193,7 +193,7 @@ Perception CoreModel::fuse(const Encoded& ego, const std::vector<SparseMessage>&
 
 std::vector<std::uint8_t> Perception::mask(SegClass c) const {
   std::vector<std::uint8_t> out(seg_labels.size());
-  for (size_t i = 0; i < out.size(); ++i) out[i] = seg_labels[i] == c ? 1 : 0;
+  for (size_t i = 0; i < out.size(); ++i) out[i] = seg_labels[i] == seg_label(c) ? 1 : 0;
   return out;
 }
 

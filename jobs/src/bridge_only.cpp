@@ -9,6 +9,7 @@
 #include <fstream>
 #include <memory>
 
+#include "coopsim/agent/run_setup.hpp"
 #include "coopsim/common/error.hpp"
 #include "coopsim/common/progress.hpp"
 #include "coopsim/sim_bridge/scenario_manifest.hpp"
@@ -55,11 +56,7 @@ nlohmann::json run_bridge_only(const BridgeOnlyConfig& c, const std::atomic<bool
   const sim_bridge::ScenarioManifest manifest = sim_bridge::load_scenario(c.scenario);
   const int steps = c.steps.value_or(manifest.duration_steps);
   if (steps <= 0) throw UsageError("--steps", "must be > 0");
-  if (!c.out_dir.empty()) {
-    std::error_code ec;
-    std::filesystem::create_directories(c.out_dir, ec);
-    if (ec) throw Error(c.out_dir, "cannot create output directory: " + ec.message());
-  }
+  if (!c.out_dir.empty()) agent::create_output_dir(c.out_dir);
   sim_bridge::SimBridge bridge(manifest, bridge_options(c));
   std::unique_ptr<sim_bridge::TraceWriter> trace;
   if (!c.trace.empty()) trace = std::make_unique<sim_bridge::TraceWriter>(c.trace);

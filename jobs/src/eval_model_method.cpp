@@ -16,7 +16,7 @@ namespace cm = coopsim::core_model;
 namespace {
 
 // A binary class mask of the model ([row][col], 0/1) as a 0/255 PNG-orientation Image.
-Image to_png_mask(const cm::Perception& p, cm::SegClass c) {
+Image to_png_mask(const cm::Perception& p, SegClass c) {
   const int rows = p.mask_grid.rows(), cols = p.mask_grid.cols();
   Image img(cols, rows, 1, 0);
   const std::vector<std::uint8_t> m = p.mask(c);
@@ -116,9 +116,9 @@ server::MethodOutput ModelEvalMethod::infer(const server::EvalFrame& f) {
   }
   out.boxes = std::move(p.boxes);
   out.has_masks = true;
-  out.masks.vehicle = to_png_mask(p, cm::kSegVehicle);
-  out.masks.road = to_png_mask(p, cm::kSegRoad);
-  out.masks.lane = to_png_mask(p, cm::kSegLane);
+  out.masks.vehicle = to_png_mask(p, SegClass::kVehicle);
+  out.masks.road = to_png_mask(p, SegClass::kRoad);
+  out.masks.lane = to_png_mask(p, SegClass::kLane);
   return out;
 }
 

@@ -48,13 +48,13 @@ nlohmann::json RunScorer::add(const comm::PerceptionMsg& msg, const Pose& sensor
   for (const comm::SegmentationRle& rle : msg.segmentation) {
     const std::vector<std::uint8_t> pred = decode_rle(rle);  // validated sizes
     const sim_bridge::BevMask* mask = nullptr;
-    server::SegClass cls;
-    if (rle.class_id == 1) {
-      mask = &gt.vehicle, cls = server::SegClass::kVehicle;
-    } else if (rle.class_id == 2) {
-      mask = &gt.road, cls = server::SegClass::kRoad;
-    } else if (rle.class_id == 3) {
-      mask = &gt.lane, cls = server::SegClass::kLane;
+    const auto cls = static_cast<SegClass>(rle.class_id);
+    if (cls == SegClass::kVehicle) {
+      mask = &gt.vehicle;
+    } else if (cls == SegClass::kRoad) {
+      mask = &gt.road;
+    } else if (cls == SegClass::kLane) {
+      mask = &gt.lane;
     } else {
       continue;
     }
@@ -67,10 +67,10 @@ nlohmann::json RunScorer::add(const comm::PerceptionMsg& msg, const Pose& sensor
       inter += (pred[i] && mask->cells[i]) ? 1 : 0;
       uni += (pred[i] || mask->cells[i]) ? 1 : 0;
     }
-    seg[server::seg_class_name(cls)] = uni ? static_cast<double>(inter) / uni : 0.0;
+    seg[seg_class_name(cls)] = uni ? static_cast<double>(inter) / uni : 0.0;
     if (seg_counts) {
-      seg_counts->intersection_px[static_cast<int>(cls)] = inter;
-      seg_counts->union_px[static_cast<int>(cls)] = uni;
+      seg_counts->intersection_px[scored_index(cls)] = inter;
+      seg_counts->union_px[scored_index(cls)] = uni;
     }
   }
   return {{"predictions", fc.predictions},
@@ -127,9 +127,9 @@ void RunScorer::add_safety(const sim_bridge::WorldState& world, double step_s,
 
 nlohmann::json RunScorer::summary() const {
   nlohmann::json seg = nlohmann::json::object();
-  for (auto c : {server::SegClass::kVehicle, server::SegClass::kRoad, server::SegClass::kLane}) {
+  for (const SegClass c : kScoredSegClasses) {
     const server::SegIouResult r = seg_acc_.result(c);
-    seg[server::seg_class_name(c)] = {{"defined", r.defined}, {"iou", r.iou}, {"frames", r.frames}};
+    seg[seg_class_name(c)] = {{"defined", r.defined}, {"iou", r.iou}, {"frames", r.frames}};
   }
   return {{"ap50", ap_json(det_.ap(0.5))},
           {"ap70", ap_json(det_.ap(0.7))},

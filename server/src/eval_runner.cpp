@@ -247,7 +247,7 @@ nlohmann::json EvalScores::to_json_summary(const EvalMethod& method, std::size_t
     curves[k] = {{"columns", {"recall", "precision", "score"}}, {"points", c}};
   }
   for (std::size_t c = 0; c < kNumSegClasses; ++c) {
-    const auto cls = static_cast<SegClass>(c);
+    const SegClass cls = kScoredSegClasses[c];
     summary.seg[c] = seg.result(cls);
     j["seg_iou"][seg_class_name(cls)] = to_json(summary.seg[c]);
   }

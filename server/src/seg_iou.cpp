@@ -4,21 +4,9 @@
 
 namespace coopsim::server {
 
-const char* seg_class_name(SegClass c) {
-  switch (c) {
-    case SegClass::kVehicle:
-      return "vehicle";
-    case SegClass::kRoad:
-      return "road";
-    case SegClass::kLane:
-      return "lane";
-  }
-  return "unknown";
-}
-
 void SegIouAccumulator::add(SegClass c, const std::uint8_t* pred, const std::uint8_t* gt,
                             std::size_t n) {
-  Sums& s = sums_[static_cast<std::size_t>(c)];
+  Sums& s = sums_[scored_index(c)];
   const std::string where = std::string("segmentation IoU (") + seg_class_name(c) + ")";
   if (n == 0) throw Error(where, "empty mask");
   if (s.frames > 0 && n != s.pixels) {
@@ -63,7 +51,7 @@ void SegIouAccumulator::add(SegClass c, const Image& pred, const Image& gt) {
 }
 
 SegIouResult SegIouAccumulator::result(SegClass c) const {
-  const Sums& s = sums_[static_cast<std::size_t>(c)];
+  const Sums& s = sums_[scored_index(c)];
   SegIouResult r;
   r.intersection_px = s.inter;
   r.union_px = s.uni;

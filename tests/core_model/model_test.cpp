@@ -95,7 +95,7 @@ TEST(Model, SegmentationResamplesOntoARequestedGrid) {
   const Perception w = model.fuse(e, {}, &wide);
   ASSERT_EQ(w.seg_labels.size(), 256u * 256u);
   EXPECT_EQ(w.seg_labels[0], kSegBackground);  // far outside the 25.6 m input: background
-  EXPECT_EQ(w.mask(kSegVehicle).size(), w.seg_labels.size());
+  EXPECT_EQ(w.mask(SegClass::kVehicle).size(), w.seg_labels.size());
 }
 
 TEST(Model, EarlyFusionEncodesTheMergedCloud) {

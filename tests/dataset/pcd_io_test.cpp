@@ -3,6 +3,7 @@
 #include <pcl/io/pcd_io.h>
 #include <pcl/point_types.h>
 
+#include "coopsim/test_support/clouds.hpp"
 #include "coopsim/test_support/pcl_fields.hpp"
 
 #include <cstring>
@@ -26,14 +27,7 @@ PointCloud sample_cloud() {
 }
 
 void expect_same(const PointCloud& a, const PointCloud& b) {
-  ASSERT_EQ(a.size(), b.size());
-  EXPECT_EQ(a.x, b.x);
-  EXPECT_EQ(a.y, b.y);
-  EXPECT_EQ(a.z, b.z);
-  EXPECT_EQ(a.intensity, b.intensity);
-  EXPECT_EQ(a.label, b.label);
-  EXPECT_EQ(a.instance, b.instance);
-  EXPECT_EQ(a.ring, b.ring);
+  test_support::expect_same_cloud(a, b);
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include "coopsim/common/error.hpp"
 #include "coopsim/dataset/pcd_io.hpp"
 #include "coopsim/raycast/cloud_io.hpp"
+#include "coopsim/test_support/clouds.hpp"
 #include "raycast_fixtures.hpp"
 
 namespace coopsim::raycast {
@@ -30,13 +31,7 @@ TEST(CloudIo, PcdRoundTripIsExact) {
   const std::string path = tmp_path("roundtrip.pcd");
   dataset::write_pcd(path, a);
   const PointCloud b = dataset::read_pcd(path);
-  EXPECT_EQ(a.x, b.x);
-  EXPECT_EQ(a.y, b.y);
-  EXPECT_EQ(a.z, b.z);
-  EXPECT_EQ(a.intensity, b.intensity);
-  EXPECT_EQ(a.label, b.label);
-  EXPECT_EQ(a.instance, b.instance);
-  EXPECT_EQ(a.ring, b.ring);
+  test_support::expect_same_cloud(a, b);
   // Binary: 4 x 4 (xyz, intensity) + 1 + 4 + 2 bytes per point after a short header.
   EXPECT_LT(std::filesystem::file_size(path), a.size() * 23 + 1024);
 }

@@ -9,6 +9,7 @@
 
 #include "coopsim/common/cpu_isa.hpp"
 #include "coopsim/common/error.hpp"
+#include "coopsim/test_support/clouds.hpp"
 
 #include "raycast_fixtures.hpp"
 
@@ -113,13 +114,7 @@ TEST(LidarModel, SameSeedSameCloudOtherSeedOtherCloud) {
   const PointCloud a = cast_one(scene, caster, sensor_on(ego, 1234));
   const PointCloud b = cast_one(scene, caster, sensor_on(ego, 1234));
   const PointCloud d = cast_one(scene, caster, sensor_on(ego, 1235));
-  EXPECT_EQ(a.x, b.x);
-  EXPECT_EQ(a.y, b.y);
-  EXPECT_EQ(a.z, b.z);
-  EXPECT_EQ(a.intensity, b.intensity);
-  EXPECT_EQ(a.label, b.label);
-  EXPECT_EQ(a.instance, b.instance);
-  EXPECT_EQ(a.ring, b.ring);
+  test_support::expect_same_cloud(a, b);
   EXPECT_NE(a.size(), d.size());  // different rays dropped (binomial, n = 131072)
   EXPECT_NE(a.x, d.x);
 }
@@ -231,15 +226,7 @@ TEST(LidarModel, AllCasterPassesGiveIdenticalClouds) {
           SCOPED_TRACE(std::string(preset) + " sensor " + std::to_string(k) + ", embree " +
                        cpu_isa_name(embree) + ": pass " + cpu_isa_name(pass) + " vs " +
                        cpu_isa_name(paths.front()));
-          const PointCloud &a = ref[k], &b = got[k];
-          ASSERT_EQ(a.size(), b.size());
-          EXPECT_EQ(a.x, b.x);
-          EXPECT_EQ(a.y, b.y);
-          EXPECT_EQ(a.z, b.z);
-          EXPECT_EQ(a.intensity, b.intensity);
-          EXPECT_EQ(a.label, b.label);
-          EXPECT_EQ(a.instance, b.instance);
-          EXPECT_EQ(a.ring, b.ring);
+          test_support::expect_same_cloud(ref[k], got[k]);
         }
       }
     }

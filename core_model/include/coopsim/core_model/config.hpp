@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "coopsim/common/bev_grid.hpp"
+#include "coopsim/common/seg_class.hpp"
 #include "coopsim/common/yaml_config.hpp"
 
 namespace coopsim::core_model {
@@ -69,7 +70,11 @@ struct DetectionConfig {
 
 // Segmentation: one softmax over {background, vehicle, road, lane} at the BEV grid.
 constexpr int kSegClasses = 4;
-enum SegClass : std::uint8_t { kSegBackground = 0, kSegVehicle = 1, kSegRoad = 2, kSegLane = 3 };
+// Cell label values of the classes (common/seg_class.hpp numbers them once).
+constexpr std::uint8_t kSegBackground = seg_label(SegClass::kBackground);
+constexpr std::uint8_t kSegVehicle = seg_label(SegClass::kVehicle);
+constexpr std::uint8_t kSegRoad = seg_label(SegClass::kRoad);
+constexpr std::uint8_t kSegLane = seg_label(SegClass::kLane);
 
 struct TrainConfig {
   double learning_rate = 0.002;  // Adam

@@ -11,12 +11,14 @@
 #include <vector>
 
 #include "coopsim/common/image.hpp"
+#include "coopsim/common/seg_class.hpp"
 
 namespace coopsim::server {
 
-enum class SegClass { kVehicle = 0, kRoad = 1, kLane = 2 };
-constexpr std::size_t kNumSegClasses = 3;
-const char* seg_class_name(SegClass c);
+// The classes and their numbering: common/seg_class.hpp (background is not scored).
+using coopsim::seg_class_name;
+using coopsim::SegClass;
+constexpr std::size_t kNumSegClasses = kNumScoredSegClasses;
 
 struct SegIouResult {
   bool defined = false;  // false when prediction and GT were empty in every frame
