@@ -5,6 +5,7 @@
 #include "coopsim/agent/agent_wire.hpp"
 #include "coopsim/common/bev_grid.hpp"
 #include "coopsim/common/error.hpp"
+#include "coopsim/server/ground_truth.hpp"
 
 namespace coopsim::jobs {
 
@@ -23,12 +24,10 @@ nlohmann::json ap_json(const server::ApResult& a) {
 std::vector<server::GtBox> ground_truth(const sim_bridge::WorldState& world,
                                         const std::string& self, const Pose& sensor,
                                         const std::set<std::string>& visible_ids) {
-  std::vector<server::GtBox> out;
-  for (const sim_bridge::VehicleState& v : world.vehicles) {
-    if (v.id == self) continue;
-    out.push_back(server::GtBox{to_sensor_box(v.box, sensor), visible_ids.count(v.id) != 0});
-  }
-  return out;
+  std::vector<server::GtVehicle> vehicles;
+  vehicles.reserve(world.vehicles.size());
+  for (const sim_bridge::VehicleState& v : world.vehicles) vehicles.push_back({v.id, v.box});
+  return server::step_ground_truth(vehicles, self, sensor, visible_ids);
 }
 
 RunScorer::RunScorer(const sim_bridge::StaticWorld& world, const sim_bridge::SegConfig& seg)

@@ -25,7 +25,8 @@
 
 namespace coopsim::jobs {
 
-// The ground truth of one CAV at one step, in its sensor frame.
+// The ground truth of one CAV at one step, in its sensor frame: server's one rule
+// (server/ground_truth.hpp) over the step's vehicles.
 std::vector<server::GtBox> ground_truth(const sim_bridge::WorldState& world,
                                         const std::string& self, const Pose& sensor,
                                         const std::set<std::string>& visible_ids);

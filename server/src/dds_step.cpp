@@ -9,6 +9,7 @@
 
 #include "coopsim/common/bev_grid.hpp"
 #include "coopsim/server/dds_ingest.hpp"
+#include "coopsim/server/ground_truth.hpp"
 
 namespace coopsim::server {
 
@@ -21,11 +22,15 @@ Pose pose_of(const comm::WirePose& p) {
   return out;
 }
 
-BevBox ego_box(const comm::VehicleState& v, const Pose& sensor) {
-  VehicleBox box;
-  box.pose = pose_of(v.pose);
-  box.length_m = v.length_m, box.width_m = v.width_m, box.height_m = v.height_m;
-  return to_sensor_box(box, sensor);
+std::vector<GtVehicle> gt_vehicles(const comm::WorldMsg& world) {
+  std::vector<GtVehicle> out;
+  for (const auto& v : world.vehicles) {
+    GtVehicle g{v.id, {}};
+    g.box.pose = pose_of(v.pose);
+    g.box.length_m = v.length_m, g.box.width_m = v.width_m, g.box.height_m = v.height_m;
+    out.push_back(std::move(g));
+  }
+  return out;
 }
 
 BevBox box_of(const comm::WireBox& w) {
@@ -53,6 +58,7 @@ StepRecord assemble_step(const comm::WorldMsg& world,
   for (const auto& p : perceptions)
     if (by_id.count(p.agent)) by_agent[p.agent] = &p;
 
+  const std::vector<GtVehicle> vehicles = gt_vehicles(world);
   StepRecord r;
   r.step = world.step;
   r.sim_time_s = world.sim_time_s;
@@ -60,11 +66,7 @@ StepRecord assemble_step(const comm::WorldMsg& world,
     CavStep c;
     c.cav_id = agent;
     c.pose = pose_of(by_id.at(agent)->pose);
-    const Pose sensor = pose_of(p->sensor_pose);
-    for (const auto& v : world.vehicles) {
-      if (v.id == agent) continue;
-      c.gt.push_back(GtBox{ego_box(v, sensor), visible->count(v.id) != 0});
-    }
+    c.gt = step_ground_truth(vehicles, agent, pose_of(p->sensor_pose), *visible);
     for (const auto& b : p->boxes) c.boxes.push_back(box_of(b));
     c.partners_used = p->partners_used;
     c.condition.partners_heard = static_cast<int>(p->partners_used.size());
