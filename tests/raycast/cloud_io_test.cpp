@@ -9,17 +9,18 @@
 #include "coopsim/dataset/pcd_io.hpp"
 #include "coopsim/raycast/cloud_io.hpp"
 #include "coopsim/test_support/clouds.hpp"
+#include "coopsim/test_support/temp_dir.hpp"
 #include "raycast_fixtures.hpp"
 
 namespace coopsim::raycast {
 namespace {
 using namespace test;
 
+// One folder per process: the raycast suite also runs whole under each CPU cap, in
+// parallel with its own tests under ctest -j.
 std::string tmp_path(const std::string& name) {
-  const std::filesystem::path dir =
-      std::filesystem::path(COOPSIM_BINARY_DIR) / "test_tmp" / "raycast";
-  std::filesystem::create_directories(dir);
-  return (dir / name).string();
+  static const std::string dir = test_support::fresh_dir("raycast", "cloud_io");
+  return dir + "/" + name;
 }
 
 TEST(CloudIo, PcdRoundTripIsExact) {
