@@ -84,6 +84,9 @@ struct StepState {
 //   finish               summary.json
 class EmbeddedRun {
  public:
+  // Members open in declaration order; two initializers run a step first with the comma
+  // operator: the output folder exists before DDS opens, and a distributed bridge waits
+  // for its agent processes before SUMO starts.
   EmbeddedRun(const RunConfig& cfg, const RunSetup& setup)
       : cfg_(cfg),
         setup_(setup),
