@@ -23,13 +23,9 @@ void RunConfig::check() const {
       throw UsageError("--dds-peers", "invalid peer address '" + p + "'");
   if (dds_interface.find_first_of("<>\"&' ") != std::string::npos)
     throw UsageError("--dds-interface", "invalid interface name '" + dds_interface + "'");
-  if (budget_policy) {
-    try {
-      comm::budget_policy_from_string(*budget_policy, "--budget-policy");
-    } catch (const Error& e) {
-      throw UsageError("--budget-policy", e.what());
-    }
-  }
+  if (budget_policy && !comm::parse_budget_policy(*budget_policy))
+    throw UsageError("--budget-policy", "must be " + comm::choices(comm::budget_policy_names()) +
+                                            ", not '" + *budget_policy + "'");
   if (azimuth_steps && (*azimuth_steps < 1 || *azimuth_steps > 100000))
     throw UsageError("--azimuth-steps", "must be in [1, 100000]");
   if (gather_timeout_ms < 1 || gather_timeout_ms > 600000)

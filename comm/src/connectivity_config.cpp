@@ -9,20 +9,15 @@ namespace {
 constexpr double kMaxRangeM = PartnerRule::kMaxRangeM;
 constexpr uint32_t kMaxPartners = PartnerRule::kMaxPartners, kMaxLatencySteps = 1000;
 
-std::string joined(const std::vector<std::string>& names) {
-  std::string s;
-  for (const auto& n : names) s += (s.empty() ? "" : " | ") + n;
-  return s;
-}
 constexpr int64_t kMaxStep = int64_t(1) << 40;
 
 void load_loss(YamlReader r, LossConfig& loss) {
   std::string model = to_string(LossModel::none);
   r.get("model", model);
-  try {
-    loss.model = loss_model_from_string(model, "model");
-  } catch (const Error&) {
-    r.fail("model", "unknown loss model '" + model + "' (" + joined(loss_model_names()) + ")");
+  if (const auto m = parse_loss_model(model)) {
+    loss.model = *m;
+  } else {
+    r.fail("model", "unknown loss model '" + model + "' (" + choices(loss_model_names()) + ")");
   }
   r.get("p", loss.p, 0.0, 1.0);
   r.get("p_good_to_bad", loss.p_good_to_bad, 0.0, 1.0);
@@ -95,17 +90,22 @@ const std::vector<std::string>& budget_policy_names() {
   return names;
 }
 
-LossModel loss_model_from_string(const std::string& name, const std::string& where) {
-  for (LossModel m : {LossModel::none, LossModel::bernoulli, LossModel::gilbert_elliott})
-    if (name == to_string(m)) return m;
-  throw Error(where, "unknown loss model '" + name + "' (" + joined(loss_model_names()) + ")");
+std::string choices(const std::vector<std::string>& names) {
+  std::string s;
+  for (const auto& n : names) s += (s.empty() ? "" : " | ") + n;
+  return s;
 }
 
-BudgetPolicy budget_policy_from_string(const std::string& name, const std::string& where) {
+std::optional<LossModel> parse_loss_model(const std::string& name) {
+  for (LossModel m : {LossModel::none, LossModel::bernoulli, LossModel::gilbert_elliott})
+    if (name == to_string(m)) return m;
+  return std::nullopt;
+}
+
+std::optional<BudgetPolicy> parse_budget_policy(const std::string& name) {
   for (BudgetPolicy p : {BudgetPolicy::drop, BudgetPolicy::lower_ratio})
     if (name == to_string(p)) return p;
-  throw Error(where,
-              "unknown budget policy '" + name + "' (" + joined(budget_policy_names()) + ")");
+  return std::nullopt;
 }
 
 ConnectivityConfig load_connectivity(YamlReader& r) {
@@ -117,11 +117,11 @@ ConnectivityConfig load_connectivity(YamlReader& r) {
   r.get("budget_bytes_per_step", c.budget_bytes_per_step, uint64_t(0), uint64_t(1) << 40);
   std::string policy = to_string(BudgetPolicy::drop);
   r.get("budget_policy", policy);
-  try {
-    c.budget_policy = budget_policy_from_string(policy, "budget_policy");
-  } catch (const Error&) {
+  if (const auto p = parse_budget_policy(policy)) {
+    c.budget_policy = *p;
+  } else {
     r.fail("budget_policy",
-           "unknown policy '" + policy + "' (" + joined(budget_policy_names()) + ")");
+           "unknown policy '" + policy + "' (" + choices(budget_policy_names()) + ")");
   }
   if (r.has("outages")) {
     r.mark_seen("outages");

@@ -10,8 +10,9 @@ namespace coopsim {
 
 void check_partner_rule(double range_m, int max_partners, const std::string& where) {
   if (!(range_m >= 0.0 && range_m <= PartnerRule::kMaxRangeM))
-    throw Error(where + ": range_m",
-                "must be in [0, " + std::to_string(PartnerRule::kMaxRangeM) + "] m");
+    throw Error(
+        where + ": range_m",
+        "must be in [0, " + std::to_string(static_cast<int>(PartnerRule::kMaxRangeM)) + "] m");
   if (max_partners < 0 || max_partners > PartnerRule::kMaxPartners)
     throw Error(where + ": max_partners",
                 "must be in [0, " + std::to_string(PartnerRule::kMaxPartners) + "]");

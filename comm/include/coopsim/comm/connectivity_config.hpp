@@ -30,9 +30,11 @@ const char* to_string(LossModel m);
 const char* to_string(BudgetPolicy p);
 const std::vector<std::string>& loss_model_names();     // none, bernoulli, gilbert_elliott
 const std::vector<std::string>& budget_policy_names();  // drop, lower_ratio
-// Parse one; coopsim::Error naming `where` and the accepted names when unknown.
-LossModel loss_model_from_string(const std::string& name, const std::string& where);
-BudgetPolicy budget_policy_from_string(const std::string& name, const std::string& where);
+// Parse one name; nullopt when unknown (the caller names its source in the error).
+std::optional<LossModel> parse_loss_model(const std::string& name);
+std::optional<BudgetPolicy> parse_budget_policy(const std::string& name);
+// "a | b | c", for those errors.
+std::string choices(const std::vector<std::string>& names);
 
 struct LossConfig {
   LossModel model = LossModel::none;
