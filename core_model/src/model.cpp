@@ -88,7 +88,11 @@ Encoded CoreModel::encode(const PointCloud& cloud, const Pose& pose, std::uint32
   if (m.net->sends_features()) {
     t0 = Clock::now();
     const torch::Tensor grid = m.net->compressor->forward(frame->features)[0];  // [C',h,w]
-    const torch::Tensor cells = select_cells(grid, m.config.compression);
+    // The uniform draw of cells is seeded by (model seed, sender, step): the same
+    // message whatever thread or process encodes it.
+    const std::uint64_t draw_seed = (m.config.seed * 0x9E3779B97F4A7C15ULL) ^
+                                    (static_cast<std::uint64_t>(sender_id) << 40) ^ step;
+    const torch::Tensor cells = select_cells(grid, m.config.compression, draw_seed);
     const torch::Tensor values =
         grid.flatten(1).index_select(1, cells).t().contiguous();  // [points, C']
     msg.rows = static_cast<std::uint16_t>(grid.size(1));

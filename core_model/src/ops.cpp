@@ -1,5 +1,7 @@
 #include "ops.hpp"
 
+#include <ATen/CPUGeneratorImpl.h>
+
 #include <cmath>
 
 #include "coopsim/common/error.hpp"
@@ -14,13 +16,18 @@ torch::Tensor to_tensor(const BevImage& img) {
       .clone();
 }
 
-torch::Tensor select_cells(const torch::Tensor& message, const CompressionConfig& c) {
+torch::Tensor select_cells(const torch::Tensor& message, const CompressionConfig& c,
+                           std::optional<std::uint64_t> seed) {
   const torch::Tensor act = message.abs().sum(0).flatten();
   const int64_t n = act.numel();
   const int64_t k = std::max<int64_t>(1, std::llround(c.top_k * n));
   const int64_t m = std::max<int64_t>(1, std::llround(c.uniform * k));
   torch::Tensor top = k == n ? torch::arange(n, torch::kLong) : std::get<1>(act.topk(k));
-  if (m < k) top = top.index_select(0, torch::randperm(k, torch::kLong).narrow(0, 0, m));
+  if (m < k) {
+    c10::optional<at::Generator> gen;
+    if (seed) gen = at::make_generator<at::CPUGeneratorImpl>(*seed);
+    top = top.index_select(0, torch::randperm(k, gen, torch::kLong).narrow(0, 0, m));
+  }
   return std::get<0>(top.sort());
 }
 

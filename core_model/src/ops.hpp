@@ -1,4 +1,6 @@
 #pragma once
+#include <cstdint>
+#include <optional>
 // Tensor operations between the plain-C++ API and the network (private: torch):
 // BEV to tensor, the spatial top-K / uniform cell selection of f_COM, the pose warp
 // and the mask-grid resample (both affine_grid + grid_sample).
@@ -15,7 +17,11 @@ torch::Tensor to_tensor(const BevImage& img);  // [1,C,H,W] float (copy)
 
 // Cells of one message grid [C',h,w] to send: the top K of h*w by channel-summed
 // |activation|, then a uniform R of those (torch's global generator). Sorted int64.
-torch::Tensor select_cells(const torch::Tensor& message, const CompressionConfig& c);
+// `seed`: the uniform draw's own generator (inference: a pure function of the sender
+// and the step, so agents running in parallel threads never share a random stream);
+// unset: torch's global generator (training, seeded per epoch, one thread).
+torch::Tensor select_cells(const torch::Tensor& message, const CompressionConfig& c,
+                           std::optional<std::uint64_t> seed = std::nullopt);
 // Training: the same selection as a {0,1} mask [J,1,h,w] (scatter into zeros == mask).
 torch::Tensor selection_mask(const torch::Tensor& messages, const CompressionConfig& c);
 

@@ -74,6 +74,23 @@ TEST(Model, MessagesCarryTheConfiguredRatioAndFuse) {
   EXPECT_THROW(model.fuse(ego, {wrong}), Error);
 }
 
+// The uniform draw of message cells is a function of (seed, sender, step) only: agents
+// encoding in parallel threads once shared torch's global generator, so a run with two
+// threads did not repeat itself (seen: three default runs, three AP@0.7 values).
+TEST(Model, MessageCellsDoNotDependOnTheGlobalRandomStream) {
+  CoreModel model(small_config(Method::kCore));
+  const PointCloud cloud = synth::scene_cloud(kScene, 2);
+  torch::manual_seed(1);
+  const SparseMessage a = model.encode(cloud, Pose{}, 2, 10).message;
+  torch::manual_seed(2);
+  (void)torch::rand({7});
+  const SparseMessage b = model.encode(cloud, Pose{}, 2, 10).message;
+  ASSERT_LT(a.points(), 256u);  // the uniform draw is in use (ratio < 1)
+  EXPECT_EQ(a.cell_indices, b.cell_indices);
+  EXPECT_EQ(a.values_fp16, b.values_fp16);
+  EXPECT_NE(model.encode(cloud, Pose{}, 2, 11).message.cell_indices, a.cell_indices);
+}
+
 TEST(Model, SpatialRatioSweepSendsTheMatchingCellCount) {
   for (double r : {1.0, 0.8, 0.6, 0.4, 0.2, 0.1}) {
     CoreConfig c = small_config(Method::kCore);
