@@ -16,6 +16,7 @@ option(COOPSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSaniti
 option(COOPSIM_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(COOPSIM_BUILD_BENCH "Build the benchmark programs" ON)
 
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(cmake/coopsim.cmake)
 include(GoogleTest)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
@@ -38,6 +39,7 @@ find_package(embree 3 REQUIRED)
 find_package(CycloneDDS REQUIRED)
 find_package(PCL 1.13 REQUIRED COMPONENTS common io)
 find_package(Torch REQUIRED)
+find_package(Libsumo REQUIRED)  # cmake/FindLibsumo.cmake
 if(COOPSIM_BUILD_TESTS)
   find_package(GTest REQUIRED)
 endif()
