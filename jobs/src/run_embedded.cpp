@@ -258,10 +258,10 @@ class EmbeddedRun {
   }
 
   void write_picture(const StepState& st, const comm::PerceptionMsg& pm, size_t i) {
-    const BevPicture pic =
-        bev_picture_of(pm, BevFrameSource{&st.slot, &st.host.clouds, &st.sensor_poses},
-                       setup_.ctx.model.bev.grid, setup_.ctx.mask_grid,
-                       ground_truth(*st.world, pm.agent, st.sensor_poses[i], st.host.visible));
+    const BevPicture pic = bev_picture_of(
+        pm, BevFrameSource{&st.slot, &st.host.clouds, &st.sensor_poses, &setup_.world}, setup_.ctx,
+        setup_.manifest.step_length_s,
+        ground_truth(*st.world, pm.agent, st.sensor_poses[i], st.host.visible));
     write_bev_png(
         (out_ / ("bev_" + std::to_string(st.world->step) + "_" + pm.agent + ".png")).string(), pic);
   }
