@@ -17,6 +17,7 @@ packages=(
   libsqlite3-dev libcpp-httplib-dev
   libgtest-dev libgmock-dev libbenchmark-dev chromium
   iproute2  # `ip netns` for the two-host (network namespace) test
+  python3-open3d  # the OpenCOOD interop test (tests/dataset/pcd_open3d_test.cpp)
 )
 
 missing=()

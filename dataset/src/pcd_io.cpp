@@ -13,6 +13,19 @@
 
 namespace coopsim::dataset {
 
+namespace {
+
+// Open3D's colour of a point whose intensity is v: r = g = b = round(v * 255), v taken in
+// [0, 1] (NaN -> 0), packed 0x00RRGGBB as PCL and Open3D pack `rgb`. double(v) * 255 is
+// exact, so + 0.5 and truncation round as Open3D's own writer does (std::round).
+std::uint32_t grey_rgb(float v) {
+  const std::uint32_t q =
+      v > 0.0f ? (v < 1.0f ? static_cast<std::uint32_t>(double{v} * 255.0 + 0.5) : 255u) : 0u;
+  return q << 16 | q << 8 | q;
+}
+
+}  // namespace
+
 void write_pcd(const std::string& path, const PointCloud& c) {
   const std::size_t n = c.size();
   if (c.y.size() != n || c.z.size() != n || c.intensity.size() != n || c.label.size() != n ||
@@ -23,23 +36,25 @@ void write_pcd(const std::string& path, const PointCloud& c) {
   if (!out) throw Error(path, "cannot open for writing");
   out << "# .PCD v0.7 - Point Cloud Data file format\n"
       << "VERSION 0.7\n"
-      << "FIELDS x y z intensity label instance ring\n"
-      << "SIZE 4 4 4 4 1 4 2\n"
-      << "TYPE F F F F U I U\n"
-      << "COUNT 1 1 1 1 1 1 1\n"
+      << "FIELDS x y z intensity rgb label instance ring\n"
+      << "SIZE 4 4 4 4 4 1 4 2\n"
+      << "TYPE F F F F F U I U\n"
+      << "COUNT 1 1 1 1 1 1 1 1\n"
       << "WIDTH " << n << "\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\n"
       << "POINTS " << n << "\nDATA binary\n";
-  constexpr std::size_t kStep = 23;
+  constexpr std::size_t kStep = 27;
   std::vector<char> buf(n * kStep);
   for (std::size_t i = 0; i < n; ++i) {
     char* p = buf.data() + i * kStep;
+    const std::uint32_t rgb = grey_rgb(c.intensity[i]);
     std::memcpy(p + 0, &c.x[i], 4);
     std::memcpy(p + 4, &c.y[i], 4);
     std::memcpy(p + 8, &c.z[i], 4);
     std::memcpy(p + 12, &c.intensity[i], 4);
-    std::memcpy(p + 16, &c.label[i], 1);
-    std::memcpy(p + 17, &c.instance[i], 4);
-    std::memcpy(p + 21, &c.ring[i], 2);
+    std::memcpy(p + 16, &rgb, 4);  // little-endian: bytes b, g, r, 0
+    std::memcpy(p + 20, &c.label[i], 1);
+    std::memcpy(p + 21, &c.instance[i], 4);
+    std::memcpy(p + 25, &c.ring[i], 2);
   }
   out.write(buf.data(), static_cast<std::streamsize>(buf.size()));
   if (!out) throw Error(path, "write failed (disk full?)");
@@ -95,6 +110,23 @@ double decode(const char* p, const Field& f) {
   }
 }
 
+// The red byte of a packed 0x00RRGGBB colour from one ascii value: F holds the bits
+// of a float (as PCL and Open3D write it), U and I the integer. A value no 4-byte
+// field can hold is an Error.
+std::uint8_t ascii_red(double value, const Field& f, const std::string& path) {
+  std::uint32_t bits = 0;
+  if (f.type == 'F' && std::abs(value) <= std::numeric_limits<float>::max()) {
+    const auto v = static_cast<float>(value);
+    std::memcpy(&bits, &v, 4);
+  } else if (f.type != 'F' && value >= std::numeric_limits<std::int32_t>::lowest() &&
+             value <= std::numeric_limits<std::uint32_t>::max()) {
+    bits = static_cast<std::uint32_t>(static_cast<std::int64_t>(value));
+  } else {
+    throw Error(path, "field '" + f.name + "' value out of range");
+  }
+  return static_cast<std::uint8_t>(bits >> 16);
+}
+
 }  // namespace
 
 PointCloud read_pcd(const std::string& path) {
@@ -132,7 +164,7 @@ PointCloud read_pcd(const std::string& path) {
   if (data != "binary" && data != "ascii")
     throw Error(path, "PCD DATA " + data + " not supported (binary or ascii only)");
   std::size_t step = 0;
-  int ix = -1, iy = -1, iz = -1, ii = -1, il = -1, in_ = -1, ir = -1;
+  int ix = -1, iy = -1, iz = -1, ii = -1, il = -1, in_ = -1, ir = -1, irgb = -1;
   for (std::size_t k = 0; k < fields.size(); ++k) {
     Field& f = fields[k];
     const bool size_ok = f.size == 1 || f.size == 2 || f.size == 4 || f.size == 8;
@@ -150,7 +182,11 @@ PointCloud read_pcd(const std::string& path) {
     if (f.name == "label") il = ki;
     if (f.name == "instance") in_ = ki;
     if (f.name == "ring") ir = ki;
+    if ((f.name == "rgb" || f.name == "rgba") && f.size == 4 && irgb < 0) irgb = ki;
   }
+  // Without an intensity field (OPV2V's own files, written by Open3D), intensity is the
+  // red channel / 255, as OpenCOOD reads it; with one, the colour is not read.
+  if (ii >= 0) irgb = -1;
   if (ix < 0 || iy < 0 || iz < 0) throw Error(path, "PCD without x, y, z fields");
   if (points == 0) throw Error(path, "empty point cloud (POINTS 0)");
 
@@ -203,6 +239,11 @@ PointCloud read_pcd(const std::string& path) {
       column(iy, c.y);
       column(iz, c.z);
       column(ii, c.intensity);
+      if (irgb >= 0) {
+        const char* red = blob.data() + fields[irgb].offset + 2;  // bytes b, g, r, a
+        for (std::size_t i = 0; i < n; ++i)
+          c.intensity[first + i] = static_cast<std::uint8_t>(red[i * step]) / 255.0f;
+      }
       column(il, c.label);
       column(in_, c.instance);
       column(ir, c.ring);
@@ -220,6 +261,7 @@ PointCloud read_pcd(const std::string& path) {
     store(c.y, i, v[iy], fields[iy]);
     store(c.z, i, v[iz], fields[iz]);
     if (ii >= 0) store(c.intensity, i, v[ii], fields[ii]);
+    if (irgb >= 0) c.intensity[i] = ascii_red(v[irgb], fields[irgb], path) / 255.0f;
     if (il >= 0) store(c.label, i, v[il], fields[il]);
     if (in_ >= 0) store(c.instance, i, v[in_], fields[in_]);
     if (ir >= 0) store(c.ring, i, v[ir], fields[ir]);

@@ -37,7 +37,7 @@ TEST(PcdIo, OwnRoundTripIsExact) {
   const auto c = sample_cloud();
   write_pcd(dir / "a.pcd", c);
   expect_same(read_pcd(dir / "a.pcd"), c);
-  // Larger than the reader's 64 KiB chunk (2849 points of 23 bytes).
+  // Larger than the reader's 64 KiB chunk (2427 points of 27 bytes).
   PointCloud big;
   for (int i = 0; i < 10007; ++i)
     big.push_back(0.25f * i, -0.5f * i, 1e-3f * i, (i % 100) / 100.0f, SemanticLabel::kBuilding,
@@ -54,15 +54,19 @@ TEST(PcdIo, PclReadsOurBinaryFile) {
   ASSERT_EQ(pcl::io::loadPCDFile(dir / "a.pcd", pc), 0);
   EXPECT_EQ(pc.width, 3u);
   EXPECT_EQ(pc.height, 1u);
-  EXPECT_EQ(pc.point_step, 23u);
-  ASSERT_EQ(pc.fields.size(), 7u);
-  EXPECT_EQ(pc.fields[4].name, "label");
-  EXPECT_EQ(pc.fields[4].datatype, pcl::PCLPointField::UINT8);
-  EXPECT_EQ(pc.fields[5].datatype, pcl::PCLPointField::INT32);
-  EXPECT_EQ(pc.fields[6].datatype, pcl::PCLPointField::UINT16);
+  EXPECT_EQ(pc.point_step, 27u);
+  ASSERT_EQ(pc.fields.size(), 8u);
+  EXPECT_EQ(pc.fields[4].name, "rgb");
+  EXPECT_EQ(pc.fields[4].datatype, pcl::PCLPointField::FLOAT32);
+  EXPECT_EQ(pc.fields[5].name, "label");
+  EXPECT_EQ(pc.fields[5].datatype, pcl::PCLPointField::UINT8);
+  EXPECT_EQ(pc.fields[6].datatype, pcl::PCLPointField::INT32);
+  EXPECT_EQ(pc.fields[7].datatype, pcl::PCLPointField::UINT16);
+  const std::uint32_t grey[] = {0xBFBFBF, 0x000000, 0xFFFFFF};  // round(255 * {0.75, 0, 1})
   for (std::size_t i = 0; i < c.size(); ++i) {
     EXPECT_EQ(test_support::pcl_field<float>(pc, "x", i), c.x[i]);
     EXPECT_EQ(test_support::pcl_field<float>(pc, "intensity", i), c.intensity[i]);
+    EXPECT_EQ(test_support::pcl_field<std::uint32_t>(pc, "rgb", i), grey[i]);
     EXPECT_EQ(test_support::pcl_field<std::uint8_t>(pc, "label", i), c.label[i]);
     EXPECT_EQ(test_support::pcl_field<std::int32_t>(pc, "instance", i), c.instance[i]);
     EXPECT_EQ(test_support::pcl_field<std::uint16_t>(pc, "ring", i), c.ring[i]);
@@ -73,6 +77,15 @@ TEST(PcdIo, PclReadsOurBinaryFile) {
   ASSERT_EQ(typed.size(), 3u);
   EXPECT_EQ(typed[1].x, -100.0f);
   EXPECT_EQ(typed[0].intensity, 0.75f);
+  // PCL's colour path unpacks rgb as Open3D does: r = g = b = round(255 * intensity).
+  pcl::PointCloud<pcl::PointXYZRGB> coloured;
+  ASSERT_EQ(pcl::io::loadPCDFile(dir / "a.pcd", coloured), 0);
+  ASSERT_EQ(coloured.size(), 3u);
+  EXPECT_EQ(+coloured[0].r, 191);
+  EXPECT_EQ(+coloured[0].g, 191);
+  EXPECT_EQ(+coloured[0].b, 191);
+  EXPECT_EQ(+coloured[1].r, 0);
+  EXPECT_EQ(+coloured[2].r, 255);
 }
 
 TEST(PcdIo, WeReadPclBinaryAndAscii) {
