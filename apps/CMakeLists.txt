@@ -1,13 +1,23 @@
-# The `coopsim` binary: argument parsing and wiring only. Each subcommand lives in
-# its own cmd_<name>.cpp and registers itself in main.cpp's table.
-file(GLOB app_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_executable(coopsim ${app_srcs})
-target_compile_options(coopsim PRIVATE ${COOPSIM_WARNINGS})
-target_compile_definitions(coopsim PRIVATE COOPSIM_VERSION="${PROJECT_VERSION}"
-  COOPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(coopsim PRIVATE coopsim_common CLI11::CLI11 nlohmann_json::nlohmann_json)
-foreach(component sim_bridge raycast dataset core_model comm server agent jobs)
-  if(TARGET coopsim_${component})
-    target_link_libraries(coopsim PRIVATE coopsim_${component})
-  endif()
+# Two binaries (torch_forward.hpp): `coopsim`, the commands that need no model and
+# no libtorch (it starts in milliseconds, and `coopsim server` maps no torch), and
+# `coopsim-torch`, every command; `coopsim` execs it for run, agent, eval, train,
+# gen-data, lidar and bridge --domain. Each subcommand lives in its own cmd_<name>.cpp.
+set(light_commands cmd_version.cpp cmd_world.cpp cmd_scenario.cpp cmd_bridge.cpp
+    cmd_server.cpp cmd_report.cpp stop_signals.cpp sumo_options.cpp cli_main.cpp)
+
+add_executable(coopsim main.cpp torch_forward.cpp ${light_commands})
+add_executable(coopsim-torch main_torch.cpp ${light_commands} cmd_bridge_domain.cpp
+  cmd_eval.cpp cmd_lidar.cpp cmd_gen_data.cpp cmd_run.cpp cmd_agent.cpp cmd_train.cpp
+  eval_append.cpp model_options.cpp run_options.cpp)
+
+foreach(app coopsim coopsim-torch)
+  target_compile_options(${app} PRIVATE ${COOPSIM_WARNINGS})
+  target_compile_definitions(${app} PRIVATE COOPSIM_VERSION="${PROJECT_VERSION}"
+    COOPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_link_libraries(${app} PRIVATE coopsim_common coopsim_sim_bridge coopsim_server
+    CLI11::CLI11 nlohmann_json::nlohmann_json)
 endforeach()
+target_link_libraries(coopsim-torch PRIVATE coopsim_raycast coopsim_dataset coopsim_core_model
+  coopsim_comm coopsim_agent coopsim_jobs)
+# `coopsim` hands commands to coopsim-torch: build both whenever one is asked for.
+add_dependencies(coopsim coopsim-torch)

@@ -5,6 +5,7 @@
 
 #include "commands.hpp"
 #include "coopsim/jobs/data_generation.hpp"
+#include "sumo_options.hpp"
 
 namespace coopsim::cli {
 
@@ -40,6 +41,7 @@ void add_gen_data_command(CLI::App& app) {
       ->check(CLI::Range(1, jobs::GenDataConfig::Limits::kMaxEvery))
       ->capture_default_str();
   sub->add_option("--seed", c->seed, "SUMO and lidar noise seed (default: the manifest's)");
+  add_sumo_options(sub, c->sumo);
   sub->add_option("--cav-rate", c->cav_rate,
                   "CAV penetration rate in (0, 1], overrides the manifest's CAV list");
   sub->add_option("--gt-range", c->gt_range_m, "ground-truth radius around each CAV, m")

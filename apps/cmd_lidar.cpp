@@ -7,6 +7,7 @@
 
 #include "commands.hpp"
 #include "coopsim/jobs/lidar_snapshot.hpp"
+#include "sumo_options.hpp"
 
 namespace coopsim::cli {
 
@@ -18,6 +19,7 @@ void add_lidar_command(CLI::App& app) {
   sub->add_option("--vehicle", a->vehicle, "one vehicle id (default: every CAV)");
   sub->add_option("--out", a->out_dir, "output directory")->required();
   sub->add_option("--seed", a->seed, "SUMO and lidar noise seed (default: the manifest's)");
+  add_sumo_options(sub, a->sumo);
   sub->add_option("--vehicle-shape", a->vehicle_shape, "what the lidar sees of a vehicle: box, car")
       ->check(CLI::IsMember({"box", "car"}))
       ->capture_default_str();

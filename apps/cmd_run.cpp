@@ -11,6 +11,7 @@
 #include "default_weights.hpp"
 #include "run_options.hpp"
 #include "stop_signals.hpp"
+#include "sumo_options.hpp"
 
 namespace coopsim::cli {
 
@@ -46,6 +47,9 @@ void add_run_command(CLI::App& app) {
   add_perception_options(sub, *c);
   add_dds_options(sub, *c);
   sub->add_option("--cavs", c->cavs, "CAVs: the first N departing vehicles");
+  sub->add_option("--cav-rate", c->cav_rate,
+                  "CAVs: a penetration rate in (0, 1], seeded by vehicle id");
+  add_sumo_options(sub, c->sumo);
   sub->add_option("--steps", c->steps, "steps to run (default: the manifest's duration)");
   sub->add_option("--seed", c->seed, "run seed (SUMO, lidar noise, loss)");
   sub->add_option("--out", c->out_dir, "output directory")->capture_default_str();

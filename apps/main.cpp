@@ -1,59 +1,37 @@
-// coopsim: closed-loop cooperative perception on SUMO traffic.
-// Exit codes: 0 success, 1 runtime failure (one-line cause on stderr), 2 bad usage.
-#include <spdlog/spdlog.h>
-
+// coopsim: closed-loop cooperative perception on SUMO traffic (the light binary).
+// It runs the commands that need no model itself and hands the others to
+// coopsim-torch (torch_forward.hpp). Exit codes: see cli_main.hpp.
 #include <cstdio>
-#include <exception>
 
+#include "bridge_command.hpp"
+#include "cli_main.hpp"
 #include "commands.hpp"
-#include "coopsim/common/cpu_isa.hpp"
-#include "coopsim/common/error.hpp"
+#include "torch_forward.hpp"
+
+namespace {
+
+void add_light_commands(CLI::App& app) {
+  using namespace coopsim::cli;
+  add_version_command(app);
+  add_world_command(app);
+  add_scenario_command(app);
+  add_plain_bridge_command(app, std::make_shared<BridgeArgs>());
+  add_server_command(app);
+  add_report_command(app);
+  // Listed for --help; never parsed here (main hands them over before parsing).
+  for (int k = 0; k < kTorchCommandCount; ++k)
+    app.add_subcommand(kTorchCommands[k].name, kTorchCommands[k].description)
+        ->allow_extras()
+        ->prefix_command();
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
-  // COOPSIM_MAX_ISA caps every CPU-dispatched path (raycast, Embree, libtorch); it is
-  // checked before anything runs and handed to libtorch before its first kernel.
-  try {
-    coopsim::cpu_isa_in_use();
-    coopsim::export_library_isa_caps();
-  } catch (const coopsim::UsageError& e) {
-    std::fprintf(stderr, "coopsim: usage: %s\n", e.what());
-    return 2;
-  }
-  CLI::App app{"coopsim: closed-loop cooperative perception (CORE) on SUMO traffic"};
-  app.require_subcommand(1);
-  app.set_version_flag("--version", COOPSIM_VERSION);
-  std::string log_level = "info";
-  app.add_option("--log-level", log_level, "trace, debug, info, warn, error")
-      ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error"}));
-  app.parse_complete_callback([&] { spdlog::set_level(spdlog::level::from_str(log_level)); });
-
-  coopsim::cli::add_version_command(app);
-  coopsim::cli::add_eval_command(app);
-  coopsim::cli::add_world_command(app);
-  coopsim::cli::add_scenario_command(app);
-  coopsim::cli::add_bridge_command(app);
-  coopsim::cli::add_lidar_command(app);
-  coopsim::cli::add_gen_data_command(app);
-  coopsim::cli::add_server_command(app);
-  coopsim::cli::add_report_command(app);
-  coopsim::cli::add_run_command(app);
-  coopsim::cli::add_agent_command(app);
-  coopsim::cli::add_train_command(app);
-
-  try {
-    app.parse(argc, argv);  // subcommand callbacks run inside parse
-  } catch (const CLI::ParseError& e) {
-    const int rc = app.exit(e);
-    return rc == 0 ? 0 : 2;
-  } catch (const coopsim::UsageError& e) {
-    std::fprintf(stderr, "coopsim: usage: %s\n", e.what());
-    return 2;
-  } catch (const coopsim::Error& e) {
-    std::fprintf(stderr, "coopsim: error: %s\n", e.what());
-    return 1;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "coopsim: error: %s\n", e.what());
+  if (coopsim::cli::needs_torch_binary(argc, argv)) {
+    const std::string why = coopsim::cli::exec_torch_binary(argc, argv);
+    std::fprintf(stderr, "coopsim: error: %s\n", why.c_str());
     return 1;
   }
-  return 0;
+  return coopsim::cli::run_cli(argc, argv, add_light_commands);
 }

@@ -15,6 +15,9 @@ void RunConfig::check() const {
     throw UsageError("--method", e.what());
   }
   if (cavs && (*cavs < 1 || *cavs > 64)) throw UsageError("--cavs", "must be in [1, 64]");
+  if (cav_rate && !(*cav_rate > 0.0 && *cav_rate <= 1.0))
+    throw UsageError("--cav-rate", "must be in (0, 1]");
+  if (cavs && cav_rate) throw UsageError("--cav-rate", "and --cavs both choose the CAVs: give one");
   if (steps && (*steps < 1 || *steps > 1000000)) throw UsageError("--steps", "must be in [1, 1e6]");
   if (threads < 1 || threads > 256) throw UsageError("--threads", "must be in [1, 256]");
   if (domain_id > 232) throw UsageError("--domain", "DDS domain ids are 0..232");

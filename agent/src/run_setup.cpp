@@ -18,7 +18,8 @@ namespace {
 int expected_cavs(const RunConfig& cfg, const sim_bridge::ScenarioManifest& m) {
   if (cfg.cavs) return *cfg.cavs;
   if (m.cavs.mode == sim_bridge::CavMode::kIds) return static_cast<int>(m.cavs.ids.size());
-  if (m.cavs.mode == sim_bridge::CavMode::kCount) return m.cavs.count;
+  if (m.cavs.mode == sim_bridge::CavMode::kCount || m.cavs.mode == sim_bridge::CavMode::kNearest)
+    return m.cavs.count;
   return 8;
 }
 

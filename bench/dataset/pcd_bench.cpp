@@ -1,4 +1,4 @@
-// One 64 x 2048 lidar sweep (131072 points, 23 bytes each) written and read by the own
+// One 64 x 2048 lidar sweep (131072 points, 27 bytes each) written and read by the own
 // PCD codec and by PCL (PCLPointCloud2, binary), in the same run so the ratio holds.
 #include <benchmark/benchmark.h>
 #include <pcl/io/pcd_io.h>

@@ -105,6 +105,7 @@ GenDataStats generate_dataset(const GenDataConfig& config) {
                           parse_vehicle_shape(config.vehicle_shape, "--vehicle-shape"));
   sim_bridge::SimBridgeOptions opts;
   opts.seed = seed;
+  opts.set_connection(config.sumo);
   sim_bridge::SimBridge bridge(manifest, opts);
 
   const int sampled_total = manifest.duration_steps / config.every_steps;

@@ -83,6 +83,7 @@ nlohmann::json run_lidar_snapshot(const LidarSnapshotConfig& a) {
                                  agent::parse_vehicle_shape(a.vehicle_shape, "--vehicle-shape"));
   sim_bridge::SimBridgeOptions opts;
   opts.seed = seed;
+  opts.set_connection(a.sumo);
   sim_bridge::SimBridge bridge(manifest, opts);
   auto t0 = Clock::now();
   const sim_bridge::WorldState* world = nullptr;

@@ -143,6 +143,8 @@ class EmbeddedRun {
     sim_bridge::SimBridgeOptions o;
     o.seed = setup_.seed;
     o.cav_count = cfg_.cavs;
+    o.cav_rate = cfg_.cav_rate;
+    o.set_connection(cfg_.sumo);
     o.closed_loop = !cfg_.open_loop;
     o.log_path = (out_ / "sumo.log").string();
     return o;

@@ -31,9 +31,39 @@ bool CavSelector::on_departure(const std::string& id) {
     case CavMode::kCount:
       cav = selected_ < selection_.count;
       break;
+    case CavMode::kNearest:
+      if (first_departed_.empty()) first_departed_ = id;
+      break;
   }
   if (cav) ++selected_;
   return cav;
+}
+
+std::vector<std::string> CavSelector::pick_nearest(std::int64_t step,
+                                                   const std::vector<std::string>& ids,
+                                                   const std::vector<Vec2>& positions) {
+  if (!picks_later() || step < selection_.at_step) return {};
+  const std::string& anchor = selection_.anchor.empty() ? first_departed_ : selection_.anchor;
+  const auto it = std::find(ids.begin(), ids.end(), anchor);
+  if (it == ids.end()) return {};  // not on the road (yet, or any more): try next step
+  const Vec2 a = positions[static_cast<std::size_t>(it - ids.begin())];
+  std::vector<std::size_t> order(ids.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  const auto d2 = [&](std::size_t i) {
+    const double dx = positions[i].x - a.x, dy = positions[i].y - a.y;
+    return dx * dx + dy * dy;
+  };
+  std::sort(order.begin(), order.end(), [&](std::size_t l, std::size_t r) {
+    const double dl = d2(l), dr = d2(r);
+    return dl != dr ? dl < dr : ids[l] < ids[r];
+  });
+  const std::size_t n =
+      std::min<std::size_t>(order.size(), static_cast<std::size_t>(selection_.count));
+  std::vector<std::string> picked;
+  for (std::size_t k = 0; k < n; ++k) picked.push_back(ids[order[k]]);
+  picked_ = true;
+  selected_ = static_cast<int>(picked.size());
+  return picked;
 }
 
 }  // namespace coopsim::sim_bridge

@@ -45,6 +45,26 @@ std::string resolve_executable(const std::string& binary) {
               "not found or not executable (install sumo, or set --sumo / $COOPSIM_SUMO)");
 }
 
+std::vector<std::string> sumo_simulation_args(std::uint64_t seed, double step_length_s) {
+  std::ostringstream step;
+  step.precision(17);
+  step << step_length_s;
+  return {"--seed",
+          std::to_string(seed),
+          "--step-length",
+          step.str(),
+          "--collision.action",
+          "warn",
+          "--collision.check-junctions",
+          "true",
+          "--no-step-log",
+          "true",
+          "--verbose",
+          "false",
+          "--duration-log.disable",
+          "true"};
+}
+
 int pick_free_port() {
   const int fd = ::socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
   if (fd < 0) throw Error("pick_free_port", std::string("socket: ") + std::strerror(errno));
@@ -70,31 +90,15 @@ SumoProcess::SumoProcess(const SumoLaunchOptions& options)
     throw Error(options.sumocfg_path, "SUMO config not readable");
   }
   port_ = options.port > 0 ? options.port : pick_free_port();
-  std::ostringstream step, seed;
-  step.precision(17);
-  step << options.step_length_s;
-  seed << options.seed;
   argv_ = {exe,
            "-c",
            options.sumocfg_path,
            "--remote-port",
            std::to_string(port_),
            "--num-clients",
-           std::to_string(options.num_clients),
-           "--seed",
-           seed.str(),
-           "--step-length",
-           step.str(),
-           "--collision.action",
-           "warn",
-           "--collision.check-junctions",
-           "true",
-           "--no-step-log",
-           "true",
-           "--verbose",
-           "false",
-           "--duration-log.disable",
-           "true"};
+           std::to_string(options.num_clients)};
+  const std::vector<std::string> sim = sumo_simulation_args(options.seed, options.step_length_s);
+  argv_.insert(argv_.end(), sim.begin(), sim.end());
   argv_.insert(argv_.end(), options.extra_args.begin(), options.extra_args.end());
 
   const int log_fd = ::open(log_path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);

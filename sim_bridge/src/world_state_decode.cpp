@@ -1,6 +1,5 @@
 #include "world_state_decode.hpp"
 
-#include "coopsim/sim_bridge/sumo_frames.hpp"
 #include "coopsim/sim_bridge/traci_constants.hpp"
 #include "coopsim/sim_bridge/traci_error.hpp"
 
@@ -31,24 +30,25 @@ const std::vector<std::uint8_t>& all_vehicle_vars() {
 namespace {
 
 void decode_vehicle(const SubscriptionResult& obj, const SubscriptionResults& res,
-                    WorldState& world, const std::unordered_set<std::string>& cavs,
-                    const StaticCache& statics) {
-  VehicleState v;
+                    std::vector<SumoVehicleRecord>& out, const StaticCache& statics) {
+  SumoVehicleRecord v;
   v.id = std::string(obj.object_id);
-  Vec3 front;
-  double angle_deg = 0.0, slope_deg = 0.0;
   bool has_type = false;
   for (std::size_t i = obj.first_var; i < obj.first_var + obj.var_count; ++i) {
     const VarValue& var = res.vars[i];
     switch (var.var_id) {
-      case kVarPosition3D:
-        front = var.as_position3d();
+      case kVarPosition3D: {
+        const Vec3 front = var.as_position3d();
+        v.x_m = front.x;
+        v.y_m = front.y;
+        v.z_m = front.z;
         break;
+      }
       case kVarAngle:
-        angle_deg = var.as_double();
+        v.angle_deg = var.as_double();
         break;
       case kVarSlope:
-        slope_deg = var.as_double();
+        v.slope_deg = var.as_double();
         break;
       case kVarSpeed:
         v.speed_mps = var.as_double();
@@ -58,13 +58,13 @@ void decode_vehicle(const SubscriptionResult& obj, const SubscriptionResults& re
         has_type = true;
         break;
       case kVarLength:
-        v.box.length_m = var.as_double();
+        v.length_m = var.as_double();
         break;
       case kVarWidth:
-        v.box.width_m = var.as_double();
+        v.width_m = var.as_double();
         break;
       case kVarHeight:
-        v.box.height_m = var.as_double();
+        v.height_m = var.as_double();
         break;
       case kVarLaneId:
         v.lane_id = std::string(var.as_string());
@@ -79,13 +79,11 @@ void decode_vehicle(const SubscriptionResult& obj, const SubscriptionResults& re
       throw TraciError("vehicle.subscribe", "no type/size known for vehicle '" + v.id + "'");
     }
     v.type_id = it->second.type_id;
-    v.box.length_m = it->second.length_m;
-    v.box.width_m = it->second.width_m;
-    v.box.height_m = it->second.height_m;
+    v.length_m = it->second.length_m;
+    v.width_m = it->second.width_m;
+    v.height_m = it->second.height_m;
   }
-  v.box.pose = sumo_front_to_centre(front, angle_deg, slope_deg, v.box.length_m);
-  v.is_cav = cavs.count(v.id) != 0;
-  world.vehicles.push_back(std::move(v));
+  out.push_back(std::move(v));
 }
 
 void copy_ids(const VarValue& var, std::vector<std::string>& out) {
@@ -95,14 +93,15 @@ void copy_ids(const VarValue& var, std::vector<std::string>& out) {
 
 }  // namespace
 
-void decode_step(const SubscriptionResults& res, WorldState& world,
-                 const std::unordered_set<std::string>& cavs, const StaticCache& statics) {
+void decode_step(const SubscriptionResults& res, SumoStepRecord& world,
+                 const StaticCache& statics) {
   world.departed.clear();
   world.arrived.clear();
   world.colliding.clear();
+  world.vehicles.clear();
   for (const auto& obj : res.objects) {
     if (obj.response_id == kResponseSubscribeVehicleVariable) {
-      decode_vehicle(obj, res, world, cavs, statics);
+      decode_vehicle(obj, res, world.vehicles, statics);
       continue;
     }
     if (obj.response_id != kResponseSubscribeSimVariable) continue;
@@ -128,8 +127,8 @@ void decode_step(const SubscriptionResults& res, WorldState& world,
   }
 }
 
-void decode_vehicles(const SubscriptionResults& res, WorldState& world,
-                     const std::unordered_set<std::string>& cavs, StaticCache& statics) {
+void decode_vehicles(const SubscriptionResults& res, std::vector<SumoVehicleRecord>& out,
+                     StaticCache& statics) {
   for (const auto& obj : res.objects) {
     if (obj.response_id == kResponseGetVehicleVariable) {
       StaticAttributes& s = statics[std::string(obj.object_id)];
@@ -151,12 +150,12 @@ void decode_vehicles(const SubscriptionResults& res, WorldState& world,
           break;
       }
     } else if (obj.response_id == kResponseSubscribeVehicleVariable) {
-      decode_vehicle(obj, res, world, cavs, statics);
+      decode_vehicle(obj, res, out, statics);
     }
   }
 }
 
-void decode_collisions(const VarValue& value, std::vector<Collision>& out) {
+void decode_collisions(const VarValue& value, std::vector<SumoCollisionRecord>& out) {
   if (value.type != kTypeCompound) value.value.fail("collision list is not a compound");
   TraciReader r = value.value;
   r.i32();  // component count: not reliable, the list below carries its own size
@@ -169,7 +168,7 @@ void decode_collisions(const VarValue& value, std::vector<Collision>& out) {
   const std::int32_t n = r.i32();
   if (n < 0) r.fail("collision list: negative count");
   for (std::int32_t i = 0; i < n; ++i) {
-    Collision c;
+    SumoCollisionRecord c;
     c.collider = typed_string();
     c.victim = typed_string();
     typed_string();  // collider type

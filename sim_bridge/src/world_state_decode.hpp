@@ -1,13 +1,13 @@
 #pragma once
-// Private: turns TraCI subscription results into WorldState fields.
+// Private: turns TraCI subscription results into the transport-neutral records of
+// sumo_link.hpp (the socket transport's half of what libsumo reads directly).
 #include <cstdint>
 #include <string>
 #include <unordered_map>
-#include <unordered_set>
 #include <vector>
 
 #include "coopsim/sim_bridge/traci_reply.hpp"
-#include "coopsim/sim_bridge/world_state.hpp"
+#include "sumo_link.hpp"
 
 namespace coopsim::sim_bridge {
 
@@ -25,17 +25,17 @@ const std::vector<std::uint8_t>& static_vehicle_vars();
 const std::vector<std::uint8_t>& all_vehicle_vars();
 
 // A simulationStep's results: the simulation subscription fills time, departed,
-// arrived and colliding; every vehicle subscription appends a VehicleState.
+// arrived and colliding; every vehicle subscription appends a record.
 // Static attributes not in a vehicle's subscription come from `statics`.
-void decode_step(const traci::SubscriptionResults& res, WorldState& world,
-                 const std::unordered_set<std::string>& cavs, const StaticCache& statics);
+void decode_step(const traci::SubscriptionResults& res, SumoStepRecord& out,
+                 const StaticCache& statics);
 // The answer to subscribe_vehicles: get replies fill `statics`, then the
-// subscriptions' current values append VehicleStates.
-void decode_vehicles(const traci::SubscriptionResults& res, WorldState& world,
-                     const std::unordered_set<std::string>& cavs, StaticCache& statics);
+// subscriptions' current values append records.
+void decode_vehicles(const traci::SubscriptionResults& res, std::vector<SumoVehicleRecord>& out,
+                     StaticCache& statics);
 // SUMO's collision list (simulation variable 0x23): compound of
 // [int n] then n x (collider, victim, collider type, victim type, collider speed,
 // victim speed, collision type, lane, position), each a typed value.
-void decode_collisions(const traci::VarValue& value, std::vector<Collision>& out);
+void decode_collisions(const traci::VarValue& value, std::vector<SumoCollisionRecord>& out);
 
 }  // namespace coopsim::sim_bridge

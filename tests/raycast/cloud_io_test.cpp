@@ -33,8 +33,9 @@ TEST(CloudIo, PcdRoundTripIsExact) {
   dataset::write_pcd(path, a);
   const PointCloud b = dataset::read_pcd(path);
   test_support::expect_same_cloud(a, b);
-  // Binary: 4 x 4 (xyz, intensity) + 1 + 4 + 2 bytes per point after a short header.
-  EXPECT_LT(std::filesystem::file_size(path), a.size() * 23 + 1024);
+  // Binary: 4 x 4 (xyz, intensity) + 4 (rgb, for Open3D) + 1 + 4 + 2 bytes per point
+  // after a short header.
+  EXPECT_LT(std::filesystem::file_size(path), a.size() * 27 + 1024);
 }
 
 TEST(CloudIo, PcdErrorsNameThePath) {

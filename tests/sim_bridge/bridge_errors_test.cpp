@@ -45,7 +45,7 @@ TEST(BridgeErrors, EnvironmentOverridesSumoBinary) {
   ::setenv("COOPSIM_SUMO", "/nonexistent/sumo-from-env", 1);
   EXPECT_EQ(default_sumo_binary(), "/nonexistent/sumo-from-env");
   const std::string msg = message_of([] {
-    SimBridge b(load_scenario(testing::scenario_path("pose.sumocfg")), SimBridgeOptions{});
+    SimBridge b(load_scenario(testing::scenario_path("pose.sumocfg")), testing::socket_options());
   });
   ::unsetenv("COOPSIM_SUMO");
   EXPECT_NE(msg.find("/nonexistent/sumo-from-env"), std::string::npos) << msg;
@@ -63,7 +63,7 @@ TEST(BridgeErrors, MissingScenarioFile) {
 }
 
 TEST(BridgeErrors, InvalidConfigQuotesSumosLog) {
-  SimBridgeOptions opts;
+  SimBridgeOptions opts = testing::socket_options();
   opts.log_path = ::testing::TempDir() + "bad_config_sumo.log";
   const std::string cfg = testing::scenario_path("bad_missing_net.sumocfg");
   const std::string msg = message_of([&] { SimBridge b(load_scenario(cfg), opts); });
@@ -76,7 +76,7 @@ TEST(BridgeErrors, InvalidConfigQuotesSumosLog) {
 }
 
 TEST(BridgeErrors, SumoKilledMidRunIsReportedWithItsLog) {
-  SimBridgeOptions opts;
+  SimBridgeOptions opts = testing::socket_options();
   opts.log_path = ::testing::TempDir() + "killed_sumo.log";
   SimBridge bridge(load_scenario(testing::scenario_path("pose.sumocfg")), opts);
   for (int i = 0; i < 10; ++i) bridge.step();
@@ -94,7 +94,8 @@ TEST(BridgeErrors, SumoKilledMidRunIsReportedWithItsLog) {
 TEST(BridgeErrors, NoOrphanAfterDestruction) {
   int pid = -1;
   {
-    SimBridge bridge(load_scenario(testing::scenario_path("pose.sumocfg")), SimBridgeOptions{});
+    SimBridge bridge(load_scenario(testing::scenario_path("pose.sumocfg")),
+                     testing::socket_options());
     bridge.step();
     pid = bridge.sumo_pid();
     ASSERT_EQ(::kill(pid, 0), 0) << "SUMO runs while the bridge lives";

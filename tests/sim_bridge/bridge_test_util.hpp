@@ -10,11 +10,20 @@
 
 #include "coopsim/common/geometry.hpp"
 #include "coopsim/sim_bridge/scenario_manifest.hpp"
+#include "coopsim/sim_bridge/sim_bridge.hpp"
 
 namespace coopsim::sim_bridge::testing {
 
 inline std::string scenario_path(const std::string& name) {
   return std::string(COOPSIM_SOURCE_DIR) + "/scenarios/tests/" + name;
+}
+
+// Options for the socket transport: a `sumo` child we can signal and a TraCI client
+// we can query (SimBridge::client()).
+inline SimBridgeOptions socket_options() {
+  SimBridgeOptions o;
+  o.transport = SumoTransport::kSocket;
+  return o;
 }
 
 inline ScenarioManifest manifest_with_cavs(const std::string& cfg, std::vector<std::string> ids) {

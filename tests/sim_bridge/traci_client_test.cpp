@@ -26,7 +26,8 @@ double centre_distance_m(const VehicleState& a, const VehicleState& b) {
 }
 
 TEST(TraciClient, VersionIsApi20) {
-  SimBridge bridge(load_scenario(testing::scenario_path("pose.sumocfg")), SimBridgeOptions{});
+  SimBridge bridge(load_scenario(testing::scenario_path("pose.sumocfg")),
+                   testing::socket_options());
   EXPECT_EQ(bridge.client().version().api_version, 20);
   EXPECT_NE(bridge.client().version().identifier.find("SUMO 1.15"), std::string::npos)
       << bridge.client().version().identifier;
@@ -38,7 +39,7 @@ TEST(TraciClient, VersionIsApi20) {
 class SubscriptionsVsGets : public ::testing::TestWithParam<bool> {};
 
 TEST_P(SubscriptionsVsGets, SubscriptionsEqualPerVehicleGets) {
-  SimBridgeOptions opts;
+  SimBridgeOptions opts = testing::socket_options();
   opts.static_attributes_once = GetParam();
   SimBridge bridge(testing::manifest_with_cavs("pose.sumocfg", {"v2"}), opts);
   TraciClient& c = bridge.client();
@@ -84,7 +85,7 @@ TEST_P(SubscriptionsVsGets, SubscriptionsEqualPerVehicleGets) {
 INSTANTIATE_TEST_SUITE_P(StaticOnceOrSubscribed, SubscriptionsVsGets, ::testing::Bool());
 
 TEST(TraciClient, SetSpeedReachedWithinDecelLimit) {
-  SimBridge bridge(testing::manifest_with_cavs("pose.sumocfg", {"v0"}), SimBridgeOptions{});
+  SimBridge bridge(testing::manifest_with_cavs("pose.sumocfg", {"v0"}), testing::socket_options());
   for (int i = 0; i < 20; ++i) bridge.step();
   ASSERT_NE(bridge.world().find("v0"), nullptr);
   ASSERT_DOUBLE_EQ(bridge.world().find("v0")->speed_mps, 20.0);
@@ -109,7 +110,7 @@ TEST(TraciClient, SetSpeedReachedWithinDecelLimit) {
 }
 
 TEST(TraciClient, SlowDownIsCappedByDecel) {
-  SimBridge bridge(testing::manifest_with_cavs("pose.sumocfg", {}), SimBridgeOptions{});
+  SimBridge bridge(testing::manifest_with_cavs("pose.sumocfg", {}), testing::socket_options());
   for (int i = 0; i < 20; ++i) bridge.step();
   // slowDown asks for a linear 20 -> 10 m/s over 2 s (0.5 m/s per step); the vehicle's
   // decel of 4.5 m/s^2 caps it at 0.45 m/s per 0.1 s step, so after k steps 20 - 0.45 k.
@@ -120,7 +121,8 @@ TEST(TraciClient, SlowDownIsCappedByDecel) {
 }
 
 TEST(TraciClient, ErrorStatusFromSumoIsTyped) {
-  SimBridge bridge(load_scenario(testing::scenario_path("pose.sumocfg")), SimBridgeOptions{});
+  SimBridge bridge(load_scenario(testing::scenario_path("pose.sumocfg")),
+                   testing::socket_options());
   bridge.step();
   try {
     bridge.client().set_speed("no_such_vehicle", 1.0);
@@ -134,7 +136,7 @@ TEST(TraciClient, ErrorStatusFromSumoIsTyped) {
 }
 
 TEST(TraciClient, ForcedRearEndCollisionIsReported) {
-  SimBridgeOptions opts;
+  SimBridgeOptions opts = testing::socket_options();
   opts.closed_loop = true;
   opts.cav_speed_mode = 0;  // no safety checks at all: the follower will hit
   SimBridge bridge(testing::manifest_with_cavs("collision.sumocfg", {"lead", "follow"}), opts);
@@ -191,7 +193,7 @@ TEST(TraciClient, TwoClientsWithSetOrder) {
     }
     c.close();
   });
-  SimBridgeOptions opts;
+  SimBridgeOptions opts = testing::socket_options();
   opts.traci_address = "127.0.0.1:" + std::to_string(sumo.port());
   opts.client_order = 1;
   SimBridge bridge(load_scenario(launch.sumocfg_path), opts);

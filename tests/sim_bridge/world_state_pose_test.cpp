@@ -40,7 +40,8 @@ TEST(SumoFrames, FrontBumperToCentre) {
 
 class SumoPoseTest : public ::testing::Test {
  protected:
-  SimBridge bridge{load_scenario(testing::scenario_path("pose.sumocfg")), SimBridgeOptions{}};
+  SimBridge bridge{load_scenario(testing::scenario_path("pose.sumocfg")),
+                   testing::socket_options()};
 };
 
 TEST_F(SumoPoseTest, StraightUphillLane) {

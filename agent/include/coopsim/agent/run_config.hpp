@@ -9,14 +9,17 @@
 #include <vector>
 
 #include "coopsim/agent/planner.hpp"
+#include "coopsim/sim_bridge/sumo_connection.hpp"
 
 namespace coopsim::agent {
 
 struct RunConfig {
-  std::string scenario;         // manifest (.yaml) or .sumocfg
-  std::string method = "core";  // core | core_norecon | fcooper | early | late | none
-  std::optional<int> cavs;      // overrides the manifest's CAV selection ("first N")
-  std::optional<int> steps;     // default: the manifest's duration_steps
+  std::string scenario;             // manifest (.yaml) or .sumocfg
+  std::string method = "core";      // core | core_norecon | fcooper | early | late | none
+  std::optional<int> cavs;          // overrides the manifest's CAV selection ("first N")
+  std::optional<double> cav_rate;   // overrides it with a penetration rate in (0, 1]
+  sim_bridge::SumoConnection sumo;  // libsumo by default
+  std::optional<int> steps;         // default: the manifest's duration_steps
   std::optional<double> comm_range_m, loss_p;
   std::optional<std::uint32_t> latency_steps;
   std::optional<std::uint64_t> budget_bytes;

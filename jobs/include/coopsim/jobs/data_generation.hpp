@@ -20,11 +20,14 @@
 #include <optional>
 #include <string>
 
+#include "coopsim/sim_bridge/sumo_connection.hpp"
+
 namespace coopsim::jobs {
 
 // Defaults and limits in one place (validate()).
 struct GenDataConfig {
-  std::string scenario_path;  // manifest .yaml or .sumocfg
+  std::string scenario_path;        // manifest .yaml or .sumocfg
+  sim_bridge::SumoConnection sumo;  // libsumo by default
   std::string out_dir;
   int max_frames = 0;   // sampled steps with CAVs to produce; 0 = to the scenario's end
   int every_steps = 5;  // sample every K simulation steps (K = 5: 2 Hz at 0.1 s)

@@ -10,6 +10,8 @@
 
 #include <nlohmann/json_fwd.hpp>
 
+#include "coopsim/sim_bridge/sumo_connection.hpp"
+
 namespace coopsim::jobs {
 
 struct LidarSnapshotConfig {
@@ -19,6 +21,7 @@ struct LidarSnapshotConfig {
   std::string out_dir;
   std::string vehicle_shape = "box";  // box | car
   std::optional<std::uint64_t> seed;  // default: the manifest's
+  sim_bridge::SumoConnection sumo;    // libsumo by default
 };
 
 // Returns lidar.json's content (also written).

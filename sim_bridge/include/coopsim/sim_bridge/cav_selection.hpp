@@ -6,9 +6,14 @@
 //           64 then a splitmix64 finaliser) depends only on the id and the seed, so
 //           the choice is the same in every run and every order of departures;
 //   kCount: the first `count` vehicles to depart (SUMO's departure order, which is
-//           itself deterministic for a fixed --seed).
+//           itself deterministic for a fixed --seed);
+//   kNearest: not at departure but once, at a step: the anchor and its count - 1
+//           nearest vehicles (2D distance, ties by id), see pick_nearest().
 #include <cstdint>
 #include <string>
+#include <vector>
+
+#include "coopsim/common/geometry.hpp"
 
 #include "coopsim/sim_bridge/scenario_manifest.hpp"
 
@@ -24,9 +29,18 @@ class CavSelector {
   bool on_departure(const std::string& id);
   int selected() const { return selected_; }
 
+  // kNearest. `ids`/`positions`: the vehicles on the road at `step`, in SUMO's order.
+  // Returns the CAVs once (at the first step >= at_step with the anchor on the road),
+  // and nothing on every other call.
+  std::vector<std::string> pick_nearest(std::int64_t step, const std::vector<std::string>& ids,
+                                        const std::vector<Vec2>& positions);
+  bool picks_later() const { return selection_.mode == CavMode::kNearest && !picked_; }
+
  private:
   CavSelection selection_;
   int selected_ = 0;
+  std::string first_departed_;  // kNearest's default anchor
+  bool picked_ = false;
 };
 
 }  // namespace coopsim::sim_bridge

@@ -22,7 +22,7 @@
 
 namespace coopsim::sim_bridge {
 
-enum class CavMode { kCount, kIds, kRate };
+enum class CavMode { kCount, kIds, kRate, kNearest };
 
 struct CavSelection {
   CavMode mode = CavMode::kCount;
@@ -30,6 +30,11 @@ struct CavSelection {
   std::vector<std::string> ids;  // kIds
   double rate = 0.3;             // kRate: penetration rate in (0, 1]
   std::uint64_t seed = 7;        // kRate
+  // kNearest: at step `at_step` (or the first step after it where the anchor is on the
+  // road), the anchor and the count - 1 vehicles nearest to it become the CAVs: a group
+  // that starts out within talking distance, in any scenario (a real city's traffic).
+  std::string anchor;  // empty: the first vehicle to depart
+  int at_step = 50;
 };
 
 struct StepRange {

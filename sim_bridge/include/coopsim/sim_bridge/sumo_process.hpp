@@ -26,6 +26,11 @@ struct SumoLaunchOptions {
   std::vector<std::string> extra_args;
 };
 
+// The simulation options every transport gives SUMO after `-c <config>`: seed, step
+// length, collisions detected (and only warned about, so the run can score them) and
+// no per-step console output.
+std::vector<std::string> sumo_simulation_args(std::uint64_t seed, double step_length_s);
+
 // $COOPSIM_SUMO when set, else "sumo" (looked up on PATH).
 std::string default_sumo_binary();
 

@@ -1,4 +1,4 @@
-#include "coopsim/jobs/bridge_only.hpp"
+#include "coopsim/sim_bridge/headless_run.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -9,14 +9,13 @@
 #include <fstream>
 #include <memory>
 
-#include "coopsim/agent/run_setup.hpp"
 #include "coopsim/common/error.hpp"
 #include "coopsim/common/progress.hpp"
 #include "coopsim/sim_bridge/scenario_manifest.hpp"
 #include "coopsim/sim_bridge/sim_bridge.hpp"
 #include "coopsim/sim_bridge/trace_writer.hpp"
 
-namespace coopsim::jobs {
+namespace coopsim::sim_bridge {
 
 namespace {
 
@@ -36,13 +35,13 @@ void write_summary(const std::string& out_dir, const nlohmann::json& summary) {
   if (!f) throw Error(path, "cannot write the summary");
 }
 
-sim_bridge::SimBridgeOptions bridge_options(const BridgeOnlyConfig& c) {
-  sim_bridge::SimBridgeOptions o;
-  o.sumo_binary = c.sumo_binary;
-  o.traci_address = c.traci_address;
+SimBridgeOptions bridge_options(const BridgeOnlyConfig& c) {
+  SimBridgeOptions o;
+  o.set_connection(c.sumo);
   o.seed = c.seed;
   o.step_length_s = c.step_length_s;
   o.cav_count = c.cavs;
+  o.cav_rate = c.cav_rate;
   o.client_order = c.client_order;
   o.closed_loop = c.closed_loop;
   o.static_attributes_once = !c.subscribe_static;
@@ -53,20 +52,24 @@ sim_bridge::SimBridgeOptions bridge_options(const BridgeOnlyConfig& c) {
 }  // namespace
 
 nlohmann::json run_bridge_only(const BridgeOnlyConfig& c, const std::atomic<bool>* stop) {
-  const sim_bridge::ScenarioManifest manifest = sim_bridge::load_scenario(c.scenario);
+  const ScenarioManifest manifest = load_scenario(c.scenario);
   const int steps = c.steps.value_or(manifest.duration_steps);
   if (steps <= 0) throw UsageError("--steps", "must be > 0");
-  if (!c.out_dir.empty()) agent::create_output_dir(c.out_dir);
-  sim_bridge::SimBridge bridge(manifest, bridge_options(c));
-  std::unique_ptr<sim_bridge::TraceWriter> trace;
-  if (!c.trace.empty()) trace = std::make_unique<sim_bridge::TraceWriter>(c.trace);
+  if (!c.out_dir.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(c.out_dir, ec);
+    if (ec) throw Error(c.out_dir, "cannot create the output directory: " + ec.message());
+  }
+  SimBridge bridge(manifest, bridge_options(c));
+  std::unique_ptr<TraceWriter> trace;
+  if (!c.trace.empty()) trace = std::make_unique<TraceWriter>(c.trace);
 
   ProgressLine progress("bridge", static_cast<std::uint64_t>(steps), "steps");
   std::string error;
   int done = 0;
   try {
     while (done < steps && !(stop && stop->load())) {
-      const sim_bridge::WorldState& w = bridge.step();
+      const WorldState& w = bridge.step();
       if (bridge.ended()) break;
       ++done;
       if (trace) trace->write(w);
@@ -79,7 +82,7 @@ nlohmann::json run_bridge_only(const BridgeOnlyConfig& c, const std::atomic<bool
   }
   const double wall_s = progress.elapsed_s();
   if (c.progress) progress.finish();
-  const sim_bridge::BridgeStats s = bridge.stats();
+  const BridgeStats s = bridge.stats();
   nlohmann::json summary = {
       {"scenario", manifest.name},
       {"steps", done},
@@ -94,6 +97,7 @@ nlohmann::json run_bridge_only(const BridgeOnlyConfig& c, const std::atomic<bool
       {"ended_by_sumo", bridge.ended()},
       {"interrupted", stop && stop->load()},
       {"sumo_log", bridge.log_path()},
+      {"sumo_transport", to_string(bridge.transport())},
   };
   if (!error.empty()) summary["error"] = error;
   bridge.close();  // reaps SUMO, so its CPU time is counted below
@@ -105,4 +109,4 @@ nlohmann::json run_bridge_only(const BridgeOnlyConfig& c, const std::atomic<bool
   return summary;
 }
 
-}  // namespace coopsim::jobs
+}  // namespace coopsim::sim_bridge
