@@ -33,7 +33,8 @@ std::string joined(const std::vector<std::string>& argv) {
 
 }  // namespace
 
-void run_tool(const std::vector<std::string>& argv, const std::string& log_path) {
+void run_tool(const std::vector<std::string>& argv, const std::string& log_path,
+              const std::string& where) {
   std::vector<char*> args;
   for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
@@ -44,16 +45,18 @@ void run_tool(const std::vector<std::string>& argv, const std::string& log_path)
   pid_t pid = 0;
   const int rc = posix_spawnp(&pid, args[0], &fa, nullptr, args.data(), environ);
   posix_spawn_file_actions_destroy(&fa);
-  if (rc != 0) throw Error("scenario new", "cannot start '" + argv[0] + "': " + std::strerror(rc));
+  if (rc != 0) throw Error(where, "cannot start '" + argv[0] + "': " + std::strerror(rc));
   int status = 0;
   while (waitpid(pid, &status, 0) < 0) {
-    if (errno != EINTR) throw Error("scenario new", "waitpid failed for " + argv[0]);
+    if (errno != EINTR) throw Error(where, "waitpid failed for " + argv[0]);
   }
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
     std::string log = read_text(log_path);
     if (log.size() > 1500) log = "..." + log.substr(log.size() - 1500);
-    throw Error("scenario new",
-                "'" + joined(argv) + "' failed (status " + std::to_string(status) + "): " + log);
+    const std::string how = WIFEXITED(status)
+                                ? "exit status " + std::to_string(WEXITSTATUS(status))
+                                : "killed by signal " + std::to_string(WTERMSIG(status));
+    throw Error(where, "'" + joined(argv) + "' failed (" + how + "): " + log);
   }
 }
 
