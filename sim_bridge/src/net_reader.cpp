@@ -10,6 +10,7 @@
 
 namespace coopsim::sim_bridge {
 
+using detail::Where;
 using detail::XmlFile;
 
 bool NetLane::allows(const std::string& vclass) const {
@@ -35,15 +36,15 @@ namespace {
 
 void read_location(const XmlFile& f, const pugi::xml_node& n, NetLocation& loc) {
   loc.present = true;
-  const std::string w = f.where(n);
-  const auto off = detail::parse_shape(n.attribute("netOffset").value(), w + " netOffset");
+  const Where w(f, n);
+  const auto off = detail::parse_shape(n.attribute("netOffset").value(), w.part("netOffset"));
   if (off.size() == 1) loc.net_offset = off[0];
   const auto conv = detail::split_words(n.attribute("convBoundary").value());
   if (conv.size() == 4) {
     for (int i = 0; i < 4; ++i)
-      loc.conv_boundary[i] = detail::parse_number(conv[i], w + " convBoundary");
+      loc.conv_boundary[i] = detail::parse_number(conv[i].c_str(), w.part("convBoundary"));
   } else if (!conv.empty()) {
-    throw Error(w, "convBoundary needs 4 numbers");
+    throw Error(w.str(), "convBoundary needs 4 numbers");
   }
   loc.orig_boundary = n.attribute("origBoundary").value();
   loc.proj_parameter = n.attribute("projParameter").value();
@@ -59,20 +60,20 @@ void read_edge(const XmlFile& f, const pugi::xml_node& n, RoadNet& net) {
   e.to = n.attribute("to").value();
   for (const pugi::xml_node& ln : n.children("lane")) {
     NetLane l;
-    const std::string w = f.where(ln);
+    const Where w(f, ln);
     l.id = ln.attribute("id").value();
-    if (l.id.empty()) throw Error(w, "lane without id");
+    if (l.id.empty()) throw Error(w.str(), "lane without id");
     l.edge_id = e.id;
     l.index = static_cast<int>(detail::number_attr(f, ln, "index"));
     l.width_m = detail::number_attr_or(f, ln, "width", 3.2);
-    if (l.width_m <= 0.0) throw Error(w, "lane width must be > 0");
+    if (l.width_m <= 0.0) throw Error(w.str(), "lane width must be > 0");
     l.speed_mps = detail::number_attr_or(f, ln, "speed", l.speed_mps);
     l.internal = e.function == "internal";
     l.allow = detail::split_words(ln.attribute("allow").value());
     l.disallow = detail::split_words(ln.attribute("disallow").value());
-    if (!ln.attribute("shape")) throw Error(w, "lane without shape");
+    if (!ln.attribute("shape")) throw Error(w.str(), "lane without shape");
     l.shape = detail::parse_shape(ln.attribute("shape").value(), w);
-    if (l.shape.size() < 2) throw Error(w, "lane shape needs at least 2 points");
+    if (l.shape.size() < 2) throw Error(w.str(), "lane shape needs at least 2 points");
     e.lanes.push_back(static_cast<int>(net.lanes.size()));
     net.lanes.push_back(std::move(l));
   }
@@ -87,7 +88,8 @@ void read_junction(const XmlFile& f, const pugi::xml_node& n, RoadNet& net) {
   if (j.id.empty()) throw Error(f.where(n), "junction without id");
   j.type = n.attribute("type").value();
   j.pos = {detail::number_attr(f, n, "x"), detail::number_attr(f, n, "y")};
-  if (n.attribute("shape")) j.shape = detail::parse_shape(n.attribute("shape").value(), f.where(n));
+  if (n.attribute("shape"))
+    j.shape = detail::parse_shape(n.attribute("shape").value(), Where(f, n));
   net.junctions.push_back(std::move(j));
 }
 

@@ -18,10 +18,18 @@ void XmlFile::load_file(const std::string& path, XmlFile& out) {
   // gzopen reads gzip and plain files alike, so .net.xml.gz needs no special case.
   gzFile gz = gzopen(path.c_str(), "rb");
   if (gz == nullptr) throw Error(path, std::string("cannot open: ") + std::strerror(errno));
-  std::string text;
-  char buf[1 << 16];
+  // Read straight into the text, sized for a plain file (a gzip one grows by doubling):
+  // a city's 50 MB net appended 64 KB at a time was a tenth of its load time.
+  std::string text(static_cast<size_t>(std::filesystem::file_size(path)) + 1, '\0');
+  size_t len = 0;
   int n = 0;
-  while ((n = gzread(gz, buf, sizeof buf)) > 0) text.append(buf, static_cast<size_t>(n));
+  for (;;) {
+    if (len == text.size()) text.resize(2 * text.size());
+    const size_t want = std::min<size_t>(text.size() - len, 1u << 30);
+    if ((n = gzread(gz, &text[len], static_cast<unsigned>(want))) <= 0) break;
+    len += static_cast<size_t>(n);
+  }
+  text.resize(len);
   int err = 0;
   const char* msg = gzerror(gz, &err);
   const bool failed = n < 0 || (err != Z_OK && err != Z_STREAM_END);
@@ -40,6 +48,7 @@ void XmlFile::load_text(const std::string& text, const std::string& origin, XmlF
 }
 
 void XmlFile::parse() {
+  line_starts_.clear();
   const pugi::xml_parse_result r = doc_.load_buffer(text_.data(), text_.size());
   if (!r) {
     throw Error(origin_ + ":" + std::to_string(line_of(r.offset)),
@@ -49,8 +58,21 @@ void XmlFile::parse() {
 }
 
 int XmlFile::line_of(std::ptrdiff_t offset) const {
-  const auto end = text_.begin() + std::clamp<std::ptrdiff_t>(offset, 0, text_.size());
-  return 1 + static_cast<int>(std::count(text_.begin(), end, '\n'));
+  if (line_starts_.empty()) {
+    const char* const begin = text_.data();
+    const char* const end = begin + text_.size();
+    line_starts_.push_back(0);
+    for (const void* nl = std::memchr(begin, '\n', text_.size()); nl != nullptr;) {
+      const char* next = static_cast<const char*>(nl) + 1;
+      line_starts_.push_back(static_cast<std::size_t>(next - begin));
+      nl = std::memchr(next, '\n', static_cast<std::size_t>(end - next));
+    }
+  }
+  const auto at = static_cast<std::size_t>(
+      std::clamp<std::ptrdiff_t>(offset, 0, static_cast<std::ptrdiff_t>(text_.size())));
+  // The line is the number of line starts at or before the offset.
+  return static_cast<int>(std::upper_bound(line_starts_.begin(), line_starts_.end(), at) -
+                          line_starts_.begin());
 }
 
 std::string XmlFile::where(const pugi::xml_node& node) const {
@@ -59,21 +81,59 @@ std::string XmlFile::where(const pugi::xml_node& node) const {
   return s + ">";
 }
 
-double parse_number(const std::string& text, const std::string& where) {
-  const char* begin = text.c_str();
-  char* end = nullptr;
+Where Where::part(const char* what) const {
+  Where w = *this;
+  for (auto& p : w.parts_) {
+    if (p == nullptr) {
+      p = what;
+      break;
+    }
+  }
+  return w;
+}
+
+Where Where::attribute(const char* name) const {
+  Where w = *this;
+  w.attribute_ = name;
+  return w;
+}
+
+std::string Where::str() const {
+  std::string s = file_->where(node_);
+  if (attribute_ != nullptr) s += std::string(" attribute '") + attribute_ + "'";
+  for (const char* p : parts_) {
+    if (p != nullptr) s += std::string(" ") + p;
+  }
+  return s;
+}
+
+namespace {
+
+// The number spelled by [begin, end) exactly, else Error naming where.
+double number_in(const char* begin, const char* end, const Where& where) {
+  char* stop = nullptr;
   errno = 0;
-  const double v = std::strtod(begin, &end);
-  if (end == begin || *end != '\0' || errno == ERANGE || !std::isfinite(v)) {
-    throw Error(where, "not a finite number: '" + text + "'");
+  const double v = std::strtod(begin, &stop);
+  if (stop == begin || stop != end || errno == ERANGE || !std::isfinite(v)) {
+    throw Error(where.str(), "not a finite number: '" + std::string(begin, end) + "'");
   }
   return v;
+}
+
+bool is_space(char c) {
+  return std::isspace(static_cast<unsigned char>(c)) != 0;
+}
+
+}  // namespace
+
+double parse_number(const char* text, const Where& where) {
+  return number_in(text, text + std::strlen(text), where);
 }
 
 double number_attr(const XmlFile& f, const pugi::xml_node& n, const char* name) {
   const auto a = n.attribute(name);
   if (!a) throw Error(f.where(n), std::string("missing attribute '") + name + "'");
-  return parse_number(a.value(), f.where(n) + " attribute '" + name + "'");
+  return parse_number(a.value(), Where(f, n).attribute(name));
 }
 
 double number_attr_or(const XmlFile& f, const pugi::xml_node& n, const char* name, double def) {
@@ -95,23 +155,20 @@ std::vector<std::string> split_words(const std::string& text) {
   return out;
 }
 
-std::vector<Vec2> parse_shape(const std::string& text, const std::string& where) {
+std::vector<Vec2> parse_shape(const char* text, const Where& where) {
   std::vector<Vec2> pts;
-  size_t i = 0;
-  while (i < text.size()) {
-    while (i < text.size() && std::isspace(static_cast<unsigned char>(text[i]))) ++i;
-    if (i >= text.size()) break;
-    size_t j = i;
-    while (j < text.size() && !std::isspace(static_cast<unsigned char>(text[j]))) ++j;
-    const std::string tok = text.substr(i, j - i);
-    const size_t c1 = tok.find(',');
-    if (c1 == std::string::npos) throw Error(where, "shape point '" + tok + "' is not x,y");
-    const size_t c2 = tok.find(',', c1 + 1);
-    const std::string xs = tok.substr(0, c1);
-    const std::string ys =
-        tok.substr(c1 + 1, c2 == std::string::npos ? std::string::npos : c2 - c1 - 1);
-    pts.push_back({parse_number(xs, where + " shape"), parse_number(ys, where + " shape")});
-    i = j;
+  const Where number_where = where.part("shape");
+  const char* p = text;
+  while (*p != '\0') {
+    while (is_space(*p)) ++p;
+    if (*p == '\0') break;
+    const char* end = p;  // one "x,y[,z]" token
+    while (*end != '\0' && !is_space(*end)) ++end;
+    const char* c1 = std::find(p, end, ',');
+    if (c1 == end) throw Error(where.str(), "shape point '" + std::string(p, end) + "' is not x,y");
+    const char* c2 = std::find(c1 + 1, end, ',');
+    pts.push_back({number_in(p, c1, number_where), number_in(c1 + 1, c2, number_where)});
+    p = end;
   }
   return pts;
 }

@@ -1,8 +1,14 @@
 #pragma once
 // Private helpers for reading SUMO XML files: gz-transparent loading, line numbers for
 // errors (pugixml reports byte offsets) and strict number/shape parsing.
+//
+// Cost: loading is linear in the file. Locations for messages are Where values (a
+// pointer and a node handle), spelled out only when an error or warning is raised;
+// the first line number asked for indexes the line starts once, later ones are a
+// binary search. An eager "file:line" per element made a city-sized net quadratic.
 #include <pugixml.hpp>
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -18,6 +24,8 @@ class XmlFile {
 
   const pugi::xml_document& doc() const { return doc_; }
   const std::string& origin() const { return origin_; }
+  // 1-based line of a byte offset (clamped to the text). Not thread-safe on the first
+  // call, which builds the line index.
   int line_of(std::ptrdiff_t offset) const;
   // "<origin>:<line> <element id=...>" for error messages.
   std::string where(const pugi::xml_node& node) const;
@@ -26,14 +34,37 @@ class XmlFile {
   void parse();
   pugi::xml_document doc_;
   std::string origin_, text_;
+  mutable std::vector<std::size_t> line_starts_;  // offsets of each line's first byte
+};
+
+// An element named in a message, and optionally which part of it ("netOffset",
+// "attribute 'width'"): str() gives "<origin>:<line> <element id=...>" followed by the
+// parts, each after a space. Cheap to make and copy; only str() reads line numbers.
+class Where {
+ public:
+  Where(const XmlFile& file, const pugi::xml_node& node) : file_(&file), node_(node) {}
+  // This place with one more part (pointers to strings that outlive the Where; at
+  // most kMaxParts, a part beyond them is dropped).
+  Where part(const char* what) const;
+  // attribute 'name' (name must outlive the Where).
+  Where attribute(const char* name) const;
+  std::string str() const;
+
+ private:
+  static constexpr int kMaxParts = 4;
+  const XmlFile* file_;
+  pugi::xml_node node_;
+  std::array<const char*, kMaxParts> parts_{};
+  const char* attribute_ = nullptr;
 };
 
 // Strict parsing of an attribute; a missing or malformed value throws naming node.
 double number_attr(const XmlFile& f, const pugi::xml_node& n, const char* name);
 double number_attr_or(const XmlFile& f, const pugi::xml_node& n, const char* name, double def);
 double parse_number(const std::string& text, const std::string& where);
-// "x,y[,z] x,y[,z] ..." -> points (z dropped).
-std::vector<Vec2> parse_shape(const std::string& text, const std::string& where);
+double parse_number(const char* text, const Where& where);
+// "x,y[,z] x,y[,z] ..." -> points (z dropped); an error names where.part("shape").
+std::vector<Vec2> parse_shape(const char* text, const Where& where);
 std::vector<std::string> split_words(const std::string& text);  // spaces or commas
 
 }  // namespace coopsim::sim_bridge::detail

@@ -12,6 +12,7 @@
 
 namespace coopsim::sim_bridge {
 
+using detail::Where;
 using detail::XmlFile;
 
 namespace {
@@ -32,23 +33,22 @@ bool is_house_type(const std::string& type) {
   return false;
 }
 
-double height_of(const XmlFile& f, const pugi::xml_node& poly, const std::string& type,
+double height_of(const Where& w, const pugi::xml_node& poly, const std::string& type,
                  const PolyConfig& cfg) {
-  const std::string w = f.where(poly);
   const std::string h = param_of(poly, "height");
   if (!h.empty()) {
     // OSM heights may carry a unit suffix ("12 m"); metres are the only one we accept.
     std::string num = h;
     if (num.size() > 1 && num.back() == 'm') num.pop_back();
     while (!num.empty() && num.back() == ' ') num.pop_back();
-    const double v = detail::parse_number(num, w + " param height");
-    if (v <= 0.0) throw Error(w, "param height must be > 0, got " + h);
+    const double v = detail::parse_number(num.c_str(), w.part("param height"));
+    if (v <= 0.0) throw Error(w.str(), "param height must be > 0, got " + h);
     return v;
   }
   const std::string lv = param_of(poly, "building:levels");
   if (!lv.empty()) {
-    const double v = detail::parse_number(lv, w + " param building:levels");
-    if (v <= 0.0) throw Error(w, "param building:levels must be > 0, got " + lv);
+    const double v = detail::parse_number(lv.c_str(), w.part("param building:levels"));
+    if (v <= 0.0) throw Error(w.str(), "param building:levels must be > 0, got " + lv);
     return v * cfg.metres_per_level;
   }
   return is_house_type(type) ? cfg.default_house_height_m : cfg.default_height_m;
@@ -77,31 +77,32 @@ PolyData parse_doc(const XmlFile& f, const PolyConfig& cfg) {
       ++out.ignored_polygons;
       continue;
     }
-    const std::string w = f.where(n);
+    const Where w(f, n);
     const std::string geo = n.attribute("geo").value();
     if (geo == "1" || geo == "true") {
       out.warnings.push_back(
-          w + ": geo (lon/lat) shape skipped; convert it with polyconvert --net-file");
+          w.str() + ": geo (lon/lat) shape skipped; convert it with polyconvert --net-file");
       continue;
     }
-    if (!n.attribute("shape")) throw Error(w, "poly without shape");
+    if (!n.attribute("shape")) throw Error(w.str(), "poly without shape");
     Building b;
     b.id = n.attribute("id").value();
     b.type = type;
     b.outline = clean_outline(detail::parse_shape(n.attribute("shape").value(), w));
     if (b.outline.size() < 3) {
-      out.warnings.push_back(w + ": building outline has fewer than 3 distinct points, skipped");
+      out.warnings.push_back(w.str() +
+                             ": building outline has fewer than 3 distinct points, skipped");
       continue;
     }
     if (polygon_self_intersects(b.outline)) {
-      out.warnings.push_back(w + ": building outline intersects itself, skipped");
+      out.warnings.push_back(w.str() + ": building outline intersects itself, skipped");
       continue;
     }
     if (std::fabs(polygon_area(b.outline)) < 1e-6) {
-      out.warnings.push_back(w + ": building outline has zero area, skipped");
+      out.warnings.push_back(w.str() + ": building outline has zero area, skipped");
       continue;
     }
-    b.height_m = height_of(f, n, type, cfg);
+    b.height_m = height_of(w, n, type, cfg);
     out.buildings.push_back(std::move(b));
   }
   return out;
