@@ -4,6 +4,7 @@
 
 #include "coopsim/common/error.hpp"
 #include "coopsim/common/yaml_config.hpp"
+#include "coopsim/sim_bridge/net_version.hpp"
 
 namespace fs = std::filesystem;
 
@@ -59,6 +60,7 @@ ScenarioManifest load_scenario(const std::string& path) {
   if (ext == ".sumocfg" || ext == ".xml") {
     m.name = fs::path(path).stem().string();
     m.sumocfg_path = path;
+    check_sumocfg_net_version(path);
     return m;
   }
   if (ext != ".yaml" && ext != ".yml") {
@@ -72,6 +74,9 @@ ScenarioManifest load_scenario(const std::string& path) {
   r.require("sumocfg", cfg);
   m.sumocfg_path = (fs::path(path).parent_path() / cfg).lexically_normal().string();
   if (!fs::exists(m.sumocfg_path)) r.fail("sumocfg", "file not found: " + m.sumocfg_path);
+  // Every command loads its scenario first: a network from a newer SUMO fails here, in
+  // one line, before SUMO starts or the world is parsed.
+  check_sumocfg_net_version(m.sumocfg_path);
   r.get("step_length_s", m.step_length_s, 0.001, 10.0);
   r.get("duration_steps", m.duration_steps, 1, 10000000);
   r.get("seed", m.seed);

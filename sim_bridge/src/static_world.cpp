@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "coopsim/common/error.hpp"
+#include "coopsim/sim_bridge/net_version.hpp"
 #include "net_xml.hpp"
 
 namespace fs = std::filesystem;
@@ -150,6 +151,7 @@ Bbox StaticWorld::bounds() const {
 StaticWorld load_static_world(const std::string& net_path,
                               const std::vector<std::string>& poly_paths,
                               const StaticWorldConfig& config) {
+  check_net_version(net_path);  // a newer SUMO's net fails here, not deep in the parse
   RoadNet net = read_net(net_path);
   PolyData all;
   for (const auto& p : poly_paths) {
