@@ -87,9 +87,6 @@ OsmImportReport import_osm(const OsmImportConfig& cin,
   if (p.name.empty() || p.name == "." || p.name == "..") p.name = "scenario";
   const char* env = std::getenv("SUMO_HOME");
   p.sumo_home = !c.sumo_home.empty() ? c.sumo_home : env && *env ? env : "/usr/share/sumo";
-  // randomTrips.py finds duarouter and sumolib through SUMO_HOME; set it for the
-  // child processes only when the caller has none (overwrite = 0).
-  setenv("SUMO_HOME", p.sumo_home.c_str(), 0);
 
   OsmImportReport r;
   int stage_no = 0;

@@ -128,6 +128,8 @@ int run_random_trips(const TripsJob& j, const ImportPaths& p) {
                      "trip-attributes=type=\"mixed\" departLane=\"best\" departSpeed=\"max\"",
                  });
   argv.insert(argv.begin() + 1, random_trips(p));
+  // randomTrips.py finds duarouter and sumolib through SUMO_HOME: set for it alone.
+  argv.insert(argv.begin(), {"env", "SUMO_HOME=" + p.sumo_home});
   if (j.random_departpos) argv.push_back("--random-departpos");
   run(argv, "randomTrips." + j.kind, p);
   std::error_code ec;
