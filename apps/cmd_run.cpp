@@ -25,11 +25,13 @@ void run_command(const agent::RunConfig& cfg) {
   };
   std::printf(
       "run summary: method %s, steps %d, sim %.1f s, rtf %.3f, AP@0.5 %.3f, AP@0.7 %.3f, "
-      "IoU vehicle %.3f road %.3f lane %.3f, %.0f B/msg, collisions %lld, hard brakes %lld%s\n",
+      "IoU vehicle %.3f road %.3f lane %.3f, %.0f B/msg, partners used %.2f per CAV-step, links "
+      "delivered %.2f, collisions %lld, hard brakes %lld%s\n",
       s["method"].get<std::string>().c_str(), s["steps"].get<int>(), s["sim_time_s"].get<double>(),
       s["real_time_factor"].get<double>(), num("ap50", "value"), num("ap70", "value"),
       s["seg_iou"]["vehicle"]["iou"].get<double>(), s["seg_iou"]["road"]["iou"].get<double>(),
       s["seg_iou"]["lane"]["iou"].get<double>(), num("messages", "bytes_per_message_mean"),
+      num("messages", "partners_used_mean"), num("messages", "links_delivered_fraction"),
       static_cast<long long>(s["safety"]["collisions"].get<std::int64_t>()),
       static_cast<long long>(s["safety"]["hard_brakes"].get<std::int64_t>()),
       s["interrupted"].get<bool>() ? " (interrupted)" : "");

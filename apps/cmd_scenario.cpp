@@ -113,8 +113,7 @@ void add_scenario_command(CLI::App& app) {
       ->capture_default_str();
   sub->add_option("--duration-steps", g.duration_steps, "steps of 0.1 s")->capture_default_str();
   sub->add_option("--seed", g.seed, "seed for SUMO tools and buildings")->capture_default_str();
-  sub->add_option("--cavs", g.cav_count, "CAV cars")
-      ->capture_default_str();
+  sub->add_option("--cavs", g.cav_count, "CAV cars")->capture_default_str();
   sub->add_option("--cav-layout", g.cav_layout,
                   "convoy: the CAVs share one long route, a headway apart (they talk most of "
                   "the time); spread: each its own trip (they seldom meet)")

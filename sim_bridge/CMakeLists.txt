@@ -2,7 +2,7 @@
 # Must not know torch, Embree or DDS.
 coopsim_add_component(NAME sim_bridge
   PUBLIC_DEPS coopsim_common
-  PRIVATE_DEPS pugixml::pugixml ZLIB::ZLIB nlohmann_json::nlohmann_json)
+  PRIVATE_DEPS pugixml::pugixml ZLIB::ZLIB nlohmann_json::nlohmann_json spdlog::spdlog)
 
 # The libsumo transport (SUMO in this process) is a module loaded with dlopen when a
 # headless run starts (src/libsumo_loader.cpp): libsumocpp needs ~200 shared libraries

@@ -41,6 +41,13 @@ void RunTotals::add_agent_step(const std::string& agent_id, const AgentStepResul
 
 void RunTotals::add_to_summary(json& summary, int steps_done) const {
   const server::StatsSummary bpm = bytes_per_message.summary();
+  // Every (receiver, sender) pair the connectivity model judged, and how many of them
+  // it delivered: the share of cooperation the run's traffic allowed.
+  std::int64_t links = 0, delivered = 0;
+  for (const auto& [outcome, n] : outcomes) {
+    links += n;
+    if (outcome == comm::to_string(comm::LinkOutcome::delivered)) delivered += n;
+  }
   summary["messages"] = {
       {"sent", messages_out},
       {"bytes_sent", bytes_out},
@@ -49,6 +56,8 @@ void RunTotals::add_to_summary(json& summary, int steps_done) const {
       {"sent_ratio_mean", sent_ratio.count() ? sent_ratio.mean() : 0.0},
       {"thinned_to_budget", thinned},
       {"link_outcomes", outcomes},
+      {"links", links},
+      {"links_delivered_fraction", links ? static_cast<double>(delivered) / links : 0.0},
       {"partners_used_mean", partners_used.count() ? partners_used.mean() : 0.0}};
   comm::DropCounters all;
   for (const auto& [id, d] : drops)

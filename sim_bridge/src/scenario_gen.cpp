@@ -33,6 +33,8 @@ void ScenarioGenConfig::validate() const {
   if (!(step_s >= 0.01 && step_s <= 1.0)) bad("step_s", "must be in [0.01, 1] s");
   if (cav_count < 0 || cav_count > 100) bad("cav_count", "must be in [0, 100]");
   if (!(setback_m >= 0.0 && setback_m <= 30.0)) bad("setback_m", "must be in [0, 30] m");
+  if (!(convoy_headway_s >= 0.5 && convoy_headway_s <= 30.0))
+    bad("--convoy-headway", "must be in [0.5, 30] s");
   if (2 * (lanes * 3.2 + setback_m) + 16.0 > block_m) {
     bad("--block-m", "blocks of " + std::to_string(block_m) +
                          " m leave no room for buildings with " + std::to_string(lanes) +
@@ -96,32 +98,44 @@ void generate_scenario(const ScenarioGenConfig& cin) {
   std::vector<std::string> routes;
   std::vector<std::string> cav_ids;
   if (c.cav_count > 0) {
-    // CAVs: cars departing at 0, 1, ... s on trips across most of the grid, so they
-    // stay in the net (passing junctions and blocks) for most of the run.
-    detail::run_tool({"python3",
-                      random_trips,
-                      "-n",
-                      path(".net.xml"),
-                      "-o",
-                      path(".cavs.trips.xml"),
-                      "--seed",
-                      std::to_string(c.seed + 1),
-                      "-b",
-                      "0",
-                      "-e",
-                      std::to_string(c.cav_count),
-                      "-p",
-                      "1",
-                      "--prefix",
-                      "cav",
-                      "--min-distance",
-                      std::to_string(0.6 * extent_m),
-                      "--fringe-factor",
-                      "1",
-                      "--trip-attributes",
-                      "type=\"car\" departLane=\"best\" departSpeed=\"max\""},
-                     log);
-    detail::strip_header_comments(path(".cavs.trips.xml"));
+    // CAVs. Spread: cars departing at 0, 1, ... s on their own trips across most of
+    // the grid (they seldom meet: at 70 m range a CAV hears a partner a few % of the
+    // time). Convoy (default): one trip, drawn the same way but through 4 random
+    // intermediate edges so it lasts, driven by every CAV one headway apart, so the
+    // CAVs travel within talking range of each other, as a cooperative-perception
+    // scenario needs, and still meet traffic lights and cross traffic.
+    const bool convoy = c.cav_layout == CavLayout::kConvoy;
+    const std::string drawn = convoy ? path(".cavs.drawn.xml") : path(".cavs.trips.xml");
+    std::vector<std::string> args = {"python3",
+                                     random_trips,
+                                     "-n",
+                                     path(".net.xml"),
+                                     "-o",
+                                     drawn,
+                                     "--seed",
+                                     std::to_string(c.seed + 1),
+                                     "-b",
+                                     "0",
+                                     "-e",
+                                     std::to_string(convoy ? 1 : c.cav_count),
+                                     "-p",
+                                     "1",
+                                     "--prefix",
+                                     "cav",
+                                     "--min-distance",
+                                     std::to_string(0.6 * extent_m),
+                                     "--fringe-factor",
+                                     "1",
+                                     "--trip-attributes",
+                                     "type=\"car\" departLane=\"best\" departSpeed=\"max\""};
+    if (convoy) args.insert(args.end(), {"--intermediate", "4"});
+    detail::run_tool(args, log);
+    if (convoy) {
+      detail::write_convoy_trips(drawn, path(".cavs.trips.xml"), c.cav_count, c.convoy_headway_s);
+      fs::remove(drawn, ec);
+    } else {
+      detail::strip_header_comments(path(".cavs.trips.xml"));
+    }
     routes.push_back(file(".cavs.trips.xml"));
     for (int i = 0; i < c.cav_count; ++i) cav_ids.push_back("cav" + std::to_string(i));
   }

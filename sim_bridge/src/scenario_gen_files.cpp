@@ -2,6 +2,8 @@
 // Fixed formatting (2 decimals) so output is reproducible byte for byte.
 #include "scenario_gen_files.hpp"
 
+#include <pugixml.hpp>
+
 #include <cstdio>
 #include <fstream>
 
@@ -24,6 +26,27 @@ void write_text(const std::string& path, const std::string& text) {
 }
 
 }  // namespace
+
+void write_convoy_trips(const std::string& drawn, const std::string& out, int count,
+                        double headway_s) {
+  pugi::xml_document doc;
+  if (!doc.load_file(drawn.c_str())) throw Error(drawn, "randomTrips wrote no readable trips");
+  const pugi::xml_node trip = doc.child("routes").child("trip");
+  if (!trip) throw Error(drawn, "randomTrips drew no trip for the CAV convoy");
+  const std::string from = trip.attribute("from").value(), to = trip.attribute("to").value(),
+                    via = trip.attribute("via").value();
+  std::string text =
+      "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+      "<!-- The CAV convoy: one route drawn by randomTrips.py, driven by every CAV. -->\n"
+      "<routes>\n";
+  for (int i = 0; i < count; ++i) {
+    text += "    <trip id=\"cav" + std::to_string(i) + "\" depart=\"" + num(i * headway_s) +
+            "\" from=\"" + from + "\" to=\"" + to + "\"" +
+            (via.empty() ? std::string() : " via=\"" + via + "\"") +
+            " type=\"car\" departLane=\"best\" departSpeed=\"max\"/>\n";
+  }
+  write_text(out, text + "</routes>\n");
+}
 
 std::string vtypes_xml() {
   // Sizes (length x width x height, m): typical EU vehicles; guiShape and vClass set

@@ -9,6 +9,10 @@
 namespace coopsim::sim_bridge::detail {
 
 std::string vtypes_xml();
+// Reads the one trip randomTrips drew into `drawn` and writes `count` copies of it
+// (cav0, cav1, ...) departing `headway_s` apart: the CAV convoy.
+void write_convoy_trips(const std::string& drawn, const std::string& out, int count,
+                        double headway_s);
 void write_buildings(const std::string& path, const std::vector<Building>& buildings);
 
 struct SumocfgFiles {

@@ -39,13 +39,18 @@ CavSelection read_cavs(YamlReader r) {
     c.mode = CavMode::kIds;
   } else if (mode == "rate") {
     c.mode = CavMode::kRate;
+  } else if (mode == "nearest") {
+    c.mode = CavMode::kNearest;
   } else {
-    r.fail("mode", "expected count, ids or rate, got '" + mode + "'");
+    r.fail("mode", "expected count, ids, rate or nearest, got '" + mode + "'");
   }
   r.get("count", c.count, 0, 4096);
   r.get("ids", c.ids);
   r.get("rate", c.rate, 0.0, 1.0);
   r.get("seed", c.seed);
+  r.get("anchor", c.anchor);
+  r.get("at_step", c.at_step, 1, 100000000);
+  if (c.mode == CavMode::kNearest && c.count < 1) r.fail("count", "mode nearest needs count >= 1");
   if (c.mode == CavMode::kIds && c.ids.empty()) r.fail("ids", "mode ids needs a list of ids");
   r.finish();
   return c;

@@ -52,8 +52,13 @@ TEST(ScenarioManifests, EveryCommittedScenarioLoads) {
     EXPECT_TRUE(fs::exists(m.sumocfg_path));
     EXPECT_DOUBLE_EQ(m.step_length_s, 0.1);
     EXPECT_EQ(m.duration_steps, 600);
-    EXPECT_EQ(m.cavs.mode, CavMode::kIds);
-    EXPECT_EQ(m.cavs.ids.size(), 5u);
+    // The generated grids name their 5 CAVs; an imported city picks them by rate.
+    if (m.cavs.mode == CavMode::kIds) {
+      EXPECT_EQ(m.cavs.ids.size(), 5u);
+    } else {
+      EXPECT_EQ(m.cavs.mode, CavMode::kRate);
+      EXPECT_GT(m.cavs.rate, 0.0);
+    }
     EXPECT_EQ(m.lidar["preset"].as<std::string>(), "hdl64");
     EXPECT_DOUBLE_EQ(m.connectivity["range_m"].as<double>(), 70.0);
     EXPECT_EQ(m.connectivity["max_partners"].as<int>(), 7);

@@ -13,6 +13,10 @@
 
 namespace coopsim::sim_bridge {
 
+// How the generated CAVs travel: one convoy on a shared route (they talk to each
+// other most of the time) or each on its own trip (they seldom meet).
+enum class CavLayout { kConvoy, kSpread };
+
 struct ScenarioGenConfig {
   std::string out_dir;
   std::string name;                                    // default: the out_dir's folder name
@@ -24,7 +28,9 @@ struct ScenarioGenConfig {
   int duration_steps = 600;                            // [10, 100000]
   double step_s = 0.1;
   std::uint64_t seed = 42;
-  int cav_count = 5;       // CAV cars departing at 0, 1, ... s [0, 100]
+  int cav_count = 5;  // CAV cars [0, 100]
+  CavLayout cav_layout = CavLayout::kConvoy;
+  double convoy_headway_s = 1.5;  // departures of a convoy's CAVs [0.5, 30]
   double setback_m = 4.0;  // building front from the kerb (sidewalk) [0, 30]
   std::string sumo_home;   // default: $SUMO_HOME, else /usr/share/sumo
 
