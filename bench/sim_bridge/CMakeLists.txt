@@ -7,3 +7,15 @@ add_custom_target(bench_sim_bridge
   DEPENDS coopsim
   USES_TERMINAL
   COMMENT "Benchmark: coopsim bridge vs sumo alone vs Python traci")
+
+# `cmake --build --preset release --target bench_world_load`: load time of a generated
+# 15 km x 15 km city (net + buildings + Embree static scene) against `sumo` loading the
+# same files, printed as a ratio. bench_world_load_coopsim is the coopsim side alone.
+coopsim_add_benchmark(NAME bench_world_load_coopsim SOURCES world_load.cpp
+  LIBS coopsim_sim_bridge coopsim_raycast coopsim_agent)
+add_custom_target(bench_world_load
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/world_load_bench.sh
+          $<TARGET_FILE:bench_world_load_coopsim> ${CMAKE_CURRENT_BINARY_DIR}/world_load
+  DEPENDS bench_world_load_coopsim
+  USES_TERMINAL
+  COMMENT "Benchmark: coopsim world load vs sumo")
