@@ -12,8 +12,11 @@ void fill_rect(Image& image, int x0, int y0, int x1, int y1, std::array<std::uin
   y0 = std::max(y0, 0);
   x1 = std::min(x1, image.width);
   y1 = std::min(y1, image.height);
-  for (int y = y0; y < y1; ++y)
-    for (int x = x0; x < x1; ++x) image.set(x, y, rgb);
+  for (int y = y0; y < y1; ++y) {
+    std::uint8_t* p = x0 < x1 ? image.at(x0, y) : nullptr;
+    for (int x = x0; x < x1; ++x, p += image.channels)
+      for (int c = 0; c < image.channels; ++c) p[c] = rgb[c];
+  }
 }
 
 void fill_disc(Image& image, Vec2 centre, double radius_px, std::array<std::uint8_t, 3> rgb) {

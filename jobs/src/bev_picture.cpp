@@ -14,7 +14,7 @@ namespace coopsim::jobs {
 namespace {
 // Colours of everything that is not a partner; bev_partner_colour avoids all of them.
 constexpr Rgb kText{225, 225, 225}, kTextDim{160, 160, 170}, kStrip{22, 22, 28}, kShadow{0, 0, 0},
-    kRange{150, 150, 165}, kRoad{40, 40, 46}, kLane{85, 85, 95};
+    kRange{150, 150, 165};
 constexpr Rgb kPartners[7] = {{255, 150, 30},  {40, 200, 230}, {230, 60, 200}, {240, 230, 40},
                               {150, 100, 255}, {0, 150, 130},  {255, 190, 200}};
 constexpr int kPadPx = 8, kLinePx = 20, kSwatchPx = 14, kCaptionLines = 3;
@@ -45,31 +45,44 @@ void draw_box(Image& img, const BevLayout& l, const BevBox& b, Rgb rgb) {
   draw_line(img, l.to_px(b.x_m, b.y_m), l.to_px(front.x, front.y), 1.0, rgb);
 }
 
-// Each point as a 2 x 2 px dot (0.2 m at 10 px/m), clipped to the BEV area.
-void draw_cloud(Image& img, const BevLayout& l, const PointCloud& c, Rgb rgb) {
-  for (size_t i = 0; i < c.size(); ++i) {
-    const Vec2 p = l.to_px(c.x[i], c.y[i]);
-    const int x = static_cast<int>(std::floor(p.x)), y = static_cast<int>(std::floor(p.y));
-    fill_rect(img, std::max(x, 0), std::max(y, l.bev_top), std::min(x + 2, l.width),
-              std::min(y + 2, l.bev_top + l.bev_height), rgb);
-  }
+bool is_ground(std::uint8_t label) {
+  const auto l = static_cast<SemanticLabel>(label);
+  return l == SemanticLabel::kRoad || l == SemanticLabel::kLaneMarking ||
+         l == SemanticLabel::kTerrain;
 }
 
+// Ground returns as 1 px dots in the dim shade (the rings would hide everything else);
+// the rest (vehicles, buildings) as 2 x 2 px dots (0.2 m at 10 px/m) in full colour
+// on top. Clipped to the BEV area.
+void draw_cloud(Image& img, const BevLayout& l, const PointCloud& c, Rgb rgb) {
+  const int y_end = l.bev_top + l.bev_height;
+  const Rgb dim = bev_ground_shade(rgb);
+  for (int pass = 0; pass < 2; ++pass)
+    for (size_t i = 0; i < c.size(); ++i) {
+      const bool ground = i < c.label.size() && is_ground(c.label[i]);
+      if (ground != (pass == 0)) continue;
+      const Vec2 p = l.to_px(c.x[i], c.y[i]);
+      const int x = static_cast<int>(std::floor(p.x)), y = static_cast<int>(std::floor(p.y));
+      const int s = ground ? 1 : 2;
+      fill_rect(img, std::max(x, 0), std::max(y, l.bev_top), std::min(x + s, l.width),
+                std::min(y + s, y_end), ground ? dim : rgb);
+    }
+}
+
+// Each pixel of the BEV area takes the label of the map cell under its centre.
 void draw_map(Image& img, const BevLayout& l, const BevPicture& pic) {
   const BevGrid& g = pic.map_grid;
   if (pic.map_labels.size() != static_cast<size_t>(g.rows()) * g.cols()) return;
-  for (int row = 0; row < g.rows(); ++row)
-    for (int col = 0; col < g.cols(); ++col) {
+  for (int y = 0; y < l.bev_height; ++y) {
+    const double y_m = l.area.y_max_m - (y + 0.5) / l.px_per_m;
+    for (int x = 0; x < l.width; ++x) {
+      int row = 0, col = 0;
+      if (!g.cell_of(l.area.x_min_m + (x + 0.5) / l.px_per_m, y_m, row, col)) continue;
       const std::uint8_t label = pic.map_labels[static_cast<size_t>(row) * g.cols() + col];
-      if (label != seg_label(SegClass::kRoad) && label != seg_label(SegClass::kLane)) continue;
-      const Vec2 a = l.to_px(g.x_min_m + col * g.cell_m, g.y_min_m + (row + 1) * g.cell_m);
-      const Vec2 b = l.to_px(g.x_min_m + (col + 1) * g.cell_m, g.y_min_m + row * g.cell_m);
-      fill_rect(img, static_cast<int>(std::lround(a.x)),
-                std::max(l.bev_top, static_cast<int>(std::lround(a.y))),
-                static_cast<int>(std::lround(b.x)),
-                std::min(l.bev_top + l.bev_height, static_cast<int>(std::lround(b.y))),
-                label == seg_label(SegClass::kRoad) ? kRoad : kLane);
+      if (label == seg_label(SegClass::kRoad)) img.set(x, l.bev_top + y, kBevRoadColour);
+      if (label == seg_label(SegClass::kLane)) img.set(x, l.bev_top + y, kBevLaneColour);
     }
+  }
 }
 
 // A marker at each partner's lidar with its id; one outside the area sits on the border
@@ -162,8 +175,8 @@ std::vector<LegendEntry> legend_entries(const BevPicture& pic) {
   e.push_back({"GT unseen", kBevGtUnseenColour, true});
   e.push_back({"predicted (score)", kBevPredColour, true});
   if (pic.comm_range_m > 0) e.push_back({"comm range", kRange, true});
-  e.push_back({"road", kRoad});
-  e.push_back({"lane marking", kLane});
+  e.push_back({"road", kBevRoadColour});
+  e.push_back({"lane marking", kBevLaneColour});
   return e;
 }
 
@@ -193,6 +206,13 @@ int layout_legend(const std::vector<LegendEntry>& entries, int width_px, Image* 
 
 Rgb bev_partner_colour(size_t partner_index) {
   return kPartners[partner_index % 7];
+}
+
+Rgb bev_ground_shade(Rgb rgb) {
+  Rgb out;
+  for (int k = 0; k < 3; ++k)
+    out[k] = static_cast<std::uint8_t>((rgb[k] * 9 + kBevBackground[k] * 11) / 20);
+  return out;
 }
 
 BevLayout bev_layout(const BevPicture& pic) {

@@ -1,7 +1,7 @@
 // The BEV picture of `coopsim run`, rendered from a small synthetic frame (an ego ring of
-// points, a partner ring, two GT boxes, one predicted box): drawn in metres at 10 px/m
-// (1024 px for the 102.4 m default area), each element in its colour where its geometry
-// says, each partner's points in a colour of its own, and a caption strip with text.
+// vehicle points and one of ground points, a partner ring, two GT boxes, one predicted box): drawn
+// in metres at 10 px/m (1024 px for the 102.4 m default area), each element in its colour where its
+// geometry says, each partner's points in a colour of its own, and a caption strip with text.
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -10,17 +10,19 @@
 #include <filesystem>
 
 #include "coopsim/common/error.hpp"
+#include "coopsim/common/seg_class.hpp"
 #include "coopsim/jobs/bev_picture.hpp"
 
 namespace coopsim::jobs {
 namespace {
 
-PointCloud ring_cloud(double cx, double cy, double r, int n) {
+PointCloud ring_cloud(double cx, double cy, double r, int n,
+                      SemanticLabel label = SemanticLabel::kVehicle) {
   PointCloud c;
   for (int i = 0; i < n; ++i) {
     const double a = 2 * M_PI * i / n;
     c.push_back(static_cast<float>(cx + r * std::cos(a)), static_cast<float>(cy + r * std::sin(a)),
-                0.f, 1.f, SemanticLabel::kRoad, -1, 0);
+                0.f, 1.f, label, -1, 0);
   }
   return c;
 }
@@ -52,6 +54,9 @@ struct Frame {
   PointCloud ego = ring_cloud(0, 0, 8, 600);
   BevPicture pic;
   Frame() {
+    const PointCloud ground = ring_cloud(0, 0, 12, 900, SemanticLabel::kRoad);
+    for (size_t i = 0; i < ground.size(); ++i)
+      ego.push_back(ground.x[i], ground.y[i], 0.f, 1.f, SemanticLabel::kRoad, -1, 0);
     pic.ego_id = "cav0";
     pic.ego_cloud = &ego;
     pic.gt = {{kGtSeen, true}, {kGtUnseen, false}};
@@ -107,6 +112,9 @@ TEST(BevPicture, EgoAndPartnerPointsHaveTheirColours) {
         colour_at_m(img, l, 20 + 5 * std::cos(a), 10 + 5 * std::sin(a), bev_partner_colour(0)))
         << a;
   }
+  // Ground returns in the dim shade of the ego's colour.
+  EXPECT_TRUE(
+      colour_at_m(img, l, 12 * std::cos(0.3), 12 * std::sin(0.3), bev_ground_shade(kBevEgoColour)));
   // The partner's colour is in the BEV area (points, marker) and in the legend; no other
   // partner colour is anywhere.
   EXPECT_GT(count_colour(img, bev_partner_colour(0), l.bev_top, l.bev_top + l.bev_height), 600);
@@ -118,6 +126,24 @@ TEST(BevPicture, NoPartnerColourWhenNoPartnerWasUsed) {
   Frame f;
   const Image img = render_bev(f.pic);
   for (size_t i = 0; i < 7; ++i) EXPECT_EQ(count_colour(img, bev_partner_colour(i)), 0) << i;
+}
+
+TEST(BevPicture, MapUnderlayIsDrawnInMetres) {
+  Frame f;
+  f.pic.map_grid = BevGrid::square(102.4, 256);  // 0.4 m cells: 4 px each
+  f.pic.map_labels.assign(256 * 256, seg_label(SegClass::kBackground));
+  for (int row = 0; row < 256; ++row)
+    for (int col = 0; col < 256; ++col) {
+      std::uint8_t& c = f.pic.map_labels[static_cast<size_t>(row) * 256 + col];
+      if (col < 128) c = seg_label(SegClass::kRoad);   // x < 0
+      if (col == 200) c = seg_label(SegClass::kLane);  // x in [28.8, 29.2)
+    }
+  const BevLayout l = bev_layout(f.pic);
+  const Image img = render_bev(f.pic);
+  EXPECT_TRUE(colour_at_m(img, l, -30, 30, kBevRoadColour));
+  EXPECT_TRUE(colour_at_m(img, l, 30, 30, kBevBackground));
+  EXPECT_TRUE(colour_at_m(img, l, 29.0, 30, kBevLaneColour));
+  EXPECT_TRUE(colour_at_m(img, l, 29.3, 30, kBevBackground));
 }
 
 TEST(BevPicture, CaptionStripHoldsText) {

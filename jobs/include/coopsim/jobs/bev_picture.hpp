@@ -7,8 +7,9 @@
 //   - the road and lane markings of the map as a dark underlay;
 //   - the communication range as a dashed circle around the ego;
 //   - the ego's points (near white) and each used partner's points in the ego frame in a
-//     colour of its own (bev_partner_colour(i), i = order of `partners`), and a marker
-//     with the partner's id at its lidar (on the border, with its distance, when outside);
+//     colour of its own (bev_partner_colour(i), i = order of `partners`), ground returns
+//     in a dim shade of it, and a marker with the partner's id at its lidar (on the
+//     border, with its distance, when outside);
 //   - ground-truth boxes (green, dark green when no lidar saw them) and predicted boxes
 //     (red, with their score);
 //   - a 10 m scale bar.
@@ -55,9 +56,13 @@ using Rgb = std::array<std::uint8_t, 3>;
 // Seven distinct colours (max_partners' default), reused cyclically beyond; none of
 // them is used by any other element of the picture.
 Rgb bev_partner_colour(size_t partner_index);
+// The shade of an agent's colour for its ground returns (road, lane marking, terrain),
+// 45 % of the way from the background: the rings stay readable without hiding the rest.
+Rgb bev_ground_shade(Rgb rgb);
 // Colours of the other elements, for readers of the picture (and its tests).
 constexpr Rgb kBevEgoColour{235, 235, 235}, kBevGtColour{40, 220, 40},
-    kBevGtUnseenColour{20, 110, 20}, kBevPredColour{240, 40, 40}, kBevBackground{8, 8, 12};
+    kBevGtUnseenColour{20, 110, 20}, kBevPredColour{240, 40, 40}, kBevBackground{8, 8, 12},
+    kBevRoadColour{36, 36, 42}, kBevLaneColour{75, 75, 84};
 
 // Where things land in the picture: the caption strip is rows [0, bev_top), the BEV
 // area rows [bev_top, bev_top + bev_height), the legend strip the rest.
