@@ -11,8 +11,13 @@ add_custom_target(bench_sim_bridge
 # `cmake --build --preset release --target bench_world_load`: load time of a generated
 # 15 km x 15 km city (net + buildings + Embree static scene) against `sumo` loading the
 # same files, printed as a ratio. bench_world_load_coopsim is the coopsim side alone.
-coopsim_add_benchmark(NAME bench_world_load_coopsim SOURCES world_load.cpp
-  LIBS coopsim_sim_bridge coopsim_raycast coopsim_agent)
+# The scene adapter (agent/src/world_scene.cpp, the one runs use) is compiled in rather
+# than linking coopsim_agent, whose torch dependency is forced onto every binary
+# (--no-as-needed) and costs ~1 s of library loading that the `coopsim` CLI does not pay.
+coopsim_add_benchmark(NAME bench_world_load_coopsim
+  SOURCES world_load.cpp ${PROJECT_SOURCE_DIR}/agent/src/world_scene.cpp
+  LIBS coopsim_sim_bridge coopsim_raycast)
+target_include_directories(bench_world_load_coopsim PRIVATE ${PROJECT_SOURCE_DIR}/agent/include)
 add_custom_target(bench_world_load
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/world_load_bench.sh
           $<TARGET_FILE:bench_world_load_coopsim> ${CMAKE_CURRENT_BINARY_DIR}/world_load

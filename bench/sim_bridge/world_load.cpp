@@ -43,7 +43,7 @@ int main(int argc, char** argv) {
         scene.stats().triangles);
     std::printf("coopsim: static world %.0f ms, scene input %.0f ms, Embree scene %.0f ms\n",
                 world_ms, input_ms, scene_ms);
-    std::printf("coopsim_load_ms %.0f\n", ms_since(t0));
+    std::printf("coopsim: in-process total %.0f ms\n", ms_since(t0));
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return 1;

@@ -32,18 +32,21 @@ if [ ! -f "grid$N.sumocfg" ]; then
 CFG
 fi
 
-# Fastest wall time (s) of REPEAT runs; the last run's output stays in the log named first.
+# Fastest wall time (s) of REPEAT runs; that run's output is kept in the log named first.
 fastest() {
-  local log=$1 best=""
+  local log=$1 best="" t
   shift
   for _ in $(seq "$REPEAT"); do
-    if ! /usr/bin/time -f "%e" -o timing.txt "$@" >"$log" 2>&1; then
-      echo "failed: $* (output in $PWD/$log):" >&2
-      tail -5 "$log" >&2
+    if ! /usr/bin/time -f "%e" -o timing.txt "$@" >run.log 2>&1; then
+      echo "failed: $* (output in $PWD/run.log):" >&2
+      tail -5 run.log >&2
       exit 1
     fi
-    best=$(python3 -c "import sys; a=[float(x) for x in sys.argv[1:] if x]; print(min(a))" \
-      "$(tail -1 timing.txt)" $best)
+    t=$(tail -1 timing.txt)
+    if [ -z "$best" ] || python3 -c "import sys; sys.exit(not float('$t') < float('$best'))"; then
+      best=$t
+      cp run.log "$log"
+    fi
   done
   echo "$best"
 }
