@@ -1,12 +1,18 @@
 coopsim_add_benchmarks(LIBS coopsim_sim_bridge benchmark::benchmark)
-# `cmake --build --preset release --target bench_sim_bridge`: steps/s of `coopsim bridge`
-# against `sumo` alone and SUMO's Python traci with subscriptions, printed as ratios.
+# `cmake --build --preset release --target bench_sim_bridge`: whole-process wall time of
+# `coopsim bridge` (libsumo and socket transports) against `sumo` alone, SUMO's C++
+# libtracicpp and Python traci (all with subscriptions) on scenarios/city_500, printed
+# side by side as ratios to `sumo` alone.
+coopsim_add_benchmark(NAME bench_libtraci_client SOURCES libtraci_client.cpp LIBS)
+target_include_directories(bench_libtraci_client PRIVATE ${Libsumo_INCLUDE_DIR})
+find_library(COOPSIM_LIBTRACICPP tracicpp REQUIRED)
+target_link_libraries(bench_libtraci_client PRIVATE ${COOPSIM_LIBTRACICPP})
 add_custom_target(bench_sim_bridge
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bridge_bench.sh $<TARGET_FILE:coopsim>
-          ${CMAKE_CURRENT_BINARY_DIR}/scenario
-  DEPENDS coopsim
+          $<TARGET_FILE:bench_libtraci_client> ${PROJECT_SOURCE_DIR}/scenarios/city_500/scenario.yaml
+  DEPENDS coopsim coopsim-torch bench_libtraci_client
   USES_TERMINAL
-  COMMENT "Benchmark: coopsim bridge vs sumo alone vs Python traci")
+  COMMENT "Benchmark: coopsim bridge (libsumo, socket) vs sumo alone vs libtracicpp vs Python traci")
 
 # `cmake --build --preset release --target bench_world_load`: load time of a generated
 # 15 km x 15 km city (net + buildings + Embree static scene) against `sumo` loading the

@@ -148,7 +148,7 @@ TEST_F(BridgeCli, SummaryAndTrace) {
   }
   EXPECT_EQ(lines, 1 + 50 + 30 + 10);
   EXPECT_EQ(cav_rows, 30);
-  EXPECT_NE(slurp(c.output_path).find("bridge summary: steps 50"), std::string::npos);
+  EXPECT_NE(slurp(c.output_path).find("bridge summary: libsumo, steps 50"), std::string::npos);
 }
 
 TEST_F(BridgeCli, JsonTraceAndCavOverride) {
@@ -183,20 +183,24 @@ TEST_F(BridgeCli, ExitCodes) {
   EXPECT_NE(slurp(c.output_path).find(".csv or .jsonl"), std::string::npos);
 }
 
-// SIGINT and SIGTERM both stop the run cleanly: exit 0, summary written, SUMO gone.
-void stops_cleanly_on(int sig, const std::function<std::string(const std::string&)>& out) {
-  const Child c = spawn({"bridge", testing::scenario_path("pose.sumocfg"), "--steps", "100000000",
-                         "--out", out("run"), "--trace", out("t.csv")},
-                        out("stdout.txt"));
-  const pid_t sumo = sumo_child_of(c.pid);
-  ASSERT_GT(sumo, 0);
+// SIGINT and SIGTERM both stop the run cleanly: exit 0, summary written, SUMO gone
+// (the socket transport's child, or libsumo's simulation inside the process).
+void stops_cleanly_on(int sig, const std::function<std::string(const std::string&)>& out,
+                      const std::string& transport = "socket") {
+  const Child c =
+      spawn({"bridge", testing::scenario_path("pose.sumocfg"), "--steps", "100000000", "--out",
+             out("run"), "--trace", out("t.csv"), "--sumo-transport", transport},
+            out("stdout.txt"));
+  const pid_t sumo = transport == "socket" ? sumo_child_of(c.pid) : 0;
+  if (transport == "socket") ASSERT_GT(sumo, 0);
   ASSERT_TRUE(grows_past(out("t.csv"), 1000, 30.0)) << "the run never started stepping";
   ::kill(c.pid, sig);
   EXPECT_EQ(wait_exit_code(c.pid), 0) << slurp(c.output_path);
   const auto s = nlohmann::json::parse(slurp(out("run/summary.json")));
   EXPECT_EQ(s["interrupted"], true);
   EXPECT_GT(s["steps"].get<int>(), 0);
-  EXPECT_TRUE(becomes_dead(sumo, 3.0));
+  EXPECT_EQ(s["sumo_transport"], transport);
+  if (sumo > 0) EXPECT_TRUE(becomes_dead(sumo, 3.0));
 }
 
 TEST_F(BridgeCli, SigintStopsCleanlyWithSummary) {
@@ -207,8 +211,34 @@ TEST_F(BridgeCli, SigtermStopsCleanlyWithSummary) {
   stops_cleanly_on(SIGTERM, [this](const std::string& n) { return out(n); });
 }
 
+TEST_F(BridgeCli, SigintStopsAnInProcessSumoCleanly) {
+  stops_cleanly_on(
+      SIGINT, [this](const std::string& n) { return out(n); }, "libsumo");
+}
+
+TEST_F(BridgeCli, InProcessSumoErrorExitsOneAndKeepsResults) {
+  // midrun_error: SUMO refuses a route at step 11; libsumo throws inside this process.
+  const Child c = spawn({"bridge", testing::scenario_path("midrun_error.sumocfg"), "--steps", "100",
+                         "--out", out("run"), "--trace", out("t.csv")},
+                        out("stdout.txt"));
+  EXPECT_EQ(wait_exit_code(c.pid), 1);
+  const std::string output = slurp(c.output_path);
+  EXPECT_NE(output.find("coopsim: error: "), std::string::npos) << output;
+  EXPECT_NE(output.find("SUMO (libsumo) failed stepping at step 11"), std::string::npos) << output;
+  EXPECT_NE(output.find("no_such_edge"), std::string::npos) << output;
+  const auto s = nlohmann::json::parse(slurp(out("run/summary.json")));
+  EXPECT_EQ(s["steps"], 10);
+  EXPECT_EQ(s["sumo_transport"], "libsumo");
+  EXPECT_NE(s["error"].get<std::string>().find("no_such_edge"), std::string::npos);
+  std::ifstream trace(out("t.csv"));
+  int lines = 0;
+  for (std::string line; std::getline(trace, line);) ++lines;
+  EXPECT_EQ(lines, 1 + 10) << "the header and the 10 steps written before the error";
+}
+
 TEST_F(BridgeCli, SumoDiesWithKilledCoopsim) {
-  const Child c = spawn({"bridge", testing::scenario_path("pose.sumocfg"), "--steps", "100000000"},
+  const Child c = spawn({"bridge", testing::scenario_path("pose.sumocfg"), "--steps", "100000000",
+                         "--sumo-transport", "socket"},
                         out("stdout.txt"));
   const pid_t sumo = sumo_child_of(c.pid);
   ASSERT_GT(sumo, 0);
@@ -219,9 +249,10 @@ TEST_F(BridgeCli, SumoDiesWithKilledCoopsim) {
 }
 
 TEST_F(BridgeCli, KilledSumoExitsOneAndKeepsResults) {
-  const Child c = spawn({"bridge", testing::scenario_path("pose.sumocfg"), "--steps", "100000000",
-                         "--out", out("run"), "--trace", out("t.csv")},
-                        out("stdout.txt"));
+  const Child c =
+      spawn({"bridge", testing::scenario_path("pose.sumocfg"), "--steps", "100000000", "--out",
+             out("run"), "--trace", out("t.csv"), "--sumo-transport", "socket"},
+            out("stdout.txt"));
   const pid_t sumo = sumo_child_of(c.pid);
   ASSERT_GT(sumo, 0);
   ASSERT_TRUE(grows_past(out("t.csv"), 1000, 30.0)) << "the run never started stepping";

@@ -51,7 +51,7 @@ TEST(ScenarioManifests, EveryCommittedScenarioLoads) {
     EXPECT_EQ(m.name, entry.path().filename().string());
     EXPECT_TRUE(fs::exists(m.sumocfg_path));
     EXPECT_DOUBLE_EQ(m.step_length_s, 0.1);
-    EXPECT_EQ(m.duration_steps, 600);
+    EXPECT_GE(m.duration_steps, 600);  // city_500 (the SUMO benchmark) runs 3000
     // The generated grids name their 5 CAVs; an imported city picks them by rate.
     if (m.cavs.mode == CavMode::kIds) {
       EXPECT_EQ(m.cavs.ids.size(), 5u);
@@ -63,12 +63,12 @@ TEST(ScenarioManifests, EveryCommittedScenarioLoads) {
     EXPECT_DOUBLE_EQ(m.connectivity["range_m"].as<double>(), 70.0);
     EXPECT_EQ(m.connectivity["max_partners"].as<int>(), 7);
     EXPECT_EQ(m.split_of(0), "train");
-    EXPECT_EQ(m.split_of(599), "test");
+    EXPECT_EQ(m.split_of(m.duration_steps - 1), "test");
     const StaticWorld w = static_world_from_sumocfg(m.sumocfg_path);
     EXPECT_FALSE(w.net.lanes.empty());
     EXPECT_FALSE(w.buildings.empty());
     EXPECT_TRUE(w.warnings.empty());
-    EXPECT_LT(fs::file_size(w.net.path), 400u * 1024u);  // small enough to commit
+    EXPECT_LT(fs::file_size(w.net.path), 1024u * 1024u);  // small enough to commit
   }
   EXPECT_GE(found, 4);
 }
