@@ -32,7 +32,8 @@ TEST(GenDataResume, KilledRunResumedEqualsUninterruptedRun) {
   auto r = run_coopsim("gen-data " + urban_grid() + " --out " + whole + args_tail);
   ASSERT_EQ(r.rc, 0) << r.output;
   const int total = count_yaml(whole);
-  ASSERT_GT(total, 12 * 2);  // at least two CAVs in every frame (five from step 41 on)
+  // Frames of more than one CAV (the convoy's five depart 1.5 s apart from t = 0).
+  ASSERT_GT(total, 12 + 6);
 
   const auto killed = fresh_dir("resume_killed");
   setenv("SUMO_HOME", "/usr/share/sumo", 0);

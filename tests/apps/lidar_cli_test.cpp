@@ -15,14 +15,14 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Step 60 (6 s): all five CAVs of urban_grid have departed (at 0..4 s).
+// Step 80 (8 s): all five CAVs of urban_grid have departed (the convoy: at 0..6 s).
 class LidarCli : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     dir_a_ = fresh_dir("lidar_a");
     dir_b_ = fresh_dir("lidar_b");
     for (const auto& d : {dir_a_, dir_b_}) {
-      const auto r = run_coopsim("lidar " + urban_grid() + " --step 60 --seed 42 --out " + d);
+      const auto r = run_coopsim("lidar " + urban_grid() + " --step 80 --seed 42 --out " + d);
       ASSERT_EQ(r.rc, 0) << r.output;
     }
     std::ifstream f(fs::path(dir_a_) / "lidar.json");
@@ -36,7 +36,7 @@ nlohmann::json LidarCli::json_;
 
 TEST_F(LidarCli, OneCloudPerCavWithRoadAndVehiclePoints) {
   ASSERT_EQ(json_["vehicles"].size(), 5u);
-  EXPECT_EQ(json_["step"], 60);
+  EXPECT_EQ(json_["step"], 80);
   for (const auto& v : json_["vehicles"]) {
     const std::string id = v["vehicle"];
     EXPECT_EQ(id.rfind("cav", 0), 0u) << id;
