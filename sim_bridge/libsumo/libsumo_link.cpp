@@ -19,12 +19,11 @@
 #include <cerrno>
 #include <chrono>
 #include <cstring>
-#include <deque>
-#include <fstream>
 #include <stdexcept>
 #include <unordered_map>
 #include <unordered_set>
 
+#include "log_tail.hpp"
 #include "sumo_link.hpp"
 
 namespace coopsim::sim_bridge {
@@ -32,21 +31,6 @@ namespace coopsim::sim_bridge {
 namespace {
 
 std::atomic<bool> g_open{false};  // libsumo's one simulation per process
-
-std::string last_lines(const std::string& path, int lines) {
-  std::ifstream in(path);
-  std::deque<std::string> tail;
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.empty()) continue;
-    tail.push_back(line);
-    if (static_cast<int>(tail.size()) > lines) tail.pop_front();
-  }
-  if (tail.empty()) return "(empty log)";
-  std::string out;
-  for (const auto& l : tail) out += (out.empty() ? "" : " | ") + l;
-  return out;
-}
 
 // SUMO's messages span lines ("Error: ...\n The route can not be build."): one line.
 std::string one_line(const char* text) {
@@ -105,7 +89,8 @@ class LibsumoLink final : public SumoLink {
     } catch (const std::exception& e) {
       release();
       throw std::runtime_error(std::string("SUMO refused to load the configuration (") + e.what() +
-                               "); last lines of " + log_path_ + ": " + last_lines(log_path_, 5));
+                               "); last lines of " + log_path_ + ": " +
+                               detail::log_tail(log_path_, 5));
     }
   }
 
@@ -212,11 +197,11 @@ class LibsumoLink final : public SumoLink {
     } catch (const libsumo::TraCIException& e) {
       sumo_time_s_ += seconds_since(t0);
       throw std::runtime_error(one_line(e.what()) + "; last lines of " + log_path_ + ": " +
-                               last_lines(log_path_, 3));
+                               detail::log_tail(log_path_, 3));
     } catch (const std::exception& e) {  // FatalTraCIError, SUMO's ProcessError
       sumo_time_s_ += seconds_since(t0);
       throw std::runtime_error(one_line(e.what()) + "; last lines of " + log_path_ + ": " +
-                               last_lines(log_path_, 3));
+                               detail::log_tail(log_path_, 3));
     }
     sumo_time_s_ += seconds_since(t0);
   }

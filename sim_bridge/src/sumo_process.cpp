@@ -12,12 +12,12 @@
 #include <chrono>
 #include <cstdlib>
 #include <cstring>
-#include <deque>
 #include <fstream>
 #include <sstream>
 #include <thread>
 
 #include "coopsim/common/error.hpp"
+#include "log_tail.hpp"
 
 namespace coopsim::sim_bridge {
 
@@ -182,18 +182,7 @@ void SumoProcess::check_alive(const std::string& when) {
 }
 
 std::string SumoProcess::log_tail(int lines) const {
-  std::ifstream in(log_path_);
-  std::deque<std::string> tail;
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.empty()) continue;
-    tail.push_back(line);
-    if (static_cast<int>(tail.size()) > lines) tail.pop_front();
-  }
-  if (tail.empty()) return "(empty log)";
-  std::string out;
-  for (const auto& l : tail) out += (out.empty() ? "" : " | ") + l;
-  return out;
+  return detail::log_tail(log_path_, lines);
 }
 
 void SumoProcess::stop(double grace_s) {

@@ -43,6 +43,33 @@ TEST(RunConnectivity, DefaultRangeDeliversExactlyTheLinksWithin70m) {
   EXPECT_NEAR(s["messages"]["sent_ratio_mean"].get<double>(), 0.81, 0.01);
 }
 
+TEST(RunConnectivity, TheDefaultScenariosCavsCooperateMostOfTheTime) {
+  // The README's main job: urban_grid as committed, its 5 CAVs (a convoy), the
+  // manifest's 70 m range, 150 steps. The figures asked of it: >= 2 partners used per
+  // CAV-step and >= half of all links delivered. Who hears whom does not depend on the
+  // method or the lidar, so the test runs `late` on a sparse lidar to stay fast.
+  RunConfig c;
+  c.out_dir = fresh_dir("default_cooperation");
+  c.scenario = urban_grid();
+  c.steps = 150;
+  c.method = "late";
+  c.lidar_preset = "vlp32";
+  c.azimuth_steps = 180;
+  c.png_frames = 0;
+  c.progress = false;
+  const auto s = run_embedded(c);
+  const auto& m = s["messages"];
+  EXPECT_GE(m["partners_used_mean"].get<double>(), 2.0) << m.dump();
+  EXPECT_GE(m["links_delivered_fraction"].get<double>(), 0.5) << m.dump();
+  const auto n = outcomes(c.out_dir);
+  int links = 0;
+  for (const auto& [outcome, count] : n) links += count;
+  EXPECT_EQ(m["links"].get<int>(), links);
+  EXPECT_DOUBLE_EQ(m["links_delivered_fraction"].get<double>(),
+                   static_cast<double>(n.count("delivered") ? n.at("delivered") : 0) / links);
+  expect_partners_match_links(c.out_dir);
+}
+
 TEST(RunConnectivity, ZeroRangeAndFullLossSilenceEveryLink) {
   RunConfig c = small_run("range0", 191);
   c.comm_range_m = 0.0;

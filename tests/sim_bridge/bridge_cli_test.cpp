@@ -192,7 +192,9 @@ void stops_cleanly_on(int sig, const std::function<std::string(const std::string
              out("run"), "--trace", out("t.csv"), "--sumo-transport", transport},
             out("stdout.txt"));
   const pid_t sumo = transport == "socket" ? sumo_child_of(c.pid) : 0;
-  if (transport == "socket") ASSERT_GT(sumo, 0);
+  if (transport == "socket") {
+    ASSERT_GT(sumo, 0);
+  }
   ASSERT_TRUE(grows_past(out("t.csv"), 1000, 30.0)) << "the run never started stepping";
   ::kill(c.pid, sig);
   EXPECT_EQ(wait_exit_code(c.pid), 0) << slurp(c.output_path);
@@ -200,7 +202,9 @@ void stops_cleanly_on(int sig, const std::function<std::string(const std::string
   EXPECT_EQ(s["interrupted"], true);
   EXPECT_GT(s["steps"].get<int>(), 0);
   EXPECT_EQ(s["sumo_transport"], transport);
-  if (sumo > 0) EXPECT_TRUE(becomes_dead(sumo, 3.0));
+  if (sumo > 0) {
+    EXPECT_TRUE(becomes_dead(sumo, 3.0));
+  }
 }
 
 TEST_F(BridgeCli, SigintStopsCleanlyWithSummary) {

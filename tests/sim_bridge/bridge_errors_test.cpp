@@ -18,15 +18,6 @@
 namespace coopsim::sim_bridge {
 namespace {
 
-std::string message_of(const std::function<void()>& fn) {
-  try {
-    fn();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
-
 bool process_gone(int pid) {
   // Reaped children vanish; ESRCH means no such process any more.
   return ::kill(pid, 0) != 0 && errno == ESRCH;
@@ -35,8 +26,8 @@ bool process_gone(int pid) {
 TEST(BridgeErrors, MissingSumoBinaryNamesIt) {
   SimBridgeOptions opts;
   opts.sumo_binary = "/nonexistent/sumo";
-  const std::string msg =
-      message_of([&] { SimBridge b(load_scenario(testing::scenario_path("pose.sumocfg")), opts); });
+  const std::string msg = testing::message_of(
+      [&] { SimBridge b(load_scenario(testing::scenario_path("pose.sumocfg")), opts); });
   EXPECT_NE(msg.find("/nonexistent/sumo"), std::string::npos) << msg;
   EXPECT_NE(msg.find("not found"), std::string::npos) << msg;
 }
@@ -44,7 +35,7 @@ TEST(BridgeErrors, MissingSumoBinaryNamesIt) {
 TEST(BridgeErrors, EnvironmentOverridesSumoBinary) {
   ::setenv("COOPSIM_SUMO", "/nonexistent/sumo-from-env", 1);
   EXPECT_EQ(default_sumo_binary(), "/nonexistent/sumo-from-env");
-  const std::string msg = message_of([] {
+  const std::string msg = testing::message_of([] {
     SimBridge b(load_scenario(testing::scenario_path("pose.sumocfg")), testing::socket_options());
   });
   ::unsetenv("COOPSIM_SUMO");
@@ -53,11 +44,11 @@ TEST(BridgeErrors, EnvironmentOverridesSumoBinary) {
 }
 
 TEST(BridgeErrors, MissingScenarioFile) {
-  const std::string msg = message_of([] { load_scenario("/nonexistent/run.sumocfg"); });
+  const std::string msg = testing::message_of([] { load_scenario("/nonexistent/run.sumocfg"); });
   EXPECT_NE(msg.find("/nonexistent/run.sumocfg"), std::string::npos) << msg;
   ScenarioManifest m;
   m.sumocfg_path = "/nonexistent/other.sumocfg";
-  const std::string msg2 = message_of([&] { SimBridge b(m, SimBridgeOptions{}); });
+  const std::string msg2 = testing::message_of([&] { SimBridge b(m, SimBridgeOptions{}); });
   EXPECT_NE(msg2.find("/nonexistent/other.sumocfg"), std::string::npos) << msg2;
   EXPECT_NE(msg2.find("not readable"), std::string::npos) << msg2;
 }
@@ -66,7 +57,7 @@ TEST(BridgeErrors, InvalidConfigQuotesSumosLog) {
   SimBridgeOptions opts = testing::socket_options();
   opts.log_path = ::testing::TempDir() + "bad_config_sumo.log";
   const std::string cfg = testing::scenario_path("bad_missing_net.sumocfg");
-  const std::string msg = message_of([&] { SimBridge b(load_scenario(cfg), opts); });
+  const std::string msg = testing::message_of([&] { SimBridge b(load_scenario(cfg), opts); });
   EXPECT_NE(msg.find(cfg), std::string::npos) << msg;                     // names the config
   EXPECT_NE(msg.find("no_such_file.net.xml"), std::string::npos) << msg;  // SUMO's own line
   EXPECT_NE(msg.find("exited with status 1"), std::string::npos) << msg;
@@ -83,7 +74,7 @@ TEST(BridgeErrors, SumoKilledMidRunIsReportedWithItsLog) {
   const int pid = bridge.sumo_pid();
   ASSERT_GT(pid, 0);
   ASSERT_EQ(::kill(pid, SIGKILL), 0);
-  const std::string msg = message_of([&] { bridge.step(); });
+  const std::string msg = testing::message_of([&] { bridge.step(); });
   EXPECT_NE(msg.find("killed by signal 9"), std::string::npos) << msg;
   EXPECT_NE(msg.find("mid-run at step 11"), std::string::npos) << msg;
   EXPECT_NE(msg.find(opts.log_path), std::string::npos) << msg;

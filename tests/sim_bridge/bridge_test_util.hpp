@@ -5,9 +5,11 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <functional>
 #include <string>
 #include <vector>
 
+#include "coopsim/common/error.hpp"
 #include "coopsim/common/geometry.hpp"
 #include "coopsim/sim_bridge/scenario_manifest.hpp"
 #include "coopsim/sim_bridge/sim_bridge.hpp"
@@ -16,6 +18,16 @@ namespace coopsim::sim_bridge::testing {
 
 inline std::string scenario_path(const std::string& name) {
   return std::string(COOPSIM_SOURCE_DIR) + "/scenarios/tests/" + name;
+}
+
+// The message of the coopsim::Error `fn` throws, or "(no error)".
+inline std::string message_of(const std::function<void()>& fn) {
+  try {
+    fn();
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "(no error)";
 }
 
 // Options for the socket transport: a `sumo` child we can signal and a TraCI client

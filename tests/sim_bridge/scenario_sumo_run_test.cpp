@@ -68,7 +68,7 @@ TEST_P(ScenarioSumoRun, RunsHeadlessWithCavsAndTraffic) {
   double present_s = 0.0;
   for (const auto& id : m.cavs.ids) {
     ASSERT_TRUE(cav.count(id)) << id << " never departed";
-    EXPECT_LE(cav[id].first, 5.0) << id;
+    EXPECT_LE(cav[id].first, 8.0) << id;  // urban_grid's convoy: one every 1.5 s from 0
     const double arrival = cav[id].second < 0 ? end_s : cav[id].second;
     EXPECT_GE(arrival, 0.4 * end_s) << id << " leaves too early";
     present_s += arrival - cav[id].first;

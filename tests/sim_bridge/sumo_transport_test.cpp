@@ -162,20 +162,11 @@ TEST(SumoTransport, OneLibsumoSimulationPerProcess) {
   EXPECT_NEAR(first.step().sim_time_s, 0.2, 1e-9);
 }
 
-std::string message_of(const std::function<void()>& fn) {
-  try {
-    fn();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
-
 TEST(SumoTransport, InProcessConfigErrorQuotesSumo) {
   SimBridgeOptions o;
   o.log_path = ::testing::TempDir() + "libsumo_bad_config.log";
   const std::string cfg = testing::scenario_path("bad_missing_net.sumocfg");
-  const std::string msg = message_of([&] { SimBridge b(load_scenario(cfg), o); });
+  const std::string msg = testing::message_of([&] { SimBridge b(load_scenario(cfg), o); });
   EXPECT_NE(msg.find(cfg), std::string::npos) << msg;
   EXPECT_NE(msg.find("no_such_file.net.xml"), std::string::npos) << msg;  // SUMO's words
   EXPECT_NE(msg.find(o.log_path), std::string::npos) << msg;
@@ -194,7 +185,7 @@ TEST(SumoTransport, InProcessMidRunErrorNamesTheStep) {
     o.transport = t;
     SimBridge bridge(m, o);
     int done = 0;
-    const std::string msg = message_of([&] {
+    const std::string msg = testing::message_of([&] {
       for (; done < 100; ++done) bridge.step();
     });
     EXPECT_EQ(done, 10) << to_string(t) << ": " << msg;

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -81,6 +82,70 @@ TEST(CavSelection, HashIsUnitInterval) {
     EXPECT_LT(u, 1.0);
     EXPECT_EQ(u, cav_hash_unit(id, 42));
   }
+}
+
+TEST(CavSelection, NearestPicksTheAnchorAndItsNeighboursOnce) {
+  CavSelection sel;
+  sel.mode = CavMode::kNearest;
+  sel.count = 3;
+  sel.anchor = "b";
+  sel.at_step = 5;
+  CavSelector s(sel);
+  for (const char* id : {"a", "b", "c", "d", "e"}) EXPECT_FALSE(s.on_departure(id));
+  const std::vector<std::string> on_road = {"a", "b", "c", "d", "e"};
+  //                 a: 40 m   b: anchor  c: 10 m   d: 10 m (tie with c: by id)  e: 5 m
+  const std::vector<Vec2> at = {{40, 0}, {0, 0}, {0, 10}, {-10, 0}, {3, 4}};
+  EXPECT_TRUE(s.pick_nearest(4, on_road, at).empty()) << "before at_step";
+  EXPECT_TRUE(s.picks_later());
+  EXPECT_EQ(s.pick_nearest(5, on_road, at), (std::vector<std::string>{"b", "e", "c"}));
+  EXPECT_FALSE(s.picks_later());
+  EXPECT_EQ(s.selected(), 3);
+  EXPECT_TRUE(s.pick_nearest(6, on_road, at).empty()) << "picked once";
+}
+
+TEST(CavSelection, NearestWaitsForTheAnchorAndDefaultsToTheFirstDeparture) {
+  CavSelection sel;
+  sel.mode = CavMode::kNearest;
+  sel.count = 2;
+  sel.at_step = 1;
+  CavSelector s(sel);
+  s.on_departure("first");
+  s.on_departure("second");
+  EXPECT_TRUE(s.pick_nearest(3, {"second"}, {{0, 0}}).empty()) << "anchor not on the road";
+  EXPECT_EQ(s.pick_nearest(4, {"second", "first", "far"}, {{1, 0}, {0, 0}, {500, 0}}),
+            (std::vector<std::string>{"first", "second"}));
+}
+
+TEST(CavSelection, BridgePicksTheNearestGroupFromTheManifest) {
+  // pose.sumocfg: v0..v4 depart every 2 s along one road. At step 50 (5 s) v0, v1, v2
+  // are on the road; the group of 2 around v1 is v1 and whichever of v0/v2 is nearer.
+  ScenarioManifest m = load_scenario(testing::scenario_path("pose.sumocfg"));
+  m.cavs.mode = CavMode::kNearest;
+  m.cavs.count = 2;
+  m.cavs.anchor = "v1";
+  m.cavs.at_step = 50;
+  SimBridgeOptions o;
+  o.closed_loop = true;
+  SimBridge bridge(m, o);
+  for (int i = 0; i < 49; ++i) bridge.step();
+  EXPECT_EQ(bridge.stats().cavs, 0);
+  const WorldState& w = bridge.step();
+  ASSERT_EQ(bridge.stats().cavs, 2);
+  const VehicleState* v1 = w.find("v1");
+  ASSERT_TRUE(v1 && v1->is_cav);
+  int cavs = 0;
+  double nearest_other_m = 1e9, cav_other_m = -1;
+  for (const VehicleState& v : w.vehicles) {
+    cavs += v.is_cav ? 1 : 0;
+    if (v.id == "v1") continue;
+    const double d =
+        std::hypot(v.box.pose.x_m - v1->box.pose.x_m, v.box.pose.y_m - v1->box.pose.y_m);
+    nearest_other_m = std::min(nearest_other_m, d);
+    if (v.is_cav) cav_other_m = d;
+  }
+  EXPECT_EQ(cavs, 2);
+  EXPECT_DOUBLE_EQ(cav_other_m, nearest_other_m);
+  bridge.set_cav_speed("v1", 1.0);  // handed to coopsim when picked
 }
 
 TEST(CavSelection, BridgeMarksCavsFromTheManifest) {
