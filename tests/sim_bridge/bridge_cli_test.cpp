@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -37,6 +38,8 @@ Child spawn(const std::vector<std::string>& args, const std::string& out_file) {
   c.push_back(nullptr);
   const pid_t pid = ::fork();
   if (pid == 0) {
+    // A test that fails before it stops its child must not leave a run going forever.
+    ::prctl(PR_SET_PDEATHSIG, SIGKILL);
     std::FILE* f = std::freopen(out_file.c_str(), "w", stdout);
     (void)f;
     ::dup2(1, 2);

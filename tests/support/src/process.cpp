@@ -1,5 +1,7 @@
 #include "coopsim/test_support/process.hpp"
 
+#include <signal.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -40,6 +42,8 @@ pid_t spawn(const std::vector<std::string>& args, const std::string& log) {
   argv.push_back(nullptr);
   const pid_t pid = ::fork();
   if (pid == 0) {
+    // A test that fails before it stops its child must not leave it running.
+    ::prctl(PR_SET_PDEATHSIG, SIGKILL);
     if (!std::freopen(log.c_str(), "w", stdout)) ::_exit(126);
     ::dup2(1, 2);
     ::execvp(argv[0], argv.data());
