@@ -204,7 +204,7 @@ void stops_cleanly_on(int sig, const std::function<std::string(const std::string
   const auto s = nlohmann::json::parse(slurp(out("run/summary.json")));
   EXPECT_EQ(s["interrupted"], true);
   EXPECT_GT(s["steps"].get<int>(), 0);
-  EXPECT_EQ(s["sumo_transport"], transport);
+  EXPECT_EQ(s.value("sumo_transport", ""), transport);
   if (sumo > 0) {
     EXPECT_TRUE(becomes_dead(sumo, 3.0));
   }
@@ -235,8 +235,8 @@ TEST_F(BridgeCli, InProcessSumoErrorExitsOneAndKeepsResults) {
   EXPECT_NE(output.find("no_such_edge"), std::string::npos) << output;
   const auto s = nlohmann::json::parse(slurp(out("run/summary.json")));
   EXPECT_EQ(s["steps"], 10);
-  EXPECT_EQ(s["sumo_transport"], "libsumo");
-  EXPECT_NE(s["error"].get<std::string>().find("no_such_edge"), std::string::npos);
+  EXPECT_EQ(s.value("sumo_transport", ""), "libsumo");
+  EXPECT_NE(s.value("error", "").find("no_such_edge"), std::string::npos);
   std::ifstream trace(out("t.csv"));
   int lines = 0;
   for (std::string line; std::getline(trace, line);) ++lines;
