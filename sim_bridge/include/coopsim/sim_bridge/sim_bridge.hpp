@@ -40,6 +40,7 @@ struct SimBridgeOptions {
   // Socket only (setting one selects the socket transport):
   std::string sumo_binary;            // the sumo child to launch; empty: default_sumo_binary()
   std::string traci_address;          // "host:port" attaches to a running SUMO instead
+  // Both transports:
   std::optional<std::uint64_t> seed;  // SUMO --seed
   std::optional<double> step_length_s;
   std::optional<int> cav_count;    // overrides the manifest's selection with "first N"
