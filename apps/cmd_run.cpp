@@ -1,5 +1,6 @@
-// `coopsim run`: the embedded closed loop (SUMO child, all CAV agents, the scorer in one
-// process, DDS carrying every message). Parsing and wiring only: jobs/run.hpp does it.
+// `coopsim run`: the embedded closed loop (SUMO in-process or a child, all CAV agents,
+// the scorer in one process, DDS carrying every message). Parsing and wiring only:
+// jobs/run.hpp does it.
 // SIGINT/SIGTERM stop the run after the current step; summary.json is still written.
 #include <nlohmann/json.hpp>
 

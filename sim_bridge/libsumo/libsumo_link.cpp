@@ -53,7 +53,8 @@ std::string one_line(const char* text) {
 class StderrToLog {
  public:
   StderrToLog(int log_fd, int saved_fd) : saved_fd_(saved_fd) {
-    if (log_fd >= 0) active_ = ::dup2(log_fd, STDERR_FILENO) >= 0;
+    // Without a saved copy stderr could not be put back: then SUMO writes to it.
+    if (log_fd >= 0 && saved_fd >= 0) active_ = ::dup2(log_fd, STDERR_FILENO) >= 0;
   }
   ~StderrToLog() {
     if (active_) ::dup2(saved_fd_, STDERR_FILENO);
@@ -88,9 +89,8 @@ class LibsumoLink final : public SumoLink {
       loaded_ = true;
     } catch (const std::exception& e) {
       release();
-      throw std::runtime_error(std::string("SUMO refused to load the configuration (") + e.what() +
-                               "); last lines of " + log_path_ + ": " +
-                               detail::log_tail(log_path_, 5));
+      // call() has added SUMO's last words already.
+      throw std::runtime_error(std::string("SUMO refused to load the configuration: ") + e.what());
     }
   }
 
