@@ -52,7 +52,9 @@ bool is_echo(const FeatureMsg& m) {
 }  // namespace
 
 TEST(CommProcess, FeaturesRoundTripThroughAnotherProcess) {
-  const pid_t pid = spawn_echo(110, 3, 8);
+  // The echo exits as soon as it has echoed all 3; its 30 s deadline only bounds a
+  // failing run (8 s made it give up under load before discovery had finished).
+  const pid_t pid = spawn_echo(110, 3, 30);
   ParticipantConfig cfg = domain(110);
   cfg.ignore_own_samples = true;
   Participant p(cfg);
@@ -91,7 +93,7 @@ TEST(CommProcess, FeaturesRoundTripThroughAnotherProcess) {
 TEST(CommProcess, TwelveProcessesDiscoverEachOtherOnLoopback) {
   constexpr int kEchoes = 11;  // + this process = 12 participants, over the unicast 10
   std::vector<pid_t> pids;
-  for (int i = 0; i < kEchoes; ++i) pids.push_back(spawn_echo(111, 1, 9));
+  for (int i = 0; i < kEchoes; ++i) pids.push_back(spawn_echo(111, 1, 30));
   ParticipantConfig cfg = domain(111);
   cfg.ignore_own_samples = true;
   Participant p(cfg);
