@@ -20,7 +20,6 @@
 #include <chrono>
 #include <cstring>
 #include <stdexcept>
-#include <unordered_map>
 #include <unordered_set>
 
 #include "log_tail.hpp"
@@ -106,20 +105,20 @@ class LibsumoLink final : public SumoLink {
       out.departed = libsumo::Simulation::getDepartedIDList();
       out.arrived = libsumo::Simulation::getArrivedIDList();
       out.colliding = libsumo::Simulation::getCollidingVehiclesIDList();
-      if (!out.arrived.empty()) forget(out.arrived);
+      const std::unordered_set<std::string> arrived(out.arrived.begin(), out.arrived.end());
       out.vehicles.clear();
       out.vehicles.reserve(tracked_.size());
-      for (std::size_t i = 0; i < tracked_.size();) {
-        SumoVehicleRecord r;
-        r.id = tracked_[i];
-        if (!read_dynamic(r)) {  // gone without arriving: SUMO drops a subscription too
-          tracked_.erase(tracked_.begin() + static_cast<std::ptrdiff_t>(i));
-          continue;
-        }
-        copy_static(r);
-        out.vehicles.push_back(std::move(r));
-        ++i;
+      // One pass: drop the arrived and those SUMO no longer knows (a subscription ends
+      // the same way), read the others; what is kept stays in tracking order.
+      std::size_t kept = 0;
+      for (std::size_t i = 0; i < tracked_.size(); ++i) {
+        SumoVehicleRecord& t = tracked_[i];
+        if (arrived.count(t.id) != 0 || !read_dynamic(t)) continue;
+        out.vehicles.push_back(t);
+        if (kept != i) tracked_[kept] = std::move(t);
+        ++kept;
       }
+      tracked_.resize(kept);
     });
     return true;
   }
@@ -127,17 +126,16 @@ class LibsumoLink final : public SumoLink {
   void track(const std::vector<std::string>& ids, std::vector<SumoVehicleRecord>& out) override {
     call([&] {
       for (const auto& id : ids) {
+        // Type and size are the vType's, fixed for the trip: read once, kept with the
+        // vehicle's record (no lookup by id per step).
         SumoVehicleRecord r;
         r.id = id;
-        StaticAttributes s;
-        s.type_id = libsumo::Vehicle::getTypeID(id);
-        s.length_m = libsumo::Vehicle::getLength(id);
-        s.width_m = libsumo::Vehicle::getWidth(id);
-        s.height_m = libsumo::Vehicle::getHeight(id);
+        r.type_id = libsumo::Vehicle::getTypeID(id);
+        r.length_m = libsumo::Vehicle::getLength(id);
+        r.width_m = libsumo::Vehicle::getWidth(id);
+        r.height_m = libsumo::Vehicle::getHeight(id);
         if (!read_dynamic(r)) continue;
-        statics_[id] = s;
-        tracked_.push_back(id);
-        copy_static(r);
+        tracked_.push_back(r);
         out.push_back(std::move(r));
       }
     });
@@ -181,11 +179,6 @@ class LibsumoLink final : public SumoLink {
   }
 
  private:
-  struct StaticAttributes {
-    std::string type_id;
-    double length_m = 0.0, width_m = 0.0, height_m = 0.0;
-  };
-
   // Runs one SUMO call with stderr in the log; libsumo's exceptions become
   // runtime_errors quoting SUMO's last words.
   template <class F>
@@ -194,11 +187,7 @@ class LibsumoLink final : public SumoLink {
     const StderrToLog redirect(log_fd_, saved_stderr_);
     try {
       f();
-    } catch (const libsumo::TraCIException& e) {
-      sumo_time_s_ += seconds_since(t0);
-      throw std::runtime_error(one_line(e.what()) + "; last lines of " + log_path_ + ": " +
-                               detail::log_tail(log_path_, 3));
-    } catch (const std::exception& e) {  // FatalTraCIError, SUMO's ProcessError
+    } catch (const std::exception& e) {  // TraCIException, FatalTraCIError, ProcessError
       sumo_time_s_ += seconds_since(t0);
       throw std::runtime_error(one_line(e.what()) + "; last lines of " + log_path_ + ": " +
                                detail::log_tail(log_path_, 3));
@@ -227,29 +216,6 @@ class LibsumoLink final : public SumoLink {
     return true;
   }
 
-  void copy_static(SumoVehicleRecord& r) const {
-    const auto it = statics_.find(r.id);
-    if (it == statics_.end()) return;
-    r.type_id = it->second.type_id;
-    r.length_m = it->second.length_m;
-    r.width_m = it->second.width_m;
-    r.height_m = it->second.height_m;
-  }
-
-  void forget(const std::vector<std::string>& ids) {
-    const std::unordered_set<std::string> gone(ids.begin(), ids.end());
-    std::vector<std::string> kept;
-    kept.reserve(tracked_.size());
-    for (auto& id : tracked_) {
-      if (gone.count(id) == 0) {
-        kept.push_back(std::move(id));
-      } else {
-        statics_.erase(id);
-      }
-    }
-    tracked_ = std::move(kept);
-  }
-
   void release() noexcept {
     if (log_fd_ >= 0) ::close(log_fd_);
     if (saved_stderr_ >= 0) ::close(saved_stderr_);
@@ -261,8 +227,9 @@ class LibsumoLink final : public SumoLink {
   int log_fd_ = -1, saved_stderr_ = -1;
   bool loaded_ = false;
   double sumo_time_s_ = 0.0;
-  std::vector<std::string> tracked_;  // in tracking order, like SUMO's subscriptions
-  std::unordered_map<std::string, StaticAttributes> statics_;
+  // Every tracked vehicle's last record (static attributes included), in tracking
+  // order, like SUMO's subscriptions.
+  std::vector<SumoVehicleRecord> tracked_;
 };
 
 }  // namespace

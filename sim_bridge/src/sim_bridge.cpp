@@ -103,11 +103,12 @@ void SimBridge::connect(const SimBridgeOptions& o) {
   const std::uint64_t seed = o.seed.value_or(manifest_.seed);
   const double step_length_s = o.step_length_s.value_or(manifest_.step_length_s);
   if (!(step_length_s > 0.0)) throw UsageError("--step-length", "must be > 0");
-  if (!std::ifstream(manifest_.sumocfg_path).good())
-    throw Error(manifest_.sumocfg_path, "SUMO config not readable");
   where_ = manifest_.sumocfg_path;
   log_path_ = o.log_path.empty() ? temp_log_path() : o.log_path;
   if (transport_ == SumoTransport::kLibsumo) {
+    // SumoProcess checks this for the socket transport, before it forks.
+    if (!std::ifstream(manifest_.sumocfg_path).good())
+      throw Error(manifest_.sumocfg_path, "SUMO config not readable");
     SumoStartOptions start;
     start.sumocfg_path = manifest_.sumocfg_path;
     start.log_path = log_path_;
