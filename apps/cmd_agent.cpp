@@ -42,7 +42,7 @@ void add_agent_command(CLI::App& app) {
   auto a = std::make_shared<AgentArgs>();
   agent::RunConfig& c = a->config;
   c.out_dir = "agent_out";
-  auto* sub = app.add_subcommand("agent", "CAV agents of a distributed run (one DDS domain)");
+  auto* sub = app.add_subcommand("agent", torch_command_description("agent"));
   sub->add_option("scenario", c.scenario, "scenario manifest (.yaml) or .sumocfg")->required();
   sub->add_option("--cavs", a->cavs, "CAV ids this process runs, comma separated")->required();
   add_perception_options(sub, c);

@@ -70,8 +70,7 @@ std::unique_ptr<server::EvalMethod> make_method(const EvalOptions& o, const CLI:
 
 void add_eval_command(CLI::App& app) {
   auto opts = std::make_shared<EvalOptions>();
-  auto* sub =
-      app.add_subcommand("eval", "Score a method offline on a dataset split (AP, IoU, bytes)");
+  auto* sub = app.add_subcommand("eval", torch_command_description("eval"));
   sub->add_option("--data", opts->config.data_dir, "Dataset folder (OPV2V layout)")->required();
   sub->add_option(
          "--method", opts->method,

@@ -29,8 +29,7 @@ void print_stats(const jobs::GenDataStats& s) {
 
 void add_gen_data_command(CLI::App& app) {
   auto c = std::make_shared<jobs::GenDataConfig>();
-  auto* sub = app.add_subcommand(
-      "gen-data", "Generate an OPV2V-layout dataset (lidar, labels, ground truth, BEV masks)");
+  auto* sub = app.add_subcommand("gen-data", torch_command_description("gen-data"));
   sub->add_option("scenario", c->scenario_path, "scenario manifest (.yaml) or SUMO config")
       ->required();
   sub->add_option("--out", c->out_dir, "dataset root directory")->required();

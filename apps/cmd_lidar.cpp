@@ -13,7 +13,7 @@ namespace coopsim::cli {
 
 void add_lidar_command(CLI::App& app) {
   auto a = std::make_shared<jobs::LidarSnapshotConfig>();
-  auto* sub = app.add_subcommand("lidar", "Raycast the CAVs (or one vehicle) at one step");
+  auto* sub = app.add_subcommand("lidar", torch_command_description("lidar"));
   sub->add_option("scenario", a->scenario, "scenario manifest (.yaml) or SUMO config")->required();
   sub->add_option("--step", a->step, "simulation step to stop at (>= 1)")->required();
   sub->add_option("--vehicle", a->vehicle, "one vehicle id (default: every CAV)");

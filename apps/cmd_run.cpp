@@ -45,7 +45,7 @@ void run_command(const agent::RunConfig& cfg) {
 
 void add_run_command(CLI::App& app) {
   auto c = std::make_shared<agent::RunConfig>();
-  auto* sub = app.add_subcommand("run", "Closed-loop cooperative perception run (embedded)");
+  auto* sub = app.add_subcommand("run", torch_command_description("run"));
   sub->add_option("scenario", c->scenario, "scenario manifest (.yaml) or .sumocfg")->required();
   add_perception_options(sub, *c);
   add_dds_options(sub, *c);

@@ -97,7 +97,7 @@ void run_train(const TrainOptions& o, const CLI::App& sub) {
 
 void add_train_command(CLI::App& app) {
   auto opts = std::make_shared<TrainOptions>();
-  auto* sub = app.add_subcommand("train", "Train a fusion method on a dataset (OPV2V layout)");
+  auto* sub = app.add_subcommand("train", torch_command_description("train"));
   sub->add_option("--data", opts->data, "Dataset folder(s); repeat to train on several")
       ->required();
   sub->add_option("--method", opts->model.method,

@@ -7,6 +7,7 @@
 #include "commands.hpp"
 #include "coopsim/common/error.hpp"
 #include "coopsim/common/image.hpp"
+#include "coopsim/common/output_dir.hpp"
 #include "coopsim/sim_bridge/scenario_manifest.hpp"
 #include "coopsim/sim_bridge/seg_masks.hpp"
 #include "coopsim/sim_bridge/seg_vehicles_file.hpp"
@@ -82,9 +83,7 @@ void run_render(const RenderArgs& a) {
                                       : sim_bridge::static_world_from_sumocfg(
                                             sim_bridge::load_scenario(a.scenario).sumocfg_path);
   for (const auto& w : world.warnings) std::cerr << "coopsim: warning: " << w << "\n";
-  std::error_code ec;
-  fs::create_directories(a.out, ec);
-  if (ec) throw Error(a.out, "cannot create output folder: " + ec.message());
+  create_output_dir(a.out);
   sim_bridge::WorldRenderConfig wc;
   wc.m_per_px = a.m_per_px;
   const std::string world_png = (fs::path(a.out) / "world.png").string();

@@ -7,7 +7,29 @@
 // coopsim::UsageError / CLI11 errors (exit 2).
 #include <CLI/CLI.hpp>
 
+#include <string_view>
+
 namespace coopsim::cli {
+
+// The commands only coopsim-torch has (apps/torch_forward.hpp), with the one-line
+// description each registers and the light `coopsim` lists in --help.
+struct TorchCommand {
+  const char* name;
+  const char* description;
+};
+inline constexpr TorchCommand kTorchCommands[] = {
+    {"run", "Closed-loop cooperative perception run (embedded)"},
+    {"agent", "CAV agents of a distributed run (one DDS domain)"},
+    {"eval", "Score a method offline on a dataset split (AP, IoU, bytes)"},
+    {"train", "Train a fusion method on a dataset (OPV2V layout)"},
+    {"gen-data", "Generate an OPV2V-layout dataset (lidar, labels, ground truth, BEV masks)"},
+    {"lidar", "Raycast the CAVs (or one vehicle) at one step"},
+};
+inline const char* torch_command_description(std::string_view name) {
+  for (const TorchCommand& c : kTorchCommands)
+    if (name == c.name) return c.description;
+  return "";
+}
 
 void add_version_command(CLI::App& app);
 void add_eval_command(CLI::App& app);

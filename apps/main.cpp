@@ -19,10 +19,8 @@ void add_light_commands(CLI::App& app) {
   add_server_command(app);
   add_report_command(app);
   // Listed for --help; never parsed here (main hands them over before parsing).
-  for (int k = 0; k < kTorchCommandCount; ++k)
-    app.add_subcommand(kTorchCommands[k].name, kTorchCommands[k].description)
-        ->allow_extras()
-        ->prefix_command();
+  for (const TorchCommand& c : kTorchCommands)
+    app.add_subcommand(c.name, c.description)->allow_extras()->prefix_command();
 }
 
 }  // namespace

@@ -1,5 +1,7 @@
 #include "torch_forward.hpp"
 
+#include "commands.hpp"
+
 #include <unistd.h>
 
 #include <cerrno>
@@ -9,17 +11,6 @@
 #include <vector>
 
 namespace coopsim::cli {
-
-// The descriptions are the commands' own (apps/cmd_<name>.cpp); --help shows them.
-const TorchCommand kTorchCommands[] = {
-    {"run", "Closed-loop cooperative perception run (embedded)"},
-    {"agent", "CAV agents of a distributed run (one DDS domain)"},
-    {"eval", "Score a method offline on a dataset split (AP, IoU, bytes)"},
-    {"train", "Train a fusion method on a dataset (OPV2V layout)"},
-    {"gen-data", "Generate an OPV2V-layout dataset (lidar, labels, ground truth, BEV masks)"},
-    {"lidar", "Raycast the CAVs (or one vehicle) at one step"},
-};
-const int kTorchCommandCount = static_cast<int>(sizeof kTorchCommands / sizeof kTorchCommands[0]);
 
 bool needs_torch_binary(int argc, char** argv) {
   int i = 1;
@@ -34,8 +25,8 @@ bool needs_torch_binary(int argc, char** argv) {
   }
   if (i >= argc) return false;
   const std::string command = argv[i];
-  for (int k = 0; k < kTorchCommandCount; ++k)
-    if (command == kTorchCommands[k].name) return true;
+  for (const TorchCommand& c : kTorchCommands)
+    if (command == c.name) return true;
   if (command != "bridge") return false;
   for (int j = i + 1; j < argc; ++j) {
     const std::string a = argv[j];

@@ -17,12 +17,4 @@ bool needs_torch_binary(int argc, char** argv);
 // $COOPSIM_TORCH_BINARY); returns only on failure, with the reason.
 std::string exec_torch_binary(int argc, char** argv);
 
-// The commands coopsim-torch adds, with their one-line descriptions (for --help).
-struct TorchCommand {
-  const char* name;
-  const char* description;
-};
-extern const TorchCommand kTorchCommands[];
-extern const int kTorchCommandCount;
-
 }  // namespace coopsim::cli

@@ -20,6 +20,7 @@
 #include "coopsim/comm/inbox.hpp"
 #include "coopsim/comm/participant.hpp"
 #include "coopsim/comm/validation.hpp"
+#include "coopsim/common/output_dir.hpp"
 #include "coopsim/common/error.hpp"
 #include "coopsim/sim_bridge/scenario_manifest.hpp"
 

@@ -59,12 +59,6 @@ RunSetup make_run_setup(const RunConfig& cfg, int agents_in_process) {
   return s;
 }
 
-void create_output_dir(const std::string& dir) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) throw Error(dir, "cannot create the output directory: " + ec.message());
-}
-
 comm::ParticipantConfig participant_config(const RunConfig& cfg) {
   comm::ParticipantConfig dds;
   dds.domain_id = cfg.domain_id;

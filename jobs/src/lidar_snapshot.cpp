@@ -15,6 +15,7 @@
 
 #include "coopsim/agent/lidar_frame.hpp"
 #include "coopsim/common/error.hpp"
+#include "coopsim/common/output_dir.hpp"
 #include "coopsim/common/yaml_config.hpp"
 #include "coopsim/dataset/pcd_io.hpp"
 #include "coopsim/raycast/cloud_io.hpp"
@@ -74,9 +75,7 @@ nlohmann::json run_lidar_snapshot(const LidarSnapshotConfig& a) {
   YamlReader lidar_yaml(manifest.lidar, origin, "lidar");
   const raycast::LidarConfig lidar = raycast::load_lidar_config(lidar_yaml);
   const std::uint64_t seed = a.seed.value_or(manifest.seed);
-  std::error_code ec;
-  std::filesystem::create_directories(a.out_dir, ec);
-  if (ec) throw Error(a.out_dir, "cannot create output directory: " + ec.message());
+  create_output_dir(a.out_dir);
 
   agent::LidarFrameCaster caster(sim_bridge::static_world_from_sumocfg(manifest.sumocfg_path),
                                  lidar, seed,

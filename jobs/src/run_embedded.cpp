@@ -26,6 +26,7 @@
 #include "coopsim/agent/run_world_glue.hpp"
 #include "coopsim/comm/participant.hpp"
 #include "coopsim/comm/validation.hpp"
+#include "coopsim/common/output_dir.hpp"
 #include "coopsim/common/cpu_isa.hpp"
 #include "coopsim/common/error.hpp"
 #include "coopsim/common/progress.hpp"

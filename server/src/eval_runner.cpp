@@ -9,6 +9,7 @@
 #include <map>
 
 #include "coopsim/common/error.hpp"
+#include "coopsim/common/output_dir.hpp"
 #include "coopsim/common/partners.hpp"
 #include "coopsim/common/progress.hpp"
 #include "coopsim/dataset/dataset_reader.hpp"
@@ -271,9 +272,7 @@ EvalSummary run_eval(const EvalConfig& cfg, EvalMethod& method) {
   const fs::path split_dir = fs::path(cfg.data_dir) / cfg.split;
   if (!fs::is_directory(split_dir))
     throw Error(split_dir.string(), "split not found in the dataset");
-  std::error_code ec;
-  fs::create_directories(cfg.out_dir, ec);
-  if (ec) throw Error(cfg.out_dir, "cannot create output folder: " + ec.message());
+  create_output_dir(cfg.out_dir);
 
   std::map<std::string, BevGrid> grids;
   const std::vector<WorkItem> work = plan_work(cfg, reader, grids);

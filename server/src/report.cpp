@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "coopsim/common/error.hpp"
+#include "coopsim/common/output_dir.hpp"
 #include "report_data.hpp"
 
 namespace coopsim::server {
@@ -148,9 +149,7 @@ ReportFiles write_report(const ReportOptions& o) {
     if (r.scenario == runs.front().info.scenario)
       scenario_runs.push_back(load_run_view(store, r.id));
 
-  std::error_code ec;
-  std::filesystem::create_directories(o.out_dir, ec);
-  if (ec) throw Error(o.out_dir, "cannot create the report folder: " + ec.message());
+  create_output_dir(o.out_dir);
   ReportFiles files;
   files.plots = write_report_plots(runs, scenario_runs, o.out_dir);
 

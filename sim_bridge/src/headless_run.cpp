@@ -10,6 +10,7 @@
 #include <memory>
 
 #include "coopsim/common/error.hpp"
+#include "coopsim/common/output_dir.hpp"
 #include "coopsim/common/progress.hpp"
 #include "coopsim/sim_bridge/scenario_manifest.hpp"
 #include "coopsim/sim_bridge/sim_bridge.hpp"
@@ -55,11 +56,7 @@ nlohmann::json run_bridge_only(const BridgeOnlyConfig& c, const std::atomic<bool
   const ScenarioManifest manifest = load_scenario(c.scenario);
   const int steps = c.steps.value_or(manifest.duration_steps);
   if (steps <= 0) throw UsageError("--steps", "must be > 0");
-  if (!c.out_dir.empty()) {
-    std::error_code ec;
-    std::filesystem::create_directories(c.out_dir, ec);
-    if (ec) throw Error(c.out_dir, "cannot create the output directory: " + ec.message());
-  }
+  if (!c.out_dir.empty()) create_output_dir(c.out_dir);
   SimBridge bridge(manifest, bridge_options(c));
   std::unique_ptr<TraceWriter> trace;
   if (!c.trace.empty()) trace = std::make_unique<TraceWriter>(c.trace);

@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "coopsim/common/error.hpp"
+#include "coopsim/common/output_dir.hpp"
 #include "scenario_gen_files.hpp"
 #include "scenario_gen_process.hpp"
 
@@ -54,9 +55,8 @@ void generate_scenario(const ScenarioGenConfig& cin) {
   const std::string random_trips = (fs::path(c.sumo_home) / "tools" / "randomTrips.py").string();
   if (!fs::exists(random_trips))
     throw Error(random_trips, "randomTrips.py not found (set SUMO_HOME)");
-  std::error_code ec;
-  fs::create_directories(c.out_dir, ec);
-  if (ec) throw Error(c.out_dir, "cannot create output folder: " + ec.message());
+  std::error_code ec;  // for removing a temporary below
+  create_output_dir(c.out_dir);
   const fs::path dir(c.out_dir);
   const std::string log = (dir / ".generate.log").string();
   auto file = [&](const std::string& suffix) { return c.name + suffix; };

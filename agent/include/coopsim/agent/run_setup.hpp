@@ -31,8 +31,6 @@ struct RunSetup {
 // expects (--cavs, else the manifest's selection). The manifest is read once, here.
 RunSetup make_run_setup(const RunConfig& cfg, int agents_in_process = -1);
 
-// The run's output folder, created (coopsim::Error naming it when that fails).
-void create_output_dir(const std::string& dir);
 // The DDS participant settings of a run (domain id, discovery tag, interface and
 // peers from the CLI; peers mean unicast discovery).
 comm::ParticipantConfig participant_config(const RunConfig& cfg);
