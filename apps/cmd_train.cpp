@@ -2,8 +2,10 @@
 //
 // FILE (--out) receives the best checkpoint (lowest validation loss); next to it go
 // FILE-stem.loss.csv and FILE-stem.loss.png. The trainer's own folder FILE.train/
-// keeps last.pt (+ Adam state) and best.pt while it runs; --resume continues from
-// FILE.train/last.pt (its epoch count, best loss and optimizer state).
+// keeps last.pt (+ AdamW state) and best.pt while it runs; --resume continues from
+// FILE.train/last.pt (its epoch count, step, best loss and AdamW state). Training
+// samples come from --data's --split, validation samples from --val-data's (default:
+// --data's) --val-split; best.pt and early stopping follow the validation loss.
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -23,8 +25,10 @@ namespace {
 
 struct TrainOptions {
   ModelOptions model;
-  std::vector<std::string> data;
-  std::string out, split = "train", val_split = "val", init_from;
+  std::vector<std::string> data, val_data;
+  std::string out, split = "train", val_split = "val", init_from, distill_from;
+  double distill_weight = -1;  // < 0: the config's train.distill_weight
+  bool no_augment = false;
   int epochs = 20, patience = 3;
   bool resume = false, quiet = false, gt_partners_only = false;
   std::size_t max_samples = 0, max_val_samples = 0;
@@ -48,6 +52,13 @@ void run_train(const TrainOptions& o, const CLI::App& sub) {
   cfg.train.patience = o.patience;
   cfg.train.out_dir = work.string();
   cfg.train.progress = !o.quiet;
+  if (!o.init_from.empty()) {
+    if (o.resume) throw UsageError("train --init-from", "cannot be combined with --resume");
+    cfg.train.init_from = o.init_from;
+  }
+  if (!o.distill_from.empty()) cfg.train.distill_from = o.distill_from;
+  if (o.distill_weight >= 0) cfg.train.distill_weight = o.distill_weight;
+  if (o.no_augment) cfg.train.augment = false;
   if (o.resume) {
     const fs::path last = work / "last.pt";
     if (!fs::is_regular_file(last))
@@ -63,6 +74,7 @@ void run_train(const TrainOptions& o, const CLI::App& sub) {
   train_src.comm_range_m = o.comm_range_m;
   train_src.gt_partners_only = o.gt_partners_only;
   core_model::DatasetSourceConfig val_src = train_src;
+  if (!o.val_data.empty()) val_src.roots = o.val_data;
   val_src.split = o.val_split;
   val_src.max_samples = o.max_val_samples;
   const core_model::DatasetSampleSource train_set(train_src, cfg.bev.grid);
@@ -72,12 +84,20 @@ void run_train(const TrainOptions& o, const CLI::App& sub) {
               val_set.size(), o.val_split.c_str());
   std::fflush(stdout);
 
+  std::printf(
+      "AdamW lr %g (warm x %g), weight decay %g, warm-up %d steps, cosine to x %g; "
+      "augment %s; recon weight %g%s\n",
+      cfg.train.learning_rate, cfg.train.warm_lr_scale, cfg.train.weight_decay,
+      cfg.train.warmup_steps, cfg.train.min_lr_ratio, cfg.train.augment ? "on" : "off",
+      cfg.train.recon_weight,
+      cfg.train.distill_from.empty() ? ""
+                                     : ("; distill from " + cfg.train.distill_from + " x " +
+                                        std::to_string(cfg.train.distill_weight))
+                                           .c_str());
+  std::fflush(stdout);
+
   core_model::CoreModel model(cfg);
-  if (!o.init_from.empty()) {
-    if (o.resume) throw UsageError("train --init-from", "cannot be combined with --resume");
-    const std::size_t n = model.init_from(o.init_from);
-    std::printf("init from %s: %zu tensors copied\n", o.init_from.c_str(), n);
-  }
+  core_model::validate(cfg, "train");
   const core_model::TrainResult r = core_model::train(model, train_set, val_set, cfg.train);
 
   if (!out.parent_path().empty()) fs::create_directories(out.parent_path());
@@ -113,6 +133,9 @@ void add_train_command(CLI::App& app) {
       ->capture_default_str();
   sub->add_option("--split", opts->split, "Training split")->capture_default_str();
   sub->add_option("--val-split", opts->val_split, "Validation split")->capture_default_str();
+  sub->add_option("--val-data", opts->val_data,
+                  "Validation dataset folder(s) (e.g. another SUMO seed); repeat for several "
+                  "(default: the --data folders)");
   sub->add_option("--max-samples", opts->max_samples,
                   "Train on an evenly strided subset of this many samples (0: all)");
   sub->add_option("--max-val-samples", opts->max_val_samples,
@@ -129,6 +152,14 @@ void add_train_command(CLI::App& app) {
   sub->add_option("--init-from", opts->init_from,
                   "Warm start: copy the tensors of another method's checkpoint that fit "
                   "(e.g. none.pt's encoder and heads into core)");
+  sub->add_option("--distill-from", opts->distill_from,
+                  "Distillation teacher: an early checkpoint (DiscoNet); the fused features "
+                  "regress its features on the holistic cloud");
+  sub->add_option("--distill-weight", opts->distill_weight,
+                  "Weight of the distillation term (default: train.distill_weight, 1)")
+      ->check(CLI::Range(0.0, 1e6));
+  sub->add_flag("--no-augment", opts->no_augment,
+                "No flip / rotation / scaling of training samples (train.augment: false)");
   sub->add_flag("--resume", opts->resume, "Continue from OUT.train/last.pt");
   sub->add_flag("--quiet", opts->quiet, "No progress line");
   add_model_options(*sub, opts->model, true);

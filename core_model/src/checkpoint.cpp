@@ -97,8 +97,10 @@ std::string load_checkpoint(CoreModel::Impl& m, const std::string& path) {
 namespace {
 
 // Copies, module by module, every parameter and buffer of `module` that the archive
-// holds under the same name with the same shape; returns how many were copied.
-std::size_t copy_matching(torch::nn::Module& module, torch::serialize::InputArchive& archive) {
+// holds under the same name with the same shape; returns how many were copied and
+// appends the dotted names of the copied parameters to `names` (when given).
+std::size_t copy_matching(torch::nn::Module& module, torch::serialize::InputArchive& archive,
+                          const std::string& prefix, std::vector<std::string>* names) {
   std::size_t copied = 0;
   torch::NoGradGuard no_grad;
   const auto copy_one = [&](const std::string& name, torch::Tensor& dst, bool is_buffer) {
@@ -106,20 +108,23 @@ std::size_t copy_matching(torch::nn::Module& module, torch::serialize::InputArch
     if (archive.try_read(name, src, is_buffer) && src.sizes() == dst.sizes()) {
       dst.copy_(src);
       ++copied;
+      if (names && !is_buffer) names->push_back(prefix + name);
     }
   };
   for (auto& p : module.named_parameters(false)) copy_one(p.key(), p.value(), false);
   for (auto& b : module.named_buffers(false)) copy_one(b.key(), b.value(), true);
   for (auto& child : module.named_children()) {
     torch::serialize::InputArchive sub;
-    if (archive.try_read(child.key(), sub)) copied += copy_matching(*child.value(), sub);
+    if (archive.try_read(child.key(), sub))
+      copied += copy_matching(*child.value(), sub, prefix + child.key() + ".", names);
   }
   return copied;
 }
 
 }  // namespace
 
-std::size_t init_from_checkpoint(CoreModel::Impl& m, const std::string& path) {
+std::size_t init_from_checkpoint(CoreModel::Impl& m, const std::string& path,
+                                 std::vector<std::string>* copied_parameters) {
   torch::serialize::InputArchive archive;
   const nlohmann::json meta = read_meta(path, archive);
   // The grid and the shapes of the shared modules (encoder, heads) must agree: they decide
@@ -136,7 +141,16 @@ std::size_t init_from_checkpoint(CoreModel::Impl& m, const std::string& path) {
                             (have == meta["shape"].end() ? "absent" : have->dump()) + ", config " +
                             it.value().dump() + ")");
   }
-  return copy_matching(*m.net, archive);
+  return copy_matching(*m.net, archive, "", copied_parameters);
+}
+
+std::string checkpoint_method(const std::string& path) {
+  torch::serialize::InputArchive archive;
+  const nlohmann::json meta = read_meta(path, archive);
+  const auto method = meta["shape"].find("method");
+  if (method == meta["shape"].end() || !method->is_string())
+    throw Error(path, "corrupt checkpoint metadata: no method");
+  return method->get<std::string>();
 }
 
 std::size_t CoreModel::init_from(const std::string& path) {

@@ -110,13 +110,25 @@ CoreConfig load_core_config(YamlReader& r) {
     YamlReader t = r.child("train");
     auto& x = c.train;
     t.get("learning_rate", x.learning_rate, 1e-8, 1.0);
+    t.get("weight_decay", x.weight_decay, 0.0, 1.0);
+    t.get("warm_lr_scale", x.warm_lr_scale, 0.0, 1.0);
+    t.get("warmup_steps", x.warmup_steps, 0, 100000000);
+    t.get("min_lr_ratio", x.min_lr_ratio, 0.0, 1.0);
     t.get("recon_weight", x.recon_weight, 0.0, 1e3);
     t.get("epochs", x.epochs, 1, 100000);
     t.get("patience", x.patience, 1, 100000);
     t.get("seed", x.seed);
     t.get("out_dir", x.out_dir);
     t.get("resume_from", x.resume_from);
+    t.get("init_from", x.init_from);
     t.get("progress", x.progress);
+    t.get("augment", x.augment);
+    t.get("aug_rotation_deg", x.aug_rotation_deg, 0.0, 180.0);
+    t.get("aug_scale_min", x.aug_scale_min, 0.5, 2.0);
+    t.get("aug_scale_max", x.aug_scale_max, 0.5, 2.0);
+    t.get("distill_from", x.distill_from);
+    t.get("distill_weight", x.distill_weight, 0.0, 1e6);
+    t.get("distill_occupied_only", x.distill_occupied_only);
     t.finish();
   }
   r.finish();
@@ -149,6 +161,16 @@ void validate(const CoreConfig& c, const std::string& where) {
   need(c.net.collab_kernel % 2 == 1, where + ": network.collab_kernel", "must be odd");
   need(c.detection.neg_iou <= c.detection.pos_iou, where + ": detection.neg_iou",
        "must not exceed pos_iou");
+  const TrainConfig& t = c.train;
+  need(t.aug_scale_min <= t.aug_scale_max, where + ": train.aug_scale_min",
+       "must not exceed aug_scale_max");
+  need(t.learning_rate > 0 && t.weight_decay >= 0 && t.warm_lr_scale >= 0 && t.warm_lr_scale <= 1 &&
+           t.min_lr_ratio >= 0 && t.min_lr_ratio <= 1 && t.warmup_steps >= 0,
+       where + ": train", "learning rate, decay, warm_lr_scale or min_lr_ratio out of range");
+  need(t.resume_from.empty() || t.init_from.empty(), where + ": train.init_from",
+       "cannot be combined with resume_from (the resumed run has its own warm start)");
+  need(t.distill_from.empty() || c.method != Method::kEarly, where + ": train.distill_from",
+       "the student is the early model itself: distil a fusion method (core, fcooper, ...)");
 }
 
 std::string shape_json(const CoreConfig& c) {
@@ -197,6 +219,11 @@ std::string config_json(const CoreConfig& c) {
   j["nms_iou"] = d.nms_iou;
   j["learning_rate"] = c.train.learning_rate;
   j["recon_weight"] = c.train.recon_weight;
+  j["weight_decay"] = c.train.weight_decay;
+  j["warm_lr_scale"] = c.train.warm_lr_scale;
+  j["schedule"] = {c.train.warmup_steps, c.train.min_lr_ratio};
+  j["augment"] = c.train.augment;
+  if (!c.train.distill_from.empty()) j["distill"] = {c.train.distill_from, c.train.distill_weight};
   j["seed"] = c.seed;
   return j.dump();
 }

@@ -79,6 +79,7 @@ LossTerms forward_loss(CoreModel::Impl& m, const PreparedSample& s, double recon
   const Heads h = m.heads(fused, c.uses_recon());
 
   LossTerms l;
+  l.fused = fused;
   const torch::Tensor logits = h.cls.flatten();
   l.cls = focal_loss(logits, s.cls_target, c.detection.focal_alpha, c.detection.focal_gamma,
                      s.positives);

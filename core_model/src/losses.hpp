@@ -23,6 +23,7 @@ PreparedSample prepare_sample(const CoreModel::Impl& m, const TrainingSample& s)
 
 struct LossTerms {
   torch::Tensor total, cls, reg, seg, recon;  // scalars (seg/recon zero when absent)
+  torch::Tensor fused;  // [1,C,h,w] fused ego features (the distillation student)
 };
 
 // Focal loss (sum over non-ignored anchors / max(1, positives)).

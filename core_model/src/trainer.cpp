@@ -3,61 +3,58 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
-#include <fstream>
-#include <nlohmann/json.hpp>
+#include <memory>
 #include <numeric>
 #include <random>
+#include <set>
 #include <sstream>
 
+#include "augment.hpp"
 #include "checkpoint.hpp"
 #include "coopsim/common/error.hpp"
 #include "coopsim/common/progress.hpp"
+#include "distill.hpp"
 #include "losses.hpp"
+#include "train_history.hpp"
+#include "train_schedule.hpp"
 
 namespace coopsim::core_model {
 
 namespace {
 
-std::string history_json(const TrainResult& r) {
-  nlohmann::json j;
-  j["best_epoch"] = r.best_epoch;
-  j["best_val_loss"] = r.best_val_loss;
-  j["history"] = nlohmann::json::array();
-  for (const EpochRecord& e : r.history)
-    j["history"].push_back({e.epoch, e.train_loss, e.val_loss, e.train_cls, e.train_reg,
-                            e.train_seg, e.train_recon, e.samples_per_s});
-  return j.dump();
+// Sums of one epoch's loss terms, each as weighted in the loss.
+struct TermSums {
+  double total = 0, cls = 0, reg = 0, seg = 0, recon = 0, distill = 0;
+  double recon_raw = 0, distill_raw = 0;
+};
+
+void finish_record(EpochRecord& rec, const TermSums& t, double n) {
+  rec.train_loss = t.total / n;
+  rec.train_cls = t.cls / n, rec.train_reg = t.reg / n, rec.train_seg = t.seg / n;
+  rec.train_recon = t.recon_raw / n, rec.train_distill = t.distill_raw / n;
+  const double sum = std::max(1e-30, t.cls + t.reg + t.seg + t.recon + t.distill);
+  rec.share_cls = t.cls / sum, rec.share_reg = t.reg / sum, rec.share_seg = t.seg / sum;
+  rec.share_recon = t.recon / sum, rec.share_distill = t.distill / sum;
 }
 
-TrainResult history_from_json(const std::string& text) {
-  const nlohmann::json j = nlohmann::json::parse(text);
-  TrainResult r;
-  r.best_epoch = j.at("best_epoch").get<int>();
-  r.best_val_loss = j.at("best_val_loss").get<double>();
-  for (const auto& e : j.at("history")) {
-    EpochRecord x;
-    x.epoch = e[0];
-    x.train_loss = e[1];
-    x.val_loss = e[2];
-    x.train_cls = e[3];
-    x.train_reg = e[4];
-    x.train_seg = e[5];
-    x.train_recon = e[6];
-    x.samples_per_s = e[7];
-    r.history.push_back(x);
+// The state a run starts from: fresh (with init_from's warm group) or a last.pt.
+TrainState start_state(CoreModel::Impl& m, const TrainConfig& cfg, std::size_t& init_tensors) {
+  TrainState st;
+  st.result.best_val_loss = INFINITY;
+  if (!cfg.resume_from.empty()) {
+    if (!cfg.init_from.empty())
+      throw Error("train", "init_from cannot be combined with resume_from");
+    st = state_from_json(load_checkpoint(m, cfg.resume_from));
+    if (!st.adamw)
+      throw Error(cfg.resume_from,
+                  "written by the Adam trainer (no step counter or AdamW "
+                  "state): start a new run, e.g. --init-from this file");
+  } else if (!cfg.init_from.empty()) {
+    init_tensors = init_from_checkpoint(m, cfg.init_from, &st.warm_parameters);
   }
-  return r;
-}
-
-void write_csv(const std::string& path, const std::vector<EpochRecord>& h) {
-  std::ofstream f(path);
-  if (!f) throw Error(path, "cannot write loss curve");
-  f << "epoch,train_loss,val_loss,train_cls,train_reg,train_seg,train_recon,samples_per_s\n";
-  for (const EpochRecord& e : h)
-    f << e.epoch << ',' << e.train_loss << ',' << e.val_loss << ',' << e.train_cls << ','
-      << e.train_reg << ',' << e.train_seg << ',' << e.train_recon << ',' << e.samples_per_s
-      << '\n';
+  return st;
 }
 
 }  // namespace
@@ -81,24 +78,29 @@ TrainResult train(CoreModel& model, const SampleSource& train_set, const SampleS
   if (ec) throw Error(cfg.out_dir, "cannot create output directory: " + ec.message());
   const std::string last = cfg.out_dir + "/last.pt", best = cfg.out_dir + "/best.pt";
 
+  // Before the seed: the teacher's construction seeds torch itself.
+  std::unique_ptr<Distiller> teacher;
+  if (!cfg.distill_from.empty())
+    teacher = std::make_unique<Distiller>(m.config, cfg.distill_from, cfg.distill_occupied_only);
   torch::manual_seed(cfg.seed);
-  torch::optim::Adam adam(m.net->parameters(), torch::optim::AdamOptions(cfg.learning_rate));
-  TrainResult result;
-  result.best_val_loss = INFINITY;
-  if (!cfg.resume_from.empty()) {
-    result = history_from_json(load_checkpoint(m, cfg.resume_from));
-    const std::string optim = cfg.resume_from + ".optim";
-    if (!std::filesystem::exists(optim)) throw Error(optim, "optimizer state for resume not found");
-    try {
-      torch::load(adam, optim);
-    } catch (const c10::Error& e) {
-      throw Error(optim, std::string("cannot read optimizer state: ") + e.what_without_backtrace());
-    }
-  }
+  std::size_t init_tensors = 0;
+  TrainState st = start_state(m, cfg, init_tensors);
+  TrainOptimizer optim(m.net, {st.warm_parameters.begin(), st.warm_parameters.end()}, cfg);
+  if (!cfg.resume_from.empty()) optim.load(cfg.resume_from + ".optim");
+  TrainResult& result = st.result;
   result.best_checkpoint = best;
+  result.init_tensors = init_tensors;
+  result.warm_parameters = optim.warm_count();
+  if (!cfg.init_from.empty()) {
+    std::printf("init from %s: %zu tensors copied, %zu parameters at lr x %g\n",
+                cfg.init_from.c_str(), init_tensors, result.warm_parameters, cfg.warm_lr_scale);
+    std::fflush(stdout);
+  }
   int since_best = 0;
   for (const EpochRecord& e : result.history) since_best = e.epoch - result.best_epoch;
   const int first_epoch = static_cast<int>(result.history.size()) + 1;
+  const std::int64_t total_steps =
+      static_cast<std::int64_t>(cfg.epochs) * static_cast<std::int64_t>(train_set.size());
 
   std::vector<size_t> order(train_set.size());
   for (int epoch = first_epoch; epoch <= cfg.epochs; ++epoch) {
@@ -110,29 +112,44 @@ TrainResult train(CoreModel& model, const SampleSource& train_set, const SampleS
     m.net->train();
     EpochRecord rec;
     rec.epoch = epoch;
+    TermSums sums;
     ProgressLine progress("epoch " + std::to_string(epoch) + "/" + std::to_string(cfg.epochs),
                           order.size(), "samples", cfg.progress ? 1.0 : 1e9);
     const auto t0 = std::chrono::steady_clock::now();
     for (size_t k = 0; k < order.size(); ++k) {
-      const PreparedSample s = prepare_sample(m, train_set.sample(order[k]));
-      const LossTerms l = forward_loss(m, s, cfg.recon_weight);
-      if (!std::isfinite(l.total.item<double>()))
+      TrainingSample sample = train_set.sample(order[k]);
+      augment_sample(sample, draw_augmentation(cfg, epoch, order[k]), m.config.bev.grid);
+      const LossTerms l = forward_loss(m, prepare_sample(m, sample), cfg.recon_weight);
+      torch::Tensor total = l.total;
+      if (teacher) {
+        const torch::Tensor kd = distill_loss(l.fused, teacher->target(sample));
+        total = total + cfg.distill_weight * kd;
+        sums.distill_raw += kd.item<double>();
+        sums.distill += cfg.distill_weight * kd.item<double>();
+      }
+      const double loss = total.item<double>();
+      if (!std::isfinite(loss))
         throw Error("train: epoch " + std::to_string(epoch), "loss is not finite");
-      adam.zero_grad();
-      l.total.backward();
-      adam.step();
-      rec.train_loss += l.total.item<double>();
-      rec.train_cls += l.cls.item<double>();
-      rec.train_reg += l.reg.item<double>();
-      rec.train_seg += l.seg.item<double>();
-      rec.train_recon += l.recon.item<double>();
-      std::ostringstream extra;
-      extra << "loss " << rec.train_loss / (k + 1);
-      if (cfg.progress) progress.update(k + 1, extra.str());
+      rec.lr = optim.set_step(st.step, total_steps);
+      optim.zero_grad();
+      total.backward();
+      optim.step();
+      ++st.step;
+      sums.total += loss;
+      sums.cls += l.cls.item<double>();
+      sums.reg += l.reg.item<double>();
+      sums.seg += l.seg.item<double>();
+      sums.recon_raw += l.recon.item<double>();
+      sums.recon += cfg.recon_weight * l.recon.item<double>();
+      if (cfg.progress) {
+        std::ostringstream extra;
+        extra << "loss " << sums.total / (k + 1) << " lr " << rec.lr;
+        progress.update(k + 1, extra.str());
+      }
     }
     const double n = static_cast<double>(order.size());
-    rec.train_loss /= n, rec.train_cls /= n, rec.train_reg /= n, rec.train_seg /= n,
-        rec.train_recon /= n;
+    finish_record(rec, sums, n);
+    rec.steps = st.step;
     rec.samples_per_s =
         n / std::max(1e-9,
                      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
@@ -140,7 +157,7 @@ TrainResult train(CoreModel& model, const SampleSource& train_set, const SampleS
         val_set.size() ? evaluate_loss(model, val_set, cfg.recon_weight) : rec.train_loss;
     if (cfg.progress) {
       std::ostringstream extra;
-      extra << "loss " << rec.train_loss << " val " << rec.val_loss;
+      extra << "loss " << rec.train_loss << " val " << rec.val_loss << " lr " << rec.lr;
       progress.finish(extra.str());
     }
     result.history.push_back(rec);
@@ -148,13 +165,14 @@ TrainResult train(CoreModel& model, const SampleSource& train_set, const SampleS
       result.best_val_loss = rec.val_loss;
       result.best_epoch = epoch;
       since_best = 0;
-      save_checkpoint(m, best, history_json(result));
+      save_checkpoint(m, best, state_json(st));
     } else {
       ++since_best;
     }
-    save_checkpoint(m, last, history_json(result));
-    torch::save(adam, last + ".optim");
-    write_csv(cfg.out_dir + "/loss.csv", result.history);
+    // The optimizer first: a last.pt never refers to a step its .optim has not reached.
+    optim.save(last + ".optim");
+    save_checkpoint(m, last, state_json(st));
+    write_loss_csv(cfg.out_dir + "/loss.csv", result.history);
     write_loss_png(cfg.out_dir + "/loss.png", result.history);
     if (since_best >= cfg.patience) {
       result.stopped_early = true;

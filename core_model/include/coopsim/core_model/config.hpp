@@ -77,14 +77,38 @@ constexpr std::uint8_t kSegRoad = seg_label(SegClass::kRoad);
 constexpr std::uint8_t kSegLane = seg_label(SegClass::kLane);
 
 struct TrainConfig {
-  double learning_rate = 0.002;  // Adam
-  double recon_weight = 1.0;     // lambda
+  // AdamW, one sample per step; lr(step) = learning_rate x group scale x schedule, the
+  // schedule a linear warm-up over warmup_steps then a cosine to min_lr_ratio over
+  // epochs x samples per epoch.
+  double learning_rate = 0.002;
+  double weight_decay = 1e-4;  // decoupled (AdamW); not on BN weights and biases
+  // Parameters copied by init_from (the warm encoder and heads) learn at this fraction
+  // of learning_rate, so the new fusion modules adapt before they disturb them.
+  double warm_lr_scale = 0.1;
+  int warmup_steps = 300;
+  double min_lr_ratio = 0.01;
+  // lambda of L_REC. 1.0 (the paper's) left recon ~1% of core's loss on real data; see
+  // the measurement in weights/README.md ("Training protocol").
+  double recon_weight = 1.0;
   int epochs = 20;
   int patience = 3;  // early stopping on validation loss
   std::uint64_t seed = 42;
   std::string out_dir = "train_out";  // loss.csv, loss.png, checkpoints
   std::string resume_from;            // checkpoint path or empty
+  std::string init_from;              // warm start: another method's checkpoint, or empty
   bool progress = true;
+  // Augmentation of training samples (never of validation): flip about x with
+  // probability 0.5, rotation uniform in +-aug_rotation_deg, scale uniform in
+  // [aug_scale_min, aug_scale_max], the same similarity for every agent of a sample.
+  bool augment = true;
+  double aug_rotation_deg = 45.0;
+  double aug_scale_min = 0.95, aug_scale_max = 1.05;
+  // Distillation (DiscoNet): an `early` checkpoint whose encoder features on the
+  // holistic cloud the student's fused features regress (MSE x distill_weight); with
+  // distill_occupied_only, the mean is over the cells with a holistic point only.
+  std::string distill_from;
+  double distill_weight = 1.0;
+  bool distill_occupied_only = false;
 };
 
 struct CoreConfig {
