@@ -40,6 +40,8 @@ void add_gen_data_command(CLI::App& app) {
       ->check(CLI::Range(1, jobs::GenDataConfig::Limits::kMaxEvery))
       ->capture_default_str();
   sub->add_option("--seed", c->seed, "SUMO and lidar noise seed (default: the manifest's)");
+  sub->add_option("--split", c->split_override,
+                  "write every step of the manifest's splits to this split (held-out seeds)");
   add_sumo_options(sub, c->sumo);
   sub->add_option("--cav-rate", c->cav_rate,
                   "CAV penetration rate in (0, 1], overrides the manifest's CAV list");

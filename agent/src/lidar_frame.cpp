@@ -58,9 +58,12 @@ LidarFrame LidarFrameCaster::cast(const sim_bridge::WorldState& world,
   caster_.cast(scene_, requests, frame.clouds);
   frame.raycast_s = seconds_since(t0);
 
-  for (const auto& cloud : frame.clouds) {
-    for (const std::int32_t inst : cloud.instance) {
-      if (inst != kNoInstance) ++frame.visible_points[inst];
+  frame.sensor_visible_points.resize(frame.clouds.size());
+  for (std::size_t k = 0; k < frame.clouds.size(); ++k) {
+    for (const std::int32_t inst : frame.clouds[k].instance) {
+      if (inst == kNoInstance) continue;
+      ++frame.visible_points[inst];
+      ++frame.sensor_visible_points[k][inst];
     }
   }
   return frame;

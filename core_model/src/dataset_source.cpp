@@ -11,6 +11,7 @@
 #include "coopsim/dataset/dataset_reader.hpp"
 #include "coopsim/dataset/layout.hpp"
 #include "coopsim/dataset/pcd_io.hpp"
+#include "coopsim/dataset/scene_ground_truth.hpp"
 
 namespace coopsim::core_model {
 
@@ -113,32 +114,14 @@ TrainingSample DatasetSampleSource::sample(std::size_t index) const {
     s.partner_poses.push_back(other_poses[k]);
   }
 
-  // GT: the union rule of the scorer (server/eval_runner.cpp), restricted to the BEV
-  // grid, over every other CAV of the frame, or with gt_partners_only over the ego's
-  // partners alone: a vehicle only a CAV out of range saw is then not a target, since
-  // no input of the sample shows it (the scorer's rule; OpenCOOD drops such CAVs too).
-  std::map<std::int64_t, std::pair<BevBox, bool>> by_id;
-  auto add = [&](const dataset::FrameRecord& r) {
-    for (const auto& o : r.objects) {
-      if (o.id == ego.cav_id) continue;
-      auto found = by_id.find(o.id);
-      if (found == by_id.end())
-        by_id[o.id] = {dataset::to_ego_box(o, s.ego_pose), o.visible()};
-      else
-        found->second.second = found->second.second || o.visible();
-    }
-  };
-  add(ego);
-  if (config_.gt_partners_only) {
-    for (const std::size_t k : partners) add(others[k]);
-  } else {
-    for (const auto& r : others) add(r);
-  }
-  for (const auto& [id, box_visible] : by_id) {
+  // GT: the scene rule (dataset/scene_ground_truth.hpp, the scorer's): vehicles the
+  // ego's or a used partner's lidar hit, restricted to the BEV grid.
+  std::vector<const dataset::FrameRecord*> used;
+  for (const std::size_t k : partners) used.push_back(&others[k]);
+  for (const dataset::SceneTarget& t : dataset::scene_ground_truth(ego, used)) {
     int row = 0, col = 0;
-    if (box_visible.second &&
-        bev_grid_.cell_of(box_visible.first.x_m, box_visible.first.y_m, row, col))
-      s.gt_boxes.push_back(box_visible.first);
+    if (t.visible && bev_grid_.cell_of(t.box.x_m, t.box.y_m, row, col))
+      s.gt_boxes.push_back(t.box);
   }
 
   bool has_masks = true;

@@ -20,6 +20,7 @@ void write_protocol(const std::string& path, const ScenarioProtocol& p) {
   e << YAML::Key << "sumo_config" << YAML::Value << p.sumo_config;
   e << YAML::Key << "seed" << YAML::Value << p.seed;
   e << YAML::Key << "step_s" << YAML::Value << p.step_s;
+  e << YAML::Key << "visibility" << YAML::Value << p.visibility;
   // Lidar keys as OPV2V's data_protocol names them, units in the comment of FRAMES.md.
   e << YAML::Key << "lidar" << YAML::Value << YAML::BeginMap;
   e << YAML::Key << "channels" << YAML::Value << p.lidar.channels;
@@ -47,6 +48,11 @@ ScenarioProtocol read_protocol(const std::string& path) {
   r.get("sumo_config", p.sumo_config);
   r.get("seed", p.seed);
   r.get("step_s", p.step_s, 1e-4, 10.0);
+  p.visibility = ScenarioProtocol::kVisibilityAnyCav;  // files written before the key
+  r.get("visibility", p.visibility);
+  if (p.visibility != ScenarioProtocol::kVisibilityOwnLidar &&
+      p.visibility != ScenarioProtocol::kVisibilityAnyCav)
+    throw Error(path + ": visibility", "'" + p.visibility + "' is not own_lidar or any_cav");
   YamlReader l = r.child("lidar");
   l.get("channels", p.lidar.channels, 1, 1024);
   l.get("range", p.lidar.range_m, 1.0, 1000.0);

@@ -45,6 +45,11 @@ void GenDataConfig::validate() const {
   parse_vehicle_shape(vehicle_shape, "--vehicle-shape");
   if (cav_rate && !(*cav_rate > 0.0 && *cav_rate <= 1.0))
     throw UsageError("--cav-rate", "must be in (0, 1]");
+  const bool split_ok = split_override.size() <= 32 &&
+                        split_override.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_") ==
+                            std::string::npos;
+  if (!split_ok)
+    throw UsageError("--split", "'" + split_override + "' is not a split name ([a-z0-9_]+)");
 }
 
 std::string gen_config_json(const GenDataConfig& c, std::uint64_t seed,
@@ -53,6 +58,7 @@ std::string gen_config_json(const GenDataConfig& c, std::uint64_t seed,
   const nlohmann::json j = {
       {"scenario", c.scenario_path},
       {"every_steps", c.every_steps},
+      {"split", c.split_override.empty() ? std::string("manifest") : c.split_override},
       {"max_frames", c.max_frames},
       {"seed", seed},
       {"gt_range_m", c.gt_range_m},
@@ -123,7 +129,8 @@ GenDataStats generate_dataset(const GenDataConfig& config) {
     ++st.steps;
     caster.observe(world);
     if (world.step % config.every_steps != 0) continue;
-    const std::string split = manifest.split_of(static_cast<int>(world.step));
+    std::string split = manifest.split_of(static_cast<int>(world.step));
+    if (!split.empty() && !config.split_override.empty()) split = config.split_override;
     const std::vector<int> cavs = LidarFrameCaster::cav_indices(world);
     if (split.empty() || cavs.empty()) continue;
     ++st.sampled_frames;

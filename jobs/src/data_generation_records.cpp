@@ -33,7 +33,7 @@ dataset::FrameRecord make_frame_record(const sim_bridge::WorldState& world, Lida
     o.sumo_id = v.id;
     o.box = v.box;
     o.speed_mps = v.speed_mps;
-    o.visible_points = frame.visible(static_cast<std::int32_t>(o.id));
+    o.visible_points = frame.visible_to(k, static_cast<std::int32_t>(o.id));  // this CAV's lidar
     r.objects.push_back(std::move(o));
   }
   r.cloud = std::move(frame.clouds[k]);

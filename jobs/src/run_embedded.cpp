@@ -35,6 +35,7 @@
 #include "coopsim/raycast/lidar_caster.hpp"
 #include "coopsim/raycast/lidar_scene.hpp"
 #include "coopsim/server/comm_stats.hpp"
+#include "coopsim/server/ground_truth.hpp"
 #include "coopsim/sim_bridge/scenario_manifest.hpp"
 #include "coopsim/sim_bridge/sim_bridge.hpp"
 #include "run_bev_frame.hpp"
@@ -225,9 +226,11 @@ class EmbeddedRun {
 
   void score(StepState& st) {
     const sim_bridge::WorldState& w = *st.world;
-    const std::set<std::string>& visible = st.host.visible;
+    std::map<std::string, const std::vector<std::string>*> seen;  // each CAV's own hits
+    for (const auto& [agent_id, pm] : st.perceptions) seen[agent_id] = &pm.visible_ids;
     for (const auto& [agent_id, pm] : st.perceptions) {
       const size_t i = st.slot.at(pm.agent);
+      const std::set<std::string> visible = server::scene_visible_ids(pm.agent, pm.partners_used, seen);
       const AgentStepResult* r = i < st.host.results.size() ? &st.host.results[i] : nullptr;
       json line = scorer_.add(pm, st.sensor_poses[i], w, visible,
                               live_.on() ? &st.seg_counts[pm.agent] : nullptr);
@@ -246,7 +249,7 @@ class EmbeddedRun {
         boxes.push_back({b.x_m, b.y_m, b.z_m, b.l_m, b.w_m, b.h_m, b.yaw_rad, b.score});
       line["boxes"] = boxes;
       perception_log_.write(line);
-      if (i == 0 && png_steps_.count(done_ + 1)) write_picture(st, pm, i);
+      if (i == 0 && png_steps_.count(done_ + 1)) write_picture(st, pm, i, visible);
     }
     scorer_.add_safety(w, setup_.manifest.step_length_s, cfg_.planner.corridor_half_width_m);
     if (live_.on()) {
@@ -256,15 +259,16 @@ class EmbeddedRun {
       extras.collisions = static_cast<int>(w.collisions.size());
       extras.loss_p = setup_.ctx.connectivity.loss.p;
       extras.latency_steps = static_cast<int>(setup_.ctx.connectivity.latency_steps);
-      live_.add_step(st.world_msg, st.perceptions, visible, st.seg_counts, extras);
+      live_.add_step(st.world_msg, st.perceptions, st.seg_counts, extras);
     }
   }
 
-  void write_picture(const StepState& st, const comm::PerceptionMsg& pm, size_t i) {
+  void write_picture(const StepState& st, const comm::PerceptionMsg& pm, size_t i,
+                     const std::set<std::string>& visible) {
     const BevPicture pic = bev_picture_of(
         pm, BevFrameSource{&st.slot, &st.host.clouds, &st.sensor_poses, &setup_.world}, setup_.ctx,
         setup_.manifest.step_length_s,
-        ground_truth(*st.world, pm.agent, st.sensor_poses[i], st.host.visible));
+        ground_truth(*st.world, pm.agent, st.sensor_poses[i], visible));
     write_bev_png(
         (out_ / ("bev_" + std::to_string(st.world->step) + "_" + pm.agent + ".png")).string(), pic);
   }

@@ -47,13 +47,12 @@ RunLive::~RunLive() {
 
 void RunLive::add_step(const comm::WorldMsg& world,
                        const std::map<std::string, comm::PerceptionMsg>& perceptions,
-                       const std::set<std::string>& visible,
                        const std::map<std::string, server::SegCounts>& seg,
                        const LiveStepExtras& extras) {
   if (!on() || run_id_ < 0) return;
   std::vector<comm::PerceptionMsg> got;
   for (const auto& [agent, pm] : perceptions) got.push_back(pm);
-  server::StepRecord r = server::assemble_step(world, got, &visible);
+  server::StepRecord r = server::assemble_step(world, got);
   r.step_s = extras.step_s;
   r.wall_time_s = extras.wall_time_s;
   r.safety.collisions = extras.collisions;

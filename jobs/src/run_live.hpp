@@ -34,7 +34,6 @@ class RunLive {
 
   void add_step(const comm::WorldMsg& world,
                 const std::map<std::string, comm::PerceptionMsg>& perceptions,
-                const std::set<std::string>& visible,
                 const std::map<std::string, server::SegCounts>& seg, const LiveStepExtras& extras);
   void finish(const std::string& status);  // exact rows, status; stops HTTP
 

@@ -10,7 +10,7 @@ cavs: {mode: ids, ids: [cav0, cav1, cav2, cav3, cav4]}
 lidar: {preset: hdl64}
 connectivity:
   range_m: 70
-  max_partners: 7
+  max_partners: 4
   loss: {model: bernoulli, p: 0.0}
   latency_steps: 0
   budget_bytes_per_step: 0

@@ -11,7 +11,7 @@ cavs: {mode: ids, ids: [cav0, cav1, cav2, cav3, cav4]}
 lidar: {preset: hdl64}
 connectivity:
   range_m: 70
-  max_partners: 7
+  max_partners: 4
   loss: {model: gilbert_elliott, p_good_to_bad: 0.05, p_bad_to_good: 0.3, loss_good: 0.01, loss_bad: 0.6}
   latency_steps: 2
   budget_bytes_per_step: 200000

@@ -45,13 +45,9 @@ BevBox box_of(const comm::WireBox& w) {
 }  // namespace
 
 StepRecord assemble_step(const comm::WorldMsg& world,
-                         const std::vector<comm::PerceptionMsg>& perceptions,
-                         const std::set<std::string>* visible) {
-  std::set<std::string> hit;
-  if (!visible) {
-    for (const auto& p : perceptions) hit.insert(p.visible_ids.begin(), p.visible_ids.end());
-    visible = &hit;
-  }
+                         const std::vector<comm::PerceptionMsg>& perceptions) {
+  std::map<std::string, const std::vector<std::string>*> seen;
+  for (const auto& p : perceptions) seen[p.agent] = &p.visible_ids;
   std::map<std::string, const comm::VehicleState*> by_id;
   for (const auto& v : world.vehicles) by_id[v.id] = &v;
   std::map<std::string, const comm::PerceptionMsg*> by_agent;  // agent-id order
@@ -66,7 +62,8 @@ StepRecord assemble_step(const comm::WorldMsg& world,
     CavStep c;
     c.cav_id = agent;
     c.pose = pose_of(by_id.at(agent)->pose);
-    c.gt = step_ground_truth(vehicles, agent, pose_of(p->sensor_pose), *visible);
+    c.gt = step_ground_truth(vehicles, agent, pose_of(p->sensor_pose),
+                             scene_visible_ids(agent, p->partners_used, seen));
     for (const auto& b : p->boxes) c.boxes.push_back(box_of(b));
     c.partners_used = p->partners_used;
     c.condition.partners_heard = static_cast<int>(p->partners_used.size());

@@ -14,4 +14,17 @@ std::vector<GtBox> step_ground_truth(const std::vector<GtVehicle>& vehicles,
   return out;
 }
 
+std::set<std::string> scene_visible_ids(
+    const std::string& ego, const std::vector<std::string>& partners_used,
+    const std::map<std::string, const std::vector<std::string>*>& seen_by_agent) {
+  std::set<std::string> out;
+  auto add = [&](const std::string& agent) {
+    const auto it = seen_by_agent.find(agent);
+    if (it != seen_by_agent.end() && it->second) out.insert(it->second->begin(), it->second->end());
+  };
+  add(ego);
+  for (const std::string& p : partners_used) add(p);
+  return out;
+}
+
 }  // namespace coopsim::server

@@ -139,7 +139,7 @@ void write_manifest(const std::string& path, const ManifestText& m) {
   s += "lidar: {preset: hdl64}\n";
   s += "connectivity:\n"
        "  range_m: 70\n"
-       "  max_partners: 7\n"
+       "  max_partners: 4\n"
        "  loss: {model: bernoulli, p: 0.0}\n"
        "  latency_steps: 0\n"
        "  budget_bytes_per_step: 0\n"

@@ -78,11 +78,11 @@ TEST_F(GenDataLayout, FramesLoadWithMasksGroundTruthAndNoEgoPoints) {
     const auto cavs = reader.cavs(split, "urban_grid");
     for (const int frame : reader.frames(split, "urban_grid", cavs.front())) {
       std::map<std::int64_t, dataset::FrameRecord> recs;
-      std::map<std::int32_t, std::int64_t> hits;  // all CAVs' points per instance
+      std::map<std::int64_t, std::map<std::int32_t, std::int64_t>> hits;  // own points
       for (const auto cav : cavs) {
         recs[cav] = reader.load_frame(split, "urban_grid", cav, frame);
         for (auto inst : recs[cav].cloud.instance) {
-          if (inst != kNoInstance) ++hits[inst];
+          if (inst != kNoInstance) ++hits[cav][inst];
         }
         const auto masks = reader.load_masks(split, "urban_grid", cav, frame);
         for (const Image* m : {&masks.road, &masks.lane, &masks.vehicle}) {
@@ -98,9 +98,9 @@ TEST_F(GenDataLayout, FramesLoadWithMasksGroundTruthAndNoEgoPoints) {
           EXPECT_NE(o.id, cav) << "the ego is listed as a vehicle";
           EXPECT_LE(std::hypot(o.box.pose.x_m - r.ego_pose.x_m, o.box.pose.y_m - r.ego_pose.y_m),
                     120.0);
-          // visible_points is exactly the count of all CAVs' points on it.
-          const auto it = hits.find(static_cast<std::int32_t>(o.id));
-          EXPECT_EQ(o.visible_points, it == hits.end() ? 0 : it->second) << o.sumo_id;
+          // visible_points is exactly the count of this CAV's own points on it.
+          const auto it = hits[cav].find(static_cast<std::int32_t>(o.id));
+          EXPECT_EQ(o.visible_points, it == hits[cav].end() ? 0 : it->second) << o.sumo_id;
           // A vehicle right in front (same lane, 4..15 m) is seen.
           const Vec2 e = world_to_ego(r.ego_pose, o.box.pose.x_m, o.box.pose.y_m);
           if (e.x > 4.0 && e.x < 15.0 && std::abs(e.y) < 1.0) {

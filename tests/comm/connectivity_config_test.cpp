@@ -27,7 +27,7 @@ std::string error_of(const std::string& text) {
 TEST(ConnectivityConfig, DefaultsAreOpv2v) {
   const auto c = parse("");
   EXPECT_EQ(c.range_m, 70.0);
-  EXPECT_EQ(c.max_partners, 7u);
+  EXPECT_EQ(c.max_partners, 4u);
   EXPECT_EQ(c.loss.model, LossModel::none);
   EXPECT_EQ(c.latency_steps, 0u);
   EXPECT_EQ(c.budget_bytes_per_step, 0u);

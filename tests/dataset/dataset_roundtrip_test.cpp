@@ -88,8 +88,8 @@ TEST(DatasetRoundTrip, SyntheticGroundTruthHasTheDocumentedValues) {
   for (const auto& o : ego.objects) by_id[o.id] = &o;
   EXPECT_EQ(by_id.at(900)->visible_points, 0);  // no lidar point: invisible
   EXPECT_FALSE(by_id.at(900)->visible());
-  EXPECT_EQ(by_id.at(100)->visible_points, 24);  // 12 roof points from each of 2 CAVs
-  EXPECT_EQ(by_id.at(1)->visible_points, 12);    // CAV 1 is seen by CAV 0 only
+  EXPECT_EQ(by_id.at(100)->visible_points, 12);  // CAV 0's own 12 roof points
+  EXPECT_EQ(by_id.at(1)->visible_points, 12);    // CAV 1, seen by CAV 0's lidar
   // Vehicle 104 is yawed 10 deg; in CAV 0's frame (yaw 0, at y = -1.75) its centre is
   // 3.5 m to the left, and the box centre is half its height above the ground.
   const BevBox b = to_ego_box(*by_id.at(104), ego.lidar_pose);

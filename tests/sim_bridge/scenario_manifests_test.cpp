@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "coopsim/common/bev_box.hpp"
+#include "coopsim/common/partners.hpp"
 #include "coopsim/sim_bridge/scenario_gen.hpp"
 #include "coopsim/sim_bridge/scenario_manifest.hpp"
 #include "coopsim/sim_bridge/static_world.hpp"
@@ -61,7 +62,7 @@ TEST(ScenarioManifests, EveryCommittedScenarioLoads) {
     }
     EXPECT_EQ(m.lidar["preset"].as<std::string>(), "hdl64");
     EXPECT_DOUBLE_EQ(m.connectivity["range_m"].as<double>(), 70.0);
-    EXPECT_EQ(m.connectivity["max_partners"].as<int>(), 7);
+    EXPECT_EQ(m.connectivity["max_partners"].as<int>(), PartnerRule::kDefaultMaxPartners);
     EXPECT_EQ(m.split_of(0), "train");
     EXPECT_EQ(m.split_of(m.duration_steps - 1), "test");
     const StaticWorld w = static_world_from_sumocfg(m.sumocfg_path);

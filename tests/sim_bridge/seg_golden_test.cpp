@@ -38,6 +38,7 @@ TEST(SegGolden, UrbanGridMasksMatchTheGoldens) {
   ego.yaw_rad = deg_to_rad(20.0);
   SegConfig at_100m;  // the goldens were rendered on a 100 m grid (the default was then)
   at_100m.extent_m = 100.0;
+  at_100m.lane_width_m = 0.2;  // ... with 0.2 m lane markings (the default is now 0.8 m)
   const SegMasks m = render_seg_masks(w, ego, vehicles, at_100m);
   const std::pair<const char*, const BevMask*> masks[] = {
       {"road", &m.road}, {"lane", &m.lane}, {"vehicle", &m.vehicle}};

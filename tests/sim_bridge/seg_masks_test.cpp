@@ -151,7 +151,7 @@ TEST(SegMasks, ConfigFromYamlWithLimits) {
       YamlReader::load_string("{extent_m: 64, size_px: 128, lane_dashed: false}", "t.yaml"));
   EXPECT_DOUBLE_EQ(c.extent_m, 64.0);
   EXPECT_EQ(c.size_px, 128);
-  EXPECT_DOUBLE_EQ(c.lane_width_m, 0.2);
+  EXPECT_DOUBLE_EQ(c.lane_width_m, 0.8);
   EXPECT_FALSE(c.lane_dashed);
   EXPECT_THROW(read_seg_config(YamlReader::load_string("{size_px: 0}", "t.yaml")), Error);
   EXPECT_THROW(read_seg_config(YamlReader::load_string("{size: 10}", "t.yaml")), Error);  // typo

@@ -121,7 +121,6 @@ std::vector<SyntheticFrame> make_synthetic_frames(const SyntheticSpec& spec) {
       all.push_back(o);
     }
     std::vector<SyntheticFrame> frame_cavs;
-    std::map<std::int64_t, std::int64_t> hits;
     for (int k = 0; k < spec.num_cavs; ++k) {
       SyntheticFrame sf;
       FrameRecord& r = sf.record;
@@ -137,19 +136,17 @@ std::vector<SyntheticFrame> make_synthetic_frames(const SyntheticSpec& spec) {
       for (const auto& o : all) {
         if (o.id == k) continue;
         r.objects.push_back(o);
+        r.objects.back().visible_points = 0;
         const double d =
             std::hypot(o.box.pose.x_m - r.lidar_pose.x_m, o.box.pose.y_m - r.lidar_pose.y_m);
         if (o.id == kHiddenId || d > spec.cloud_range_m) continue;
         add_roof_points(r.cloud, r.lidar_pose, o);
-        hits[o.id] += 12;
+        r.objects.back().visible_points = 12;  // this CAV's own points on it
       }
       sf.masks = render_masks(spec.mask_grid, r.lidar_pose, r.objects);
       frame_cavs.push_back(std::move(sf));
     }
-    for (auto& sf : frame_cavs) {
-      for (auto& o : sf.record.objects) o.visible_points = hits[o.id];
-      out.push_back(std::move(sf));
-    }
+    for (auto& sf : frame_cavs) out.push_back(std::move(sf));
   }
   return out;
 }

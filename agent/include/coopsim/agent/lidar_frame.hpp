@@ -3,8 +3,12 @@
 // with the step's vehicles, all sensors are cast in one parallel pass (raycast's
 // multi-sensor cast), and the visibility of every vehicle is counted:
 //
-//   visible_points[instance] = number of points of ANY of the cast sensors that hit
-//                              that vehicle (0: no cast lidar sees it).
+//   visible_points[instance]        = number of points of ANY of the cast sensors that
+//                                     hit that vehicle (0: no cast lidar sees it);
+//   sensor_visible_points[k][inst]  = the same count for sensor k's own cloud only: what
+//                                     that CAV's lidar saw (the dataset's per-CAV record,
+//                                     from which a scene's ground truth is the union over
+//                                     the CAVs of the scene, dataset/scene_ground_truth.hpp).
 //
 // A sensor never sees its own vehicle (raycast masks the ego box), so a CAV's own
 // count comes only from the other sensors. Noise seeds: sweep_seed(run_seed,
@@ -29,11 +33,20 @@ struct LidarFrame {
   std::vector<std::int32_t> sensor_ids;  // their instance ids
   std::vector<PointCloud> clouds;        // one per sensor, sensor frame
   std::unordered_map<std::int32_t, std::int64_t> visible_points;  // absent = 0
+  std::vector<std::unordered_map<std::int32_t, std::int64_t>> sensor_visible_points;
   double scene_update_s = 0.0, raycast_s = 0.0;
 
-  std::int64_t visible(std::int32_t instance) const {
-    const auto it = visible_points.find(instance);
-    return it == visible_points.end() ? 0 : it->second;
+  std::int64_t visible(std::int32_t instance) const { return count_of(visible_points, instance); }
+  // Points of sensor k (index into `sensors`) on `instance`.
+  std::int64_t visible_to(std::size_t k, std::int32_t instance) const {
+    return count_of(sensor_visible_points.at(k), instance);
+  }
+
+ private:
+  static std::int64_t count_of(const std::unordered_map<std::int32_t, std::int64_t>& counts,
+                               std::int32_t instance) {
+    const auto it = counts.find(instance);
+    return it == counts.end() ? 0 : it->second;
   }
 };
 

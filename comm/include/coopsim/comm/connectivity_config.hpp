@@ -3,7 +3,7 @@
 // of a scenario manifest. Defaults (OPV2V) and limits live here, once.
 //
 //   range_m: 70                    # sender pose at capture to receiver pose at use
-//   max_partners: 7                # nearest first
+//   max_partners: 4                # nearest first
 //   loss: {model: none|bernoulli|gilbert_elliott, p: 0.1,
 //          p_good_to_bad: 0.05, p_bad_to_good: 0.25, loss_good: 0.0, loss_bad: 1.0}
 //   latency_steps: 0               # captured at t, delivered at t + latency_steps

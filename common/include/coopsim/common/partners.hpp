@@ -2,7 +2,7 @@
 // Which CAVs are an ego's partners: one rule for the connectivity model (comm), training
 // (core_model), evaluation (server's scene GT, jobs' eval) and scenario generation, so
 // that what a model fuses and what it is scored against are the same agents. The
-// rule's defaults (OPV2V: 70 m, 7 partners) and limits live here and nowhere else.
+// rule's defaults (OPV2V: 70 m, ego + 4 partners) and limits live here and nowhere else.
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -13,7 +13,10 @@ namespace coopsim {
 
 struct PartnerRule {
   static constexpr double kDefaultRangeM = 70.0;
-  static constexpr int kDefaultMaxPartners = 7;
+  // 4: the partner cap of training, evaluation and runs alike (OpenCOOD's OPV2V max_cav 5 =
+  // ego + 4); a model trained on 4 partners and run with 7 averages over more than it
+  // learnt to.
+  static constexpr int kDefaultMaxPartners = 4;
   static constexpr double kMaxRangeM = 10000.0;
   static constexpr int kMaxPartners = 1000;
   double range_m = kDefaultRangeM;         // [0, kMaxRangeM]

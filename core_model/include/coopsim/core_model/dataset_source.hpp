@@ -8,13 +8,10 @@
 //   partners               the other CAVs with frame f complete whose lidar is within
 //                          comm_range_m of e's (2D), at most max_partners, nearest
 //                          first (select_partners; `coopsim eval` uses the same rule);
-//   gt_boxes               the union by vehicle id over e's record and every other
-//                          CAV's record of frame f (or, with gt_partners_only, the
-//                          partners' records only; e itself excluded), in e's lidar
-//                          frame, centre inside the BEV grid, and - by the same rule
-//                          as the scorer - only boxes some record counts as visible
-//                          (visible_points != 0). The scorer ignores invisible boxes,
-//                          so training does not ask the net to find them either;
+//   gt_boxes               the scene rule (dataset/scene_ground_truth.hpp): vehicles
+//                          the ego's or a partner's lidar hit, in e's lidar frame,
+//                          centre inside the BEV grid: what the scorer scores, so
+//                          training asks for nothing the sample's inputs cannot show;
 //   seg_labels             e's road/lane/vehicle masks resampled (nearest cell
 //                          centre) from the scenario's mask grid onto the BEV grid;
 //                          priority vehicle > lane > road. BEV cells outside the mask
@@ -42,9 +39,6 @@ struct DatasetSourceConfig {
   // 0: every sample; else an evenly strided subset of this many over all roots and
   // scenarios (deterministic, so every scenario stays represented).
   std::size_t max_samples = 0;
-  // GT union over the partners only (the scorer's rule) instead of every other CAV of
-  // the frame (what the shipped weights were trained with).
-  bool gt_partners_only = false;
 };
 
 // The partner rule of training and evaluation (common/partners.hpp).

@@ -26,6 +26,12 @@ struct ScenarioProtocol {
   double step_s = 0.1;
   LidarProtocol lidar;
   BevGrid mask_grid = BevGrid::square(100.0, 256);  // the _road/_lane/_vehicle masks
+  // What a record's `visible_points` counts: "own_lidar" (points of that CAV's lidar,
+  // coopsim >= 0.16: a scene's GT is the union over the scene's CAVs) or "any_cav"
+  // (points of any CAV of the step: older datasets, read from files without the key).
+  std::string visibility = kVisibilityOwnLidar;
+  static constexpr const char* kVisibilityOwnLidar = "own_lidar";
+  static constexpr const char* kVisibilityAnyCav = "any_cav";
 };
 
 void write_protocol(const std::string& path, const ScenarioProtocol& protocol);

@@ -6,8 +6,8 @@
 //   DIR/<split>/<scenario>/<cav_id>/<frame:06d>.pcd|.yaml|_road.png|_lane.png|_vehicle.png
 //   DIR/<split>/<scenario>/data_protocol.yaml, DIR/manifest.json
 //
-// frame = the simulation step; split = the manifest's split of that step (steps in no
-// split are not written); cav_id = the CAV's instance id (world_scene.hpp), also its
+// frame = the simulation step; split = the manifest's split of that step, or
+// split_override for every step in a split (steps in no split are not written); cav_id = the CAV's instance id (world_scene.hpp), also its
 // id in the other CAVs' ground truth. Ground truth: every other vehicle within
 // gt_range_m of the CAV, with visible_points from all CAVs' clouds of the step.
 //
@@ -41,7 +41,13 @@ struct GenDataConfig {
   // 102.4 m), so the segmentation head trains on the grid it sees.
   double mask_extent_m = 102.4;
   int mask_size_px = 256;
-  double mask_lane_width_m = 0.2;
+  // 0.8 m = 2 cells of the default grid: a 1-cell (0.2 m painted) line was never learnt
+  // (lane IoU 0.000 for every method, weights/README.md); lanes are marking regions.
+  double mask_lane_width_m = 0.8;
+  // Non-empty: every sampled step inside any of the manifest's splits is written to
+  // this split instead (a held-out SUMO seed is one whole split: `--seed 101 --split
+  // test`), so no step of a held-out seed trains anything.
+  std::string split_override;
   // What the lidar sees of a vehicle: "box" (its ground-truth box) or "car" (raycast's
   // coarse car shape inside the box). Boxes by default: the scene the model was specified on.
   std::string vehicle_shape = "box";

@@ -35,12 +35,12 @@ namespace coopsim::server {
 
 // One step's world and its CAVs' perception -> StepRecord (no transport; the embedded
 // run calls it too). CAVs in agent-id order (the order the embedded scorer adds
-// frames in, so ties in AP sort alike). `visible`: the vehicles any lidar hit; nullptr
-// takes the union of the messages' visible_ids. Perceptions of agents that are not in
-// the world are skipped. step_s / wall_time_s are the caller's (0.1 / 0 here).
+// frames in, so ties in AP sort alike). Each CAV's GT is the scene rule
+// (ground_truth.hpp scene_visible_ids over the messages' visible_ids and
+// partners_used). Perceptions of agents that are not in the world are skipped.
+// step_s / wall_time_s are the caller's (0.1 / 0 here).
 StepRecord assemble_step(const comm::WorldMsg& world,
-                         const std::vector<comm::PerceptionMsg>& perceptions,
-                         const std::set<std::string>* visible = nullptr);
+                         const std::vector<comm::PerceptionMsg>& perceptions);
 
 // The run fields of a world sample as a RunInfo (config_json carries the seed).
 RunInfo run_info_of(const comm::WorldMsg& world, const std::string& source);

@@ -19,7 +19,9 @@ struct SegConfig {
   // one mask grid of runs, gen-data and the scorer.
   double extent_m = 102.4;    // square side, centred on the ego
   int size_px = 256;          // cells per side
-  double lane_width_m = 0.2;  // painted width in the mask; never thinner than a cell
+  // Painted width in the mask, never thinner than a cell: 0.8 m (2 cells) so the lane
+  // class is learnable; a 0.2 m line on 0.4 m cells scored IoU 0.000 for every method.
+  double lane_width_m = 0.8;
   bool lane_dashed = true;    // paint dashes as dashes (false: continuous lines)
   void validate() const;      // throws coopsim::Error("SegConfig", ...)
 };

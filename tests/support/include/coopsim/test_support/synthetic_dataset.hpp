@@ -10,8 +10,8 @@
 // vehicle (id 901, 80 m ahead: outside the 51.2 m area, but seen). Clouds: a road
 // grid (label road) plus a 4 x 3 grid on the roof of every vehicle within
 // cloud_range_m of the CAV except 900 (label vehicle, instance = id);
-// visible_points is the count of those points over all CAVs, as the real generator
-// defines it.
+// visible_points is the count of that CAV's own points on the vehicle (protocol
+// visibility own_lidar), as the real generator defines it.
 #include <cstdint>
 #include <string>
 #include <vector>
