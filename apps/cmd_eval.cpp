@@ -28,7 +28,18 @@ struct EvalOptions {
   double eval_range_m = 51.2, eval_radius_m = 0.0;
   server::PerturbConfig perturb;
   double yaw_sigma_deg = 0.0;
+  double ap_score_floor = 0.01;
 };
+
+// "AP@0.7 0.493 [0.451, 0.532]": the point estimate with its bootstrap interval.
+void print_ap(double threshold, const server::ApResult& ap, const server::Interval* ci) {
+  if (!ap.defined) {
+    std::printf(" AP@%g n/a", threshold);
+    return;
+  }
+  std::printf(" AP@%g %.3f", threshold, ap.value);
+  if (ci && ci->defined) std::printf(" [%.3f, %.3f]", ci->lo, ci->hi);
+}
 
 std::unique_ptr<server::EvalMethod> make_method(const EvalOptions& o, const CLI::App& sub) {
   const bool perturb_given = sub.count("--seed") + sub.count("--drop-fraction") +
@@ -63,6 +74,7 @@ std::unique_ptr<server::EvalMethod> make_method(const EvalOptions& o, const CLI:
   mc.weights = o.weights;
   mc.max_partners = o.max_partners;
   mc.comm_range_m = o.config.partner_range_m;
+  mc.ap_score_floor = o.ap_score_floor;
   return std::make_unique<jobs::ModelEvalMethod>(mc);
 }
 
@@ -71,7 +83,9 @@ std::unique_ptr<server::EvalMethod> make_method(const EvalOptions& o, const CLI:
 void add_eval_command(CLI::App& app) {
   auto opts = std::make_shared<EvalOptions>();
   auto* sub = app.add_subcommand("eval", torch_command_description("eval"));
-  sub->add_option("--data", opts->config.data_dir, "Dataset folder (OPV2V layout)")->required();
+  sub->add_option("--data", opts->config.data_dirs,
+                  "Dataset folder (OPV2V layout); repeat to pool several (e.g. one per SUMO seed)")
+      ->required();
   sub->add_option(
          "--method", opts->method,
          "Method to score: gt, gt-perturbed, none, early, late, fcooper, core, core_norecon")
@@ -112,6 +126,33 @@ void add_eval_command(CLI::App& app) {
       ->capture_default_str();
   sub->add_option("--max-frames", opts->config.max_frames,
                   "Score an evenly strided subset of this many frames (0: all)");
+  sub->add_option("--bootstrap", opts->config.bootstrap_replicates,
+                  "Bootstrap replicates over time steps for the 95% intervals (0: none)")
+      ->check(CLI::Range(0, 100000))
+      ->capture_default_str();
+  sub->add_option("--bootstrap-seed", opts->config.bootstrap_seed, "Seed of the bootstrap")
+      ->capture_default_str();
+  sub->add_option("--ap-score-floor", opts->ap_score_floor,
+                  "Model methods decode down to this score for the AP curve (precision and "
+                  "recall are also reported at detection.score_threshold)")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  sub->add_option("--pose-noise-m", opts->config.perturbation.pose_noise_m,
+                  "Gaussian noise sigma on each partner's x and y as handed to the method, m")
+      ->check(CLI::Range(0.0, 100.0))
+      ->capture_default_str();
+  sub->add_option("--pose-noise-deg", opts->config.perturbation.pose_noise_deg,
+                  "Gaussian noise sigma on each partner's heading as handed to the method, deg")
+      ->check(CLI::Range(0.0, 180.0))
+      ->capture_default_str();
+  sub->add_option("--pose-noise-seed", opts->config.perturbation.noise_seed,
+                  "Seed of the pose noise (one draw per scenario, frame and partner)")
+      ->capture_default_str();
+  sub->add_option("--latency-steps", opts->config.perturbation.latency_steps,
+                  "Hand the method each partner's cloud and pose from frame f-K (100 ms steps; "
+                  "needs a dataset from gen-data --every 1)")
+      ->check(CLI::Range(0, 100))
+      ->capture_default_str();
   sub->add_option("--seed", opts->perturb.seed, "gt-perturbed: random seed");
   sub->add_option("--drop-fraction", opts->perturb.drop_fraction,
                   "gt-perturbed: fraction of visible GT boxes dropped per frame")
@@ -132,27 +173,53 @@ void add_eval_command(CLI::App& app) {
                                           : server::EvalArea::square(o.eval_range_m);
     if (sub->count("--eval-radius-m") && sub->count("--eval-range-m"))
       throw UsageError("eval", "give --eval-range-m or --eval-radius-m, not both");
+    if (sub->count("--ap-score-floor") && !is_model_method(o.method))
+      throw UsageError("eval --ap-score-floor", "is for model methods");
     auto method = make_method(o, *sub);
+    if (const auto* m = dynamic_cast<const jobs::ModelEvalMethod*>(method.get()))
+      o.config.operating_score = m->operating_score_threshold();
     const server::EvalSummary s = server::run_eval(o.config, *method);
+    const auto& th = o.config.thresholds;
     std::printf("%s on %zu frames:", method->name().c_str(), s.frames);
-    for (std::size_t t = 0; t < s.ap.size(); ++t) {
-      if (s.ap[t].defined)
-        std::printf(" AP@%g %.4f", o.config.thresholds[t], s.ap[t].value);
-      else
-        std::printf(" AP@%g n/a", o.config.thresholds[t]);
-    }
+    for (std::size_t t = 0; t < s.ap.size(); ++t)
+      print_ap(th[t], s.ap[t], s.ci ? &s.ci->ap[t] : nullptr);
     for (std::size_t c = 0; c < server::kNumSegClasses; ++c) {
       const auto& r = s.seg[c];
-      const char* name = seg_class_name(kScoredSegClasses[c]);
-      if (r.defined)
-        std::printf(" IoU(%s) %.4f", name, r.iou);
-      else
-        std::printf(" IoU(%s) n/a", name);
+      std::printf(" IoU(%s) ", seg_class_name(kScoredSegClasses[c]));
+      if (!r.defined) {
+        std::printf("n/a");
+        continue;
+      }
+      std::printf("%.3f", r.iou);
+      if (s.ci && s.ci->seg[c].defined)
+        std::printf(" [%.3f, %.3f]", s.ci->seg[c].lo, s.ci->seg[c].hi);
     }
+    for (const auto& [bucket, b] : s.by_partners) {
+      std::printf("\n  partners %s (%zu frames):", bucket.c_str(), b.frames);
+      for (std::size_t t = 0; t < b.ap.size(); ++t)
+        print_ap(th[t], b.ap[t], s.ci ? &s.ci->bucket.at(bucket)[t] : nullptr);
+    }
+    if (!s.operating.empty()) {
+      std::printf("\n  at score >= %g:", *o.config.operating_score);
+      for (std::size_t t = 0; t < s.operating.size(); ++t)
+        std::printf(" P/R@%g %.3f/%.3f", th[t], s.operating[t].precision, s.operating[t].recall);
+    }
+    if (s.ci)
+      std::printf("\n  [95%% bootstrap over %zu time steps, %zu replicates]", s.ci->time_steps,
+                  s.ci->replicates);
+    if (s.frames_skipped_latency + s.partners_unheard_latency > 0)
+      std::printf(
+          "\n  latency: %zu ego-frames skipped (delayed step before the recording), %zu "
+          "partner inputs not heard (delayed frame missing)",
+          s.frames_skipped_latency, s.partners_unheard_latency);
     std::printf("\n-> %s\n", s.eval_json_path.c_str());
     if (!o.append_to.empty()) {
-      AppendInfo info{o.append_key.empty() ? method->name() : o.append_key, method->settings_json(),
-                      o.config.data_dir, o.config.split, s.eval_json_path};
+      AppendInfo info{o.append_key.empty() ? method->name() : o.append_key,
+                      method->settings_json(),
+                      o.config.data_dirs,
+                      o.config.split,
+                      s.eval_json_path,
+                      o.config.perturbation};
       append_eval_summary(o.append_to, s, o.config.thresholds, info);
       std::printf("-> %s [%s]\n", o.append_to.c_str(), info.key.c_str());
     }

@@ -15,17 +15,38 @@ namespace coopsim::cli {
 
 namespace {
 
+std::size_t index_of(const std::vector<double>& thresholds, double t) {
+  for (std::size_t k = 0; k < thresholds.size(); ++k)
+    if (std::abs(thresholds[k] - t) < 1e-9) return k;
+  throw Error("eval --append-to", "IoU threshold " + std::to_string(t) + " was not scored");
+}
+
 nlohmann::json ap_at(const std::vector<server::ApResult>& ap, const std::vector<double>& thresholds,
                      double t) {
-  for (std::size_t k = 0; k < thresholds.size() && k < ap.size(); ++k)
-    if (std::abs(thresholds[k] - t) < 1e-9)
-      return ap[k].defined ? nlohmann::json(ap[k].value) : nlohmann::json(nullptr);
-  throw Error("eval --append-to", "IoU threshold " + std::to_string(t) + " was not scored");
+  const std::size_t k = index_of(thresholds, t);
+  return k < ap.size() && ap[k].defined ? nlohmann::json(ap[k].value) : nlohmann::json(nullptr);
+}
+
+nlohmann::json ci_of(const server::Interval* ci) {
+  return ci && ci->defined ? nlohmann::json::array({ci->lo, ci->hi}) : nlohmann::json(nullptr);
+}
+
+// ci of AP at threshold t (overall when bucket is empty), null without a bootstrap.
+nlohmann::json ap_ci_at(const server::EvalSummary& s, const std::vector<double>& thresholds,
+                        double t, const std::string& bucket = "") {
+  if (!s.ci) return nullptr;
+  const std::size_t k = index_of(thresholds, t);
+  const auto& v = bucket.empty() ? s.ci->ap : s.ci->bucket.at(bucket);
+  return ci_of(k < v.size() ? &v[k] : nullptr);
 }
 
 nlohmann::json iou_of(const server::EvalSummary& s, SegClass c) {
   const auto& r = s.seg[scored_index(c)];
   return r.defined ? nlohmann::json(r.iou) : nlohmann::json(nullptr);
+}
+
+nlohmann::json iou_ci_of(const server::EvalSummary& s, SegClass c) {
+  return s.ci ? ci_of(&s.ci->seg[scored_index(c)]) : nlohmann::json(nullptr);
 }
 
 // Holds an exclusive lock on `path`.lock: evaluations run side by side (nightly jobs,
@@ -62,17 +83,35 @@ void append_eval_summary(const std::string& path, const server::EvalSummary& s,
     if (!all.is_object()) throw Error(path, "--append-to: not a JSON object");
   }
   nlohmann::json m;
-  m["ap50"] = ap_at(s.ap, thresholds, 0.5);
-  m["ap70"] = ap_at(s.ap, thresholds, 0.7);
+  for (const double t : {0.5, 0.7}) {
+    const std::string k = "ap" + std::to_string(static_cast<int>(std::lround(t * 100)));
+    m[k] = ap_at(s.ap, thresholds, t);
+    m[k + "_ci"] = ap_ci_at(s, thresholds, t);
+    if (!s.operating.empty()) {  // at the method's operating score threshold
+      const auto& op = s.operating[index_of(thresholds, t)];
+      m["precision" + k.substr(2)] = op.defined ? nlohmann::json(op.precision) : nullptr;
+      m["recall" + k.substr(2)] = op.defined ? nlohmann::json(op.recall) : nullptr;
+    }
+  }
   // The same frames split by partners heard, so fusion is judged where it can act.
   for (const auto& [bucket, b] : s.by_partners) {
     m["by_partners"][bucket] = {{"frames", b.frames},
                                 {"ap50", ap_at(b.ap, thresholds, 0.5)},
-                                {"ap70", ap_at(b.ap, thresholds, 0.7)}};
+                                {"ap50_ci", ap_ci_at(s, thresholds, 0.5, bucket)},
+                                {"ap70", ap_at(b.ap, thresholds, 0.7)},
+                                {"ap70_ci", ap_ci_at(s, thresholds, 0.7, bucket)}};
   }
   m["iou_vehicle"] = iou_of(s, SegClass::kVehicle);
+  m["iou_vehicle_ci"] = iou_ci_of(s, SegClass::kVehicle);
   m["iou_road"] = iou_of(s, SegClass::kRoad);
+  m["iou_road_ci"] = iou_ci_of(s, SegClass::kRoad);
   m["iou_lane"] = iou_of(s, SegClass::kLane);
+  m["iou_lane_ci"] = iou_ci_of(s, SegClass::kLane);
+  if (s.ci) m["bootstrap"] = {{"replicates", s.ci->replicates}, {"seed", s.ci->seed}};
+  m["time_steps"] = s.time_steps;
+  m["perturbation"] = {{"pose_noise_m", info.perturbation.pose_noise_m},
+                       {"pose_noise_deg", info.perturbation.pose_noise_deg},
+                       {"latency_steps", info.perturbation.latency_steps}};
   m["kb_per_message"] = s.bytes_per_message ? s.bytes_per_message->mean / 1024.0 : 0.0;
   m["messages"] = s.bytes_per_message ? s.bytes_per_message->count : 0;
   m["frames"] = s.frames;

@@ -38,7 +38,15 @@ std::string link_name(std::int64_t from, std::int64_t to) {
 
 ModelEvalMethod::ModelEvalMethod(const ModelMethodConfig& config) : config_(config) {
   if (config.weights.empty()) throw UsageError("eval --weights", "model methods need --weights");
-  model_ = std::make_unique<cm::CoreModel>(config.model);
+  if (!(config.ap_score_floor >= 0.0 &&
+        config.ap_score_floor <= config.model.detection.score_threshold))
+    throw UsageError("eval --ap-score-floor",
+                     "must be in [0, detection.score_threshold = " +
+                         std::to_string(config.model.detection.score_threshold) + "]");
+  // The decoding copy: everything as configured but the score threshold (see header).
+  cm::CoreConfig decoding = config.model;
+  decoding.detection.score_threshold = config.ap_score_floor;
+  model_ = std::make_unique<cm::CoreModel>(decoding);
   model_->load(config.weights);
 }
 
@@ -54,6 +62,8 @@ std::string ModelEvalMethod::settings_json() const {
   j["ratio"] = config_.model.compression.ratio();
   j["comm_range_m"] = config_.comm_range_m;
   j["max_partners"] = config_.max_partners;
+  j["operating_score_threshold"] = config_.model.detection.score_threshold;
+  j["ap_score_floor"] = config_.ap_score_floor;
   j["config"] = nlohmann::json::parse(cm::config_json(config_.model));
   return j.dump();
 }
@@ -92,7 +102,11 @@ server::MethodOutput ModelEvalMethod::infer(const server::EvalFrame& f) {
       for (const auto* r : partners) {
         const cm::Encoded e =
             model_->encode(r->cloud, r->lidar_pose, static_cast<std::uint32_t>(r->cav_id), step);
-        boxes.push_back({r->lidar_pose, model_->fuse(e, {}).boxes});
+        // On the wire: the partner's boxes at its operating threshold only.
+        std::vector<BevBox> sent_boxes;
+        for (const BevBox& b : model_->fuse(e, {}).boxes)
+          if (b.score >= config_.model.detection.score_threshold) sent_boxes.push_back(b);
+        boxes.push_back({r->lidar_pose, std::move(sent_boxes)});
         const comm::BoxesMsg sent =
             agent::to_boxes_msg(boxes.back().second, r->lidar_pose, cav_name(r->cav_id),
                                 static_cast<std::int64_t>(step));

@@ -100,7 +100,12 @@ AreaMatch match_in_area(const std::vector<BevBox>& preds, const std::vector<GtBo
 
 FrameCounts DetectionAccumulator::add_frame(const std::vector<BevBox>& preds,
                                             const std::vector<GtBox>& gts) {
-  const AreaMatch m = match_in_area(preds, gts, area_, thresholds_);
+  return add_match(match_in_area(preds, gts, area_, thresholds_));
+}
+
+FrameCounts DetectionAccumulator::add_match(const AreaMatch& m) {
+  if (m.outcome.size() != thresholds_.size())
+    throw Error("DetectionAccumulator::add_match", "match has another number of thresholds");
   FrameCounts counts;
   counts.predictions = m.scores.size();
   counts.gt_visible = m.gt_visible;
@@ -127,6 +132,25 @@ std::size_t DetectionAccumulator::threshold_index(double iou_threshold) const {
   std::ostringstream msg;
   msg << "IoU threshold " << iou_threshold << " was not accumulated";
   throw Error("DetectionAccumulator::ap", msg.str());
+}
+
+DetectionAccumulator::OperatingPoint DetectionAccumulator::at_score(double iou_threshold,
+                                                                    double min_score) const {
+  OperatingPoint op;
+  op.num_gt = std::accumulate(gt_per_frame_.begin(), gt_per_frame_.end(), std::size_t{0});
+  for (const auto& s : scored_[threshold_index(iou_threshold)]) {
+    if (s.score < min_score) continue;
+    op.tp += s.outcome == MatchOutcome::kTruePositive;
+    op.fp += s.outcome == MatchOutcome::kFalsePositive;
+  }
+  if (op.num_gt == 0) return op;
+  op.defined = true;
+  op.recall = static_cast<double>(op.tp) / static_cast<double>(op.num_gt);
+  // No prediction at or above the threshold: precision 1 by the VOC convention would
+  // flatter, 0 says nothing was found; 0 it is, with tp + fp = 0 in the JSON.
+  op.precision =
+      op.tp + op.fp == 0 ? 0.0 : static_cast<double>(op.tp) / static_cast<double>(op.tp + op.fp);
+  return op;
 }
 
 ApResult DetectionAccumulator::ap(double iou_threshold, ApSorting sorting) const {

@@ -23,7 +23,8 @@ void outline(Image& img, const BevGrid& grid, int scale, const std::vector<Vec2>
 
 }  // namespace
 
-void write_eval_png(const std::string& path, const EvalFrame& frame, const MethodOutput& out) {
+void write_eval_png(const std::string& path, const EvalFrame& frame, const MethodOutput& out,
+                    double min_score_draw) {
   const BevGrid& grid = frame.mask_grid;
   // About 512 px whatever the grid, so boxes stay readable.
   const int scale = std::max(1, 512 / std::max(1, grid.cols()));
@@ -56,7 +57,8 @@ void write_eval_png(const std::string& path, const EvalFrame& frame, const Metho
   for (const auto& g : frame.gt)
     outline(img, grid, scale, bev_corners(g.box), 3.0,
             g.visible ? Rgb{40, 210, 60} : Rgb{120, 120, 120});
-  for (const auto& b : out.boxes) outline(img, grid, scale, bev_corners(b), 1.5, {235, 50, 40});
+  for (const auto& b : out.boxes)
+    if (b.score >= min_score_draw) outline(img, grid, scale, bev_corners(b), 1.5, {235, 50, 40});
   // The ego: a white triangle pointing along +x.
   std::vector<Vec2> ego;
   for (const Vec2 p : {Vec2{2.5, 0.0}, Vec2{-2.0, 1.2}, Vec2{-2.0, -1.2}}) {

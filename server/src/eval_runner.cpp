@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 
 #include "coopsim/common/error.hpp"
 #include "coopsim/common/output_dir.hpp"
@@ -14,21 +15,16 @@
 #include "coopsim/common/progress.hpp"
 #include "coopsim/dataset/dataset_reader.hpp"
 #include "coopsim/dataset/layout.hpp"
-#include "eval_json.hpp"
+#include "coopsim/dataset/scene_ground_truth.hpp"
+#include "eval_partner_input.hpp"
 #include "eval_png.hpp"
+#include "eval_scores.hpp"
 
 namespace coopsim::server {
 
 namespace fs = std::filesystem;
 
 namespace {
-
-struct WorkItem {
-  std::string scenario;
-  std::int64_t ego = 0;
-  std::vector<std::int64_t> others;
-  int frame = 0;
-};
 
 bool has_masks(const std::string& root, const std::string& split, const std::string& scenario,
                std::int64_t cav, int frame) {
@@ -48,29 +44,15 @@ std::vector<std::size_t> scene_partners(const EvalFrame& f, double range_m, int 
   return select_partners(f.ego.lidar_pose, poses, range_m, max_partners);
 }
 
-// The GT union of the ego's record and its scene partners' records, in the ego's lidar
-// frame. A vehicle seen only by a CAV out of range stays as the ego lists it (usually
-// invisible, so ignored): no method can know of it (OpenCOOD drops CAVs beyond the
-// communication range from the ego's scene in the same way).
+// The scene's GT (dataset/scene_ground_truth.hpp, the rule training uses): vehicles the
+// ego's or a used partner's lidar hit are visible targets; inside the evaluation area.
 std::vector<GtBox> union_gt(const EvalFrame& f, const EvalArea& area,
                             const std::vector<std::size_t>& partners) {
-  std::map<std::int64_t, GtBox> by_id;
-  auto add = [&](const dataset::FrameRecord& r) {
-    for (const auto& o : r.objects) {
-      if (o.id == f.ego.cav_id) continue;
-      auto it = by_id.find(o.id);
-      if (it == by_id.end()) {
-        by_id[o.id] = {dataset::to_ego_box(o, f.ego.lidar_pose), o.visible()};
-      } else {
-        it->second.visible = it->second.visible || o.visible();
-      }
-    }
-  };
-  add(f.ego);
-  for (const std::size_t k : partners) add(f.others[k]);
+  std::vector<const dataset::FrameRecord*> used;
+  for (const std::size_t k : partners) used.push_back(&f.others[k]);
   std::vector<GtBox> out;
-  for (const auto& [id, g] : by_id) {
-    if (area.contains(g.box.x_m, g.box.y_m)) out.push_back(g);
+  for (const dataset::SceneTarget& t : dataset::scene_ground_truth(f.ego, used)) {
+    if (area.contains(t.box.x_m, t.box.y_m)) out.push_back(GtBox{t.box, t.visible});
   }
   return out;
 }
@@ -87,25 +69,43 @@ void write_text_atomic(const std::string& path, const std::string& text) {
   if (ec) throw Error(path, "cannot rename into place: " + ec.message());
 }
 
-// Stage 1: the ego-frames to score, in order (every CAV as ego, or the first), each
-// with the other CAVs whose frame is complete; strided down to max_frames.
-std::vector<WorkItem> plan_work(const EvalConfig& cfg, const dataset::DatasetReader& reader,
-                                std::map<std::string, BevGrid>& grids) {
+// One dataset root as the runner reads it.
+struct Root {
+  std::string dir;
+  dataset::DatasetReader reader;
+  std::map<std::string, BevGrid> grids;           // per scenario
+  std::map<std::string, std::set<int>> recorded;  // per scenario: every CAV's frames
+};
+
+// Stage 1: the ego-frames to score, root after root, in order (every CAV as ego, or
+// the first), each with the other CAVs whose frame is complete; frames whose delayed
+// time step precedes the recording are skipped (latency); strided down to max_frames.
+std::vector<WorkItem> plan_work(const EvalConfig& cfg, std::vector<Root>& roots,
+                                std::size_t& skipped_latency) {
   std::vector<WorkItem> work;
-  for (const auto& scenario : reader.scenarios(cfg.split)) {
-    const auto cavs = reader.cavs(cfg.split, scenario);
-    if (cavs.empty()) continue;
-    grids[scenario] = reader.protocol(cfg.split, scenario).mask_grid;
-    const std::size_t n_egos = cfg.egos == EgoRule::kAll ? cavs.size() : 1;
-    for (std::size_t e = 0; e < n_egos; ++e) {
-      for (const int frame : reader.frames(cfg.split, scenario, cavs[e])) {
-        WorkItem w{scenario, cavs[e], {}, frame};
-        for (std::size_t k = 0; k < cavs.size(); ++k) {
-          if (k != e &&
-              dataset::is_frame_complete(cfg.data_dir, cfg.split, scenario, cavs[k], frame))
-            w.others.push_back(cavs[k]);
+  for (std::size_t ri = 0; ri < roots.size(); ++ri) {
+    Root& root = roots[ri];
+    for (const auto& scenario : root.reader.scenarios(cfg.split)) {
+      const auto cavs = root.reader.cavs(cfg.split, scenario);
+      if (cavs.empty()) continue;
+      root.grids[scenario] = root.reader.protocol(cfg.split, scenario).mask_grid;
+      std::set<int>& recorded = root.recorded[scenario];
+      for (const auto cav : cavs)
+        for (const int frame : root.reader.frames(cfg.split, scenario, cav)) recorded.insert(frame);
+      const std::size_t n_egos = cfg.egos == EgoRule::kAll ? cavs.size() : 1;
+      for (std::size_t e = 0; e < n_egos; ++e) {
+        for (const int frame : root.reader.frames(cfg.split, scenario, cavs[e])) {
+          if (frame - cfg.perturbation.latency_steps < *recorded.begin()) {
+            ++skipped_latency;  // nothing could have been heard K steps earlier
+            continue;
+          }
+          WorkItem w{ri, scenario, cavs[e], {}, frame};
+          for (std::size_t k = 0; k < cavs.size(); ++k) {
+            if (k != e && dataset::is_frame_complete(root.dir, cfg.split, scenario, cavs[k], frame))
+              w.others.push_back(cavs[k]);
+          }
+          work.push_back(w);
         }
-        work.push_back(w);
       }
     }
   }
@@ -119,167 +119,69 @@ std::vector<WorkItem> plan_work(const EvalConfig& cfg, const dataset::DatasetRea
 }
 
 // Stage 2: one ego-frame read: the ego's and the others' records, the scene partners,
-// the scene's GT union and the GT masks (checked against the protocol's grid).
-EvalFrame load_eval_frame(const EvalConfig& cfg, const dataset::DatasetReader& reader,
-                          const WorkItem& w, const BevGrid& mask_grid, bool clouds,
-                          std::vector<std::size_t>& partners) {
+// the scene's GT union and the GT masks (checked against the protocol's grid); then
+// the partners' input perturbed (latency, pose noise), the scene and GT untouched.
+EvalFrame load_eval_frame(const EvalConfig& cfg, const Root& root, const WorkItem& w, bool clouds,
+                          std::vector<std::size_t>& partners, std::vector<int>& partner_frames,
+                          std::size_t& unheard) {
+  const dataset::DatasetReader& reader = root.reader;
   EvalFrame f;
   f.split = cfg.split;
   f.scenario = w.scenario;
   f.frame = w.frame;
   f.area = cfg.area;
-  f.mask_grid = mask_grid;
+  f.mask_grid = root.grids.at(w.scenario);
   f.ego = reader.load_frame(cfg.split, w.scenario, w.ego, w.frame, clouds);
+  // With latency the current partners' records only make the scene and GT: their
+  // clouds are read from the delayed frame instead.
+  const bool current_clouds = clouds && cfg.perturbation.latency_steps == 0;
   for (const auto cav : w.others)
-    f.others.push_back(reader.load_frame(cfg.split, w.scenario, cav, w.frame, clouds));
+    f.others.push_back(reader.load_frame(cfg.split, w.scenario, cav, w.frame, current_clouds));
   partners = scene_partners(f, cfg.partner_range_m, cfg.max_partners);
   f.gt = union_gt(f, cfg.area, partners);
-  f.has_gt_masks = has_masks(cfg.data_dir, cfg.split, w.scenario, w.ego, w.frame);
+  partner_frames = apply_latency(f, reader, root.recorded.at(w.scenario),
+                                 cfg.perturbation.latency_steps, clouds, unheard);
+  apply_pose_noise(f, cfg.perturbation);
+  f.has_gt_masks = has_masks(root.dir, cfg.split, w.scenario, w.ego, w.frame);
   if (!f.has_gt_masks) return f;
   f.gt_masks = reader.load_masks(cfg.split, w.scenario, w.ego, w.frame);
   for (const Image* m : {&f.gt_masks.road, &f.gt_masks.lane, &f.gt_masks.vehicle}) {
     if (m->width != f.mask_grid.cols() || m->height != f.mask_grid.rows()) {
-      throw Error(
-          dataset::frame_file(cfg.data_dir, cfg.split, w.scenario, w.ego, w.frame, "_*.png"),
-          "mask is " + std::to_string(m->width) + "x" + std::to_string(m->height) +
-              " but data_protocol.yaml's mask_grid is " + std::to_string(f.mask_grid.cols()) + "x" +
-              std::to_string(f.mask_grid.rows()));
+      throw Error(dataset::frame_file(root.dir, cfg.split, w.scenario, w.ego, w.frame, "_*.png"),
+                  "mask is " + std::to_string(m->width) + "x" + std::to_string(m->height) +
+                      " but data_protocol.yaml's mask_grid is " +
+                      std::to_string(f.mask_grid.cols()) + "x" +
+                      std::to_string(f.mask_grid.rows()));
     }
   }
   return f;
-}
-
-// Stage 3: everything scored over the frames (detection overall and by partners in
-// range, segmentation, bytes), fed one method output at a time.
-struct EvalScores {
-  EvalScores(const EvalConfig& cfg) : cfg(cfg), det(cfg.area, cfg.thresholds) {}
-
-  // Scores one frame; returns its frames.jsonl line.
-  nlohmann::json add(const WorkItem& w, std::size_t index, const EvalFrame& f,
-                     const MethodOutput& out, std::size_t in_range, const std::string& method) {
-    const std::string where =
-        "eval " + method + " " + w.scenario + "/" + dataset::frame_stem(w.frame);
-    FrameCounts counts;
-    try {
-      counts = det.add_frame(out.boxes, f.gt);
-      if (out.has_masks && f.has_gt_masks) {
-        seg.add(SegClass::kVehicle, out.masks.vehicle, f.gt_masks.vehicle);
-        seg.add(SegClass::kRoad, out.masks.road, f.gt_masks.road);
-        seg.add(SegClass::kLane, out.masks.lane, f.gt_masks.lane);
-      }
-    } catch (const Error& e) {
-      throw Error(where, e.what());
-    }
-    // The same frames split by partners in range: "0" (alone), "1+" (something to fuse).
-    const std::string bucket = in_range == 0 ? "0" : "1+";
-    det_by_partners.try_emplace(bucket, cfg.area, cfg.thresholds)
-        .first->second.add_frame(out.boxes, f.gt);
-    ++frames_by_partners[bucket];
-    std::uint64_t frame_bytes = 0;
-    for (const auto& m : out.messages) {
-      bytes.add_message(m.link, static_cast<std::int64_t>(index), m.bytes);
-      frame_bytes += m.bytes;
-    }
-    nlohmann::json line{{"scenario", w.scenario},
-                        {"frame", w.frame},
-                        {"ego", w.ego},
-                        {"partners", w.others.size()},
-                        {"partners_in_range", in_range},
-                        {"predictions", counts.predictions},
-                        {"gt_visible", counts.gt_visible},
-                        {"gt_invisible", counts.gt_invisible},
-                        {"messages", out.messages.size()},
-                        {"bytes", frame_bytes}};
-    for (std::size_t t = 0; t < cfg.thresholds.size(); ++t) {
-      const std::string k = threshold_key(cfg.thresholds[t]);
-      line["tp"][k] = counts.tp[t];
-      line["fp"][k] = counts.fp[t];
-      line["ignored"][k] = counts.ignored[t];
-    }
-    return line;
-  }
-
-  // Stage 4: eval.json's content (and the PR curves into `curves`), filling `summary`.
-  nlohmann::json to_json_summary(const EvalMethod& method, std::size_t frames, EvalSummary& summary,
-                                 nlohmann::json& curves) const;
-
-  const EvalConfig& cfg;
-  DetectionAccumulator det;
-  std::map<std::string, DetectionAccumulator> det_by_partners;
-  std::map<std::string, std::size_t> frames_by_partners;
-  SegIouAccumulator seg;
-  ByteStats bytes;
-};
-
-nlohmann::json EvalScores::to_json_summary(const EvalMethod& method, std::size_t frames,
-                                           EvalSummary& summary, nlohmann::json& curves) const {
-  nlohmann::json j;
-  j["method"] = method.name();
-  j["method_settings"] = nlohmann::json::parse(method.settings_json());
-  j["data"] = cfg.data_dir;
-  j["split"] = cfg.split;
-  j["frames"] = frames;
-  j["ego_rule"] = cfg.egos == EgoRule::kAll ? "every CAV in turn"
-                                            : "first CAV (numeric order) of each scenario";
-  for (const auto& [bucket, acc] : det_by_partners) {
-    const std::size_t n = frames_by_partners.at(bucket);
-    nlohmann::json b{{"frames", n}};
-    EvalSummary::Bucket& sb = summary.by_partners[bucket];
-    sb.frames = n;
-    for (const double t : cfg.thresholds) {
-      sb.ap.push_back(acc.ap(t, cfg.sorting));
-      b["ap"][threshold_key(t)] = to_json(sb.ap.back());
-    }
-    j["ap_by_partners"][bucket] = b;
-  }
-  j["eval_area"] = to_json(cfg.area);
-  j["ap_sorting"] = cfg.sorting == ApSorting::kGlobal ? "global" : "per_frame";
-  for (const double t : cfg.thresholds) {
-    const std::string k = threshold_key(t);
-    const ApResult global = det.ap(t, ApSorting::kGlobal),
-                   per_frame = det.ap(t, ApSorting::kPerFrame);
-    const ApResult& chosen = cfg.sorting == ApSorting::kGlobal ? global : per_frame;
-    summary.ap.push_back(chosen);
-    j["ap"][k] = to_json(chosen);
-    j["ap_global"][k] = to_json(global);
-    j["ap_per_frame"][k] = to_json(per_frame);
-    nlohmann::json c = nlohmann::json::array();
-    for (const auto& p : global.curve) c.push_back({p.recall, p.precision, p.score});
-    curves[k] = {{"columns", {"recall", "precision", "score"}}, {"points", c}};
-  }
-  for (std::size_t c = 0; c < kNumSegClasses; ++c) {
-    const SegClass cls = kScoredSegClasses[c];
-    summary.seg[c] = seg.result(cls);
-    j["seg_iou"][seg_class_name(cls)] = to_json(summary.seg[c]);
-  }
-  if (bytes.messages() > 0) {
-    summary.bytes_per_message = bytes.per_message();
-    j["bytes_per_message"] = to_json(bytes.per_message());
-    j["bytes_per_frame"] = to_json(bytes.per_frame());
-    for (const auto& [link, s] : bytes.per_link()) j["bytes_per_link"][link] = to_json(s);
-  } else {
-    j["bytes_per_message"] = nullptr;
-    j["bytes_reason"] = "method sent no messages";
-  }
-  return j;
 }
 
 }  // namespace
 
 EvalSummary run_eval(const EvalConfig& cfg, EvalMethod& method) {
   if (cfg.png_frames < 0) throw Error("eval", "png_frames < 0");
-  const dataset::DatasetReader reader(cfg.data_dir);
-  const fs::path split_dir = fs::path(cfg.data_dir) / cfg.split;
-  if (!fs::is_directory(split_dir))
-    throw Error(split_dir.string(), "split not found in the dataset");
+  if (cfg.data_dirs.empty()) throw Error("eval", "no dataset root given");
+  if (cfg.perturbation.latency_steps < 0) throw Error("eval", "latency_steps < 0");
+  if (!(cfg.perturbation.pose_noise_m >= 0) || !(cfg.perturbation.pose_noise_deg >= 0))
+    throw Error("eval", "pose noise sigma < 0");
+  std::vector<Root> roots;
+  for (const auto& dir : cfg.data_dirs) {
+    const fs::path split_dir = fs::path(dir) / cfg.split;
+    if (!fs::is_directory(split_dir))
+      throw Error(split_dir.string(), "split not found in the dataset");
+    for (const auto& r : roots)
+      if (fs::equivalent(r.dir, dir)) throw Error(dir, "dataset root given twice");
+    roots.push_back({dir, dataset::DatasetReader(dir), {}, {}});
+  }
   create_output_dir(cfg.out_dir);
 
-  std::map<std::string, BevGrid> grids;
-  const std::vector<WorkItem> work = plan_work(cfg, reader, grids);
-  if (work.empty()) throw Error(split_dir.string(), "no complete frames to evaluate");
+  EvalSummary summary;
+  const std::vector<WorkItem> work = plan_work(cfg, roots, summary.frames_skipped_latency);
+  if (work.empty())
+    throw Error(cfg.data_dirs.front() + "/" + cfg.split, "no complete frames to evaluate");
 
   EvalScores scores(cfg);
-  EvalSummary summary;
   const std::string frames_path = (fs::path(cfg.out_dir) / "frames.jsonl").string();
   std::ofstream frames_out(frames_path, std::ios::trunc);
   if (!frames_out) throw Error(frames_path, "cannot open for writing");
@@ -287,16 +189,19 @@ EvalSummary run_eval(const EvalConfig& cfg, EvalMethod& method) {
   for (std::size_t i = 0; i < work.size(); ++i) {
     const WorkItem& w = work[i];
     std::vector<std::size_t> partners;
-    const EvalFrame f =
-        load_eval_frame(cfg, reader, w, grids[w.scenario], method.needs_clouds(), partners);
+    std::vector<int> partner_frames;
+    const EvalFrame f = load_eval_frame(cfg, roots[w.root], w, method.needs_clouds(), partners,
+                                        partner_frames, summary.partners_unheard_latency);
     const MethodOutput out = method.infer(f);
-    const nlohmann::json line = scores.add(w, i, f, out, partners.size(), method.name());
+    nlohmann::json line = scores.add(w, i, f, out, partners.size(), method.name());
+    line["partner_input_frames"] = partner_frames;    // f - latency for every heard partner
     frames_out << line.dump() << "\n" << std::flush;  // results as they come
     if (static_cast<int>(i) < cfg.png_frames) {
-      const std::string png = (fs::path(cfg.out_dir) /
-                               ("bev_" + w.scenario + "_" + dataset::frame_stem(w.frame) + ".png"))
+      const std::string prefix = roots.size() > 1 ? "r" + std::to_string(w.root) + "_" : "";
+      const std::string png = (fs::path(cfg.out_dir) / ("bev_" + prefix + w.scenario + "_" +
+                                                        dataset::frame_stem(w.frame) + ".png"))
                                   .string();
-      write_eval_png(png, f, out);
+      write_eval_png(png, f, out, cfg.operating_score.value_or(0.0));
       summary.png_paths.push_back(png);
     }
     progress.update(i + 1);
@@ -314,8 +219,8 @@ EvalSummary run_eval(const EvalConfig& cfg, EvalMethod& method) {
   summary.eval_json_path = (fs::path(cfg.out_dir) / "eval.json").string();
   write_text_atomic((fs::path(cfg.out_dir) / "pr_curves.json").string(), curves.dump() + "\n");
   write_text_atomic(summary.eval_json_path, j.dump(2) + "\n");
-  spdlog::info("eval: {} frames of {} scored with {} -> {}", work.size(), cfg.split, method.name(),
-               summary.eval_json_path);
+  spdlog::info("eval: {} frames of {} ({} roots) scored with {} -> {}", work.size(), cfg.split,
+               roots.size(), method.name(), summary.eval_json_path);
   return summary;
 }
 

@@ -5,6 +5,7 @@
 
 #include "coopsim/common/error.hpp"
 #include "coopsim/server/ap_accumulator.hpp"
+#include "coopsim/server/bootstrap.hpp"
 
 using namespace coopsim;
 using namespace coopsim::server;
@@ -189,4 +190,113 @@ TEST(Ap, NoGroundTruthIsUndefinedNotNaN) {
   EXPECT_FALSE(acc.ap(0.5, ApSorting::kPerFrame).defined);
   EXPECT_THROW(acc.ap(0.6), Error);  // not accumulated
   EXPECT_THROW(DetectionAccumulator(EvalArea{}, {1.5}), Error);
+}
+
+// The AP score floor: the 0.25 operating cut drops two true positives at 0.2 and 0.1,
+// whose recall the floor's curve keeps. 4 GT; scores 0.9 TP, 0.8 FP, 0.2 TP, 0.1 TP.
+// Cut: P/R points (1, 0.25), (0.5, 0.25): AP 0.25. Floor: + (0.667, 0.5), (0.75, 0.75):
+// 0.25 * 1 + 0.25 * 0.75 + 0.25 * 0.75 = 0.625. The operating point stays that of the cut.
+TEST(Ap, ScoreFloorKeepsLowScorePredictionsInTheCurve) {
+  const std::vector<GtBox> g = row_of_gt(4);
+  const std::vector<BevBox> floor = {box(0, 0, 0.9), box(5, 5, 0.8), box(10, 0, 0.2),
+                                     box(20, 0, 0.1)};
+  std::vector<BevBox> cut;
+  for (const auto& b : floor)
+    if (b.score >= 0.25) cut.push_back(b);
+  DetectionAccumulator with_floor({}, {0.5}), with_cut({}, {0.5});
+  with_floor.add_frame(floor, g);
+  with_cut.add_frame(cut, g);
+  EXPECT_DOUBLE_EQ(with_cut.ap(0.5).value, 0.25);
+  EXPECT_DOUBLE_EQ(with_floor.ap(0.5).value, 0.625);
+  EXPECT_GE(with_floor.ap(0.5).value, with_cut.ap(0.5).value);
+  const auto op = with_floor.at_score(0.5, 0.25);
+  EXPECT_EQ(op.tp, 1u);
+  EXPECT_EQ(op.fp, 1u);
+  EXPECT_DOUBLE_EQ(op.precision, 0.5);
+  EXPECT_DOUBLE_EQ(op.recall, 0.25);
+}
+
+namespace {
+
+// A frame of `n_gt` GT with `tp` hits and `fp` misses at descending scores from `top`.
+AreaMatch frame_match(std::size_t n_gt, int tp, int fp, double top) {
+  std::vector<BevBox> preds;
+  for (int i = 0; i < tp; ++i) preds.push_back(box(10.0 * i, 0, top - 0.01 * i));
+  for (int i = 0; i < fp; ++i) preds.push_back(box(10.0 * i, 50, top - 0.005 - 0.01 * i));
+  return match_in_area(preds, row_of_gt(static_cast<int>(n_gt)), EvalArea::square(100), {0.5, 0.7});
+}
+
+}  // namespace
+
+// Weights 1 give DetectionAccumulator's numbers; the interval holds the point estimate,
+// is the same for a seed and moves with another.
+TEST(Bootstrap, UnitWeightsAreThePointEstimateAndIntervalsHoldIt) {
+  TimeStepBootstrap boot({0.5, 0.7});
+  DetectionAccumulator acc(EvalArea::square(100), {0.5, 0.7}),
+      alone(EvalArea::square(100), {0.5, 0.7});
+  for (int f = 0; f < 20; ++f) {
+    const AreaMatch m = frame_match(4, f % 4, (f * 7) % 3, 0.3 + 0.03 * f);
+    acc.add_match(m);
+    if (f % 2 == 0) alone.add_match(m);
+    boot.add_frame({"r", "s", f}, f % 2 == 0 ? "0" : "1+", m, false, {});
+  }
+  const std::vector<double> ones(boot.time_steps(), 1.0);
+  double ap = -1;
+  for (const auto sorting : {ApSorting::kGlobal, ApSorting::kPerFrame}) {
+    ASSERT_TRUE(boot.weighted_ap(0, ones, "", sorting, ap));
+    EXPECT_NEAR(ap, acc.ap(0.5, sorting).value, 1e-12);
+    ASSERT_TRUE(boot.weighted_ap(0, ones, "0", sorting, ap));
+    EXPECT_NEAR(ap, alone.ap(0.5, sorting).value, 1e-12);
+  }
+  const BootstrapResult r = boot.run(500, 7, ApSorting::kGlobal);
+  EXPECT_EQ(r.time_steps, 20u);
+  for (std::size_t t = 0; t < 2; ++t) {
+    const double point = acc.ap(t == 0 ? 0.5 : 0.7).value;
+    ASSERT_TRUE(r.ap[t].defined);
+    EXPECT_LE(r.ap[t].lo, point);
+    EXPECT_GE(r.ap[t].hi, point);
+    EXPECT_LT(r.ap[t].lo, r.ap[t].hi) << "20 different time steps give a real spread";
+  }
+  const BootstrapResult again = boot.run(500, 7, ApSorting::kGlobal);
+  const BootstrapResult other = boot.run(500, 8, ApSorting::kGlobal);
+  EXPECT_EQ(again.ap[0].lo, r.ap[0].lo);
+  EXPECT_EQ(again.ap[0].hi, r.ap[0].hi);
+  EXPECT_EQ(again.bucket.at("1+")[1].lo, r.bucket.at("1+")[1].lo);
+  EXPECT_TRUE(other.ap[0].lo != r.ap[0].lo || other.ap[0].hi != r.ap[0].hi);
+  EXPECT_FALSE(r.seg[0].defined) << "no masks were added";
+}
+
+// Every time step identical: every replicate is the same pool, so lo == hi == the
+// point. And ego-frames of one time step move together: one time step made of a
+// perfect and a useless ego-frame still gives a single value.
+TEST(Bootstrap, IdenticalTimeStepsAndOneTimeStepAreDegenerate) {
+  TimeStepBootstrap same({0.5, 0.7});
+  DetectionAccumulator acc(EvalArea::square(100), {0.5, 0.7});
+  for (int f = 0; f < 10; ++f) {
+    const AreaMatch m = frame_match(3, 2, 1, 0.9);
+    acc.add_match(m);
+    same.add_frame({"r", "s", f}, "1+", m, true,
+                   {SegPixels{5, 10}, SegPixels{0, 0}, SegPixels{1, 4}});
+  }
+  const BootstrapResult r = same.run(200, 3, ApSorting::kGlobal);
+  EXPECT_DOUBLE_EQ(r.ap[0].lo, r.ap[0].hi);
+  EXPECT_NEAR(r.ap[0].lo, acc.ap(0.5).value, 1e-12);
+  EXPECT_DOUBLE_EQ(r.seg[0].lo, 0.5);
+  EXPECT_DOUBLE_EQ(r.seg[0].hi, 0.5);
+  EXPECT_FALSE(r.seg[1].defined) << "union 0 in every frame";
+
+  TimeStepBootstrap one({0.5, 0.7});
+  one.add_frame({"r", "s", 0}, "1+", frame_match(3, 3, 0, 0.9), false, {});
+  one.add_frame({"r", "s", 0}, "1+", frame_match(3, 0, 3, 0.8), false, {});
+  EXPECT_EQ(one.time_steps(), 1u);
+  EXPECT_EQ(one.frames(), 2u);
+  const BootstrapResult o = one.run(100, 1, ApSorting::kGlobal);
+  EXPECT_DOUBLE_EQ(o.ap[0].lo, o.ap[0].hi);
+}
+
+TEST(Bootstrap, PercentileInterpolates) {
+  EXPECT_DOUBLE_EQ(percentile({3, 1, 2, 4}, 0.5), 2.5);
+  EXPECT_DOUBLE_EQ(percentile({3, 1, 2, 4}, 0.0), 1.0);
+  EXPECT_DOUBLE_EQ(percentile({3, 1, 2, 4}, 1.0), 4.0);
+  EXPECT_THROW(percentile({}, 0.5), Error);
 }

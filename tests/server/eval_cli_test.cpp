@@ -75,7 +75,11 @@ TEST_F(EvalCli, GroundTruthScoresOne) {
   for (std::string line; std::getline(frames, line); ++lines)
     EXPECT_EQ(json::parse(line)["gt_visible"], 6);
   EXPECT_EQ(lines, 4);
-  EXPECT_NE(log().find("AP@0.7 1.0000"), std::string::npos) << log();
+  // Every time step scores 1: the interval is degenerate, printed next to the number.
+  EXPECT_NE(log().find("AP@0.7 1.000 [1.000, 1.000]"), std::string::npos) << log();
+  EXPECT_EQ(j["ap70_ci"], json::array({1.0, 1.0}));
+  EXPECT_EQ(j["bootstrap"]["replicates"], 1000);
+  EXPECT_EQ(j["bootstrap"]["time_steps"], 4);
 }
 
 TEST_F(EvalCli, DroppingHalfTheBoxesHalvesAp) {
@@ -134,4 +138,45 @@ TEST_F(EvalCli, BadInputGivesExitCodesAndNames) {
   EXPECT_EQ(run("bad5", "--method gt --split train"), 1) << log();
   EXPECT_NE(log().find("train"), std::string::npos) << log();
   EXPECT_NE(log().find("split not found"), std::string::npos) << log();
+}
+
+// Two --data roots pooled, intervals seeded and copied into --append-to rows.
+TEST_F(EvalCli, PooledRootsBootstrapIntervalsAndAppendedRows) {
+  const fs::path second = root_ / "data_seed2";
+  coopsim::dataset::SyntheticSpec spec;
+  spec.num_frames = 3;
+  spec.seed = 2;
+  coopsim::dataset::write_synthetic_dataset(second.string(), spec);
+  const std::string args = "--method gt-perturbed --pos-sigma-m 0.3 --seed 4 --egos all --data " +
+                           second.string() + " --bootstrap 300 --bootstrap-seed 5 --append-to " +
+                           (root_ / "rows.json").string() + " --append-key noisy";
+  ASSERT_EQ(run("pooled", args), 0) << log();
+  const json j = eval_json();
+  EXPECT_EQ(j["frames"], 2 * (4 + 3));
+  EXPECT_EQ(j["time_steps"], 4 + 3);
+  EXPECT_EQ(j["data"].size(), 2u);
+  const double ap70 = j["ap70"], lo = j["ap70_ci"][0], hi = j["ap70_ci"][1];
+  EXPECT_LE(lo, ap70);
+  EXPECT_GE(hi, ap70);
+  EXPECT_LT(lo, hi) << "position noise differs between time steps";
+  EXPECT_EQ(j["ap"]["0.7"]["ci95"], j["ap70_ci"]);
+  ASSERT_TRUE(j["seg_iou"]["vehicle"]["ci95"].is_array());
+  ASSERT_TRUE(j["ap_by_partners"]["1+"]["ap70_ci"].is_array());
+  // Same seed, same interval.
+  ASSERT_EQ(run("pooled_again", args), 0) << log();
+  EXPECT_EQ(eval_json()["ap70_ci"], j["ap70_ci"]);
+  std::ifstream in(root_ / "rows.json");
+  const json row = json::parse(in)["noisy"];
+  EXPECT_EQ(row["ap70_ci"], j["ap70_ci"]);
+  EXPECT_EQ(row["ap50_ci"], j["ap50_ci"]);
+  EXPECT_EQ(row["by_partners"]["1+"]["ap70_ci"], j["ap_by_partners"]["1+"]["ap70_ci"]);
+  EXPECT_EQ(row["iou_vehicle_ci"], j["seg_iou"]["vehicle"]["ci95"]);
+  EXPECT_EQ(row["time_steps"], 7);
+  EXPECT_EQ(row["data"].size(), 2u);
+  // --bootstrap 0: no intervals, null rather than made up.
+  ASSERT_EQ(run("no_boot", "--method gt --bootstrap 0"), 0) << log();
+  EXPECT_TRUE(eval_json()["ap70_ci"].is_null());
+  EXPECT_TRUE(eval_json()["bootstrap"].is_null());
+  EXPECT_NE(log().find("AP@0.7 1.000 IoU(vehicle)"), std::string::npos) << log();
+  EXPECT_EQ(log().find("bootstrap over"), std::string::npos) << log();
 }

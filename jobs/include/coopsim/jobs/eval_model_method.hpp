@@ -14,6 +14,22 @@
 //   late:  the BoxesMsg of the partner's detections;
 //   none:  nothing sent.
 // Masks: the ego's segmentation resampled by the model onto the dataset's mask grid.
+//
+// Score threshold: the model's operating threshold (model.detection.score_threshold,
+// 0.25) would cut the PR curve that AP integrates, and cut it where each method is
+// differently confident. So the model decodes at ap_score_floor (a copy of the config
+// with score_threshold = floor; NMS and the top-k are unchanged) and the scorer reports
+// AP over the whole curve plus precision / recall at the operating threshold
+// (operating_score_threshold()). Greedy NMS never lets a weaker box suppress a stronger
+// one, so the boxes at or above the operating threshold are exactly those a decode at
+// that threshold gives (unless more than 1000 candidates pass it: decode's pre-NMS cap).
+//
+// Late fusion: partners send what they would send on the wire, their boxes at or above
+// the operating threshold (bytes counted on those); the ego keeps its own boxes down to
+// the floor. So late's output at or above the operating threshold is exactly the
+// deployed late fusion, and below it the curve is continued by the ego's own weak boxes
+// only (partners never send weak boxes): the honest reading of "late at a floor".
+// Intervals and thresholds are per method: `none` and late's ego part share the curve.
 #include <memory>
 #include <string>
 
@@ -32,6 +48,7 @@ struct ModelMethodConfig {
   std::string weights;                                // checkpoint path (required)
   double comm_range_m = PartnerRule::kDefaultRangeM;  // common/partners.hpp
   int max_partners = PartnerRule::kDefaultMaxPartners;
+  double ap_score_floor = 0.01;  // decode threshold for AP, in [0, operating threshold]
 };
 
 class ModelEvalMethod : public server::EvalMethod {
@@ -43,6 +60,7 @@ class ModelEvalMethod : public server::EvalMethod {
   std::string name() const override;
   std::string settings_json() const override;
   server::MethodOutput infer(const server::EvalFrame& frame) override;
+  double operating_score_threshold() const { return config_.model.detection.score_threshold; }
 
  private:
   ModelMethodConfig config_;

@@ -96,9 +96,21 @@ class DetectionAccumulator {
   // Adds one frame's predictions and GT (same frame of reference). Matching happens
   // here for every threshold, so memory stays O(predictions), not O(boxes^2).
   FrameCounts add_frame(const std::vector<BevBox>& preds, const std::vector<GtBox>& gts);
+  // The same with the frame already matched (match_in_area with this accumulator's
+  // area and thresholds): one matching feeds several accumulators and the bootstrap.
+  FrameCounts add_match(const AreaMatch& m);
 
   // AP at one of the thresholds given at construction (Error otherwise).
   ApResult ap(double iou_threshold, ApSorting sorting = ApSorting::kGlobal) const;
+
+  // Precision and recall of the predictions with score >= min_score (a method's
+  // operating point, e.g. detection.score_threshold, while AP uses the whole curve).
+  struct OperatingPoint {
+    bool defined = false;  // false without visible GT
+    double precision = 0, recall = 0;
+    std::size_t tp = 0, fp = 0, num_gt = 0;
+  };
+  OperatingPoint at_score(double iou_threshold, double min_score) const;
 
   const std::vector<double>& thresholds() const { return thresholds_; }
   std::size_t frames() const { return frames_; }
