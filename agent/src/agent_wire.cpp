@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstring>
 
+#include "coopsim/comm/cell_mask.hpp"
 #include "coopsim/comm/quantization.hpp"
 #include "coopsim/common/error.hpp"
 
@@ -34,7 +35,8 @@ comm::FeatureMsg to_feature_msg(const core_model::SparseMessage& m, const std::s
   f.origin_y_m = m.y_min_m;
   f.channels = m.channels;
   f.sampling_ratio = m.ratio;
-  f.cell_indices = m.cell_indices;
+  // Bitmask on the wire (comm/cell_mask.hpp), uint32 indices in memory.
+  f.cell_mask = comm::encode_cell_mask(m.cell_indices, std::uint64_t(m.rows) * m.cols);
   if (m.quant == core_model::WireQuant::kFp16) {
     f.quantization = comm::Quantization::fp16;
     f.scales.assign(m.channels, 1.0f);
@@ -67,7 +69,7 @@ core_model::SparseMessage from_feature_msg(const comm::FeatureMsg& f, std::uint3
   m.y_min_m = static_cast<float>(f.origin_y_m);
   m.cell_m = static_cast<float>(f.cell_m);
   m.ratio = f.sampling_ratio;
-  m.cell_indices = f.cell_indices;
+  m.cell_indices = comm::decode_cell_mask(f.cell_mask, std::uint64_t(f.rows) * f.cols);
   m.quant = f.quantization == comm::Quantization::fp16 ? core_model::WireQuant::kFp16
                                                        : core_model::WireQuant::kInt8;
   // The receiving inbox validated the message (comm/validation.hpp: lengths, index

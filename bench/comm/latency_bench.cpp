@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "coopsim/comm/cell_mask.hpp"
 #include "coopsim/comm/endpoint.hpp"
 #include "coopsim/comm/validation.hpp"
 
@@ -49,7 +50,8 @@ Stats summarize(std::vector<double> v) {
   return s;
 }
 
-// A feature message whose wire size is close to `bytes`: 16 fp16 channels, 36 B a cell.
+// A feature message whose wire size is close to `bytes`: 16 fp16 channels, 32 B a cell
+// plus the 8 KB cell mask of the 256 x 256 grid.
 FeatureMsg message_of(size_t bytes, const std::string& sender) {
   FeatureMsg m;
   m.sender = sender;
@@ -58,9 +60,12 @@ FeatureMsg message_of(size_t bytes, const std::string& sender) {
   m.channels = 16;
   m.sampling_ratio = 0.81f;
   m.scales.assign(16, 1.0f);
+  m.cell_mask.assign(cell_mask_bytes(256 * 256), 0);
   const size_t fixed = wire_bytes(m);
-  const size_t cells = bytes > fixed ? (bytes - fixed) / 36 : 0;
-  for (size_t k = 0; k < cells; ++k) m.cell_indices.push_back(uint32_t(k * 13 % 65536));
+  const size_t cells = std::min<size_t>(bytes > fixed ? (bytes - fixed) / 32 : 0, 256 * 256);
+  std::vector<uint32_t> idx;
+  for (size_t k = 0; k < cells; ++k) idx.push_back(uint32_t(k));
+  m.cell_mask = encode_cell_mask(idx, 256 * 256);
   m.values.assign(cells * 32, 0x3C);
   return m;
 }
@@ -146,7 +151,7 @@ Stats run_ping(uint32_t domain, size_t bytes, double seconds, const std::string&
     if (i >= 50) one_way_us.push_back(rtt_us / 2);  // skip the warm-up
   }
   msg.step = -1;  // tells the pong process to stop
-  msg.cell_indices.clear();
+  msg.cell_mask.assign(cell_mask_bytes(256 * 256), 0);
   msg.values.clear();
   writer.write(msg);
   int status = 0;

@@ -98,7 +98,7 @@ void to_c(const FeatureMsg& m, coopsim_dds_Features& c, Scratch&) {
   c.sampling_ratio = m.sampling_ratio;
   c.quantization = static_cast<uint8_t>(m.quantization);
   borrow(c.scales, m.scales);
-  borrow(c.cell_indices, m.cell_indices);
+  borrow(c.cell_mask, m.cell_mask);
   borrow(c.values, m.values);
 }
 
@@ -116,7 +116,7 @@ void from_c(const coopsim_dds_Features& c, FeatureMsg& m) {
   // An unknown kind is kept as its raw value; validation rejects it.
   m.quantization = static_cast<Quantization>(c.quantization);
   m.scales = copy_seq<float>(c.scales);
-  m.cell_indices = copy_seq<uint32_t>(c.cell_indices);
+  m.cell_mask = copy_seq<uint8_t>(c.cell_mask);
   m.values = copy_seq<uint8_t>(c.values);
 }
 

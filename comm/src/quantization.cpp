@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "coopsim/comm/cell_mask.hpp"
 #include "coopsim/common/error.hpp"
 
 namespace coopsim::comm {
@@ -31,7 +32,7 @@ void quantize_features(const std::vector<uint32_t>& cells, const std::vector<flo
   }
   out.channels = channels;
   out.quantization = kind;
-  out.cell_indices = cells;
+  out.cell_mask = encode_cell_mask(cells, uint64_t(out.rows) * out.cols);
   out.scales.assign(channels, 1.0f);
   out.values.resize(values.size() * bytes_per_value(kind));
   for (uint32_t c = 0; c < channels; ++c) {
@@ -56,7 +57,7 @@ void quantize_features(const std::vector<uint32_t>& cells, const std::vector<flo
 }
 
 std::vector<float> dequantize_features(const FeatureMsg& m) {
-  const size_t n = m.cell_indices.size() * size_t(m.channels);
+  const size_t n = cell_mask_count(m.cell_mask) * size_t(m.channels);
   if (m.channels == 0 || m.scales.size() != m.channels ||
       m.values.size() != n * bytes_per_value(m.quantization)) {
     throw Error("dequantize_features", "inconsistent lengths (validate the message first)");

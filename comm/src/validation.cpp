@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "coopsim/comm/cell_mask.hpp"
+
 namespace coopsim::comm {
 
 namespace {
@@ -118,17 +120,20 @@ Result validate(const FeatureMsg& m, const ValidationContext& ctx, const Validat
     return DropReason::bad_meta;
   }
   if (m.scales.size() != m.channels) return DropReason::bad_lengths;
+  // The cell mask: its size fixed by the grid, no bit past the grid, one value row per
+  // set bit (cell_mask.hpp).
+  if (const auto fault = check_cell_mask(m.cell_mask, grid_cells)) {
+    return *fault == CellMaskFault::wrong_size ? DropReason::bad_lengths
+                                               : DropReason::index_out_of_range;
+  }
   const uint64_t expect_values =
-      uint64_t(m.cell_indices.size()) * m.channels * bytes_per_value(m.quantization);
+      cell_mask_count(m.cell_mask) * m.channels * bytes_per_value(m.quantization);
   if (m.values.size() != expect_values) return DropReason::bad_lengths;
   if (!std::isfinite(m.cell_m) || !(m.cell_m > 0.0) || !(m.sampling_ratio >= 0.0f) ||
       !(m.sampling_ratio <= 1.0f)) {
     // NaN fails every comparison, so it lands here too; a NaN is reported as such.
     if (std::isnan(m.cell_m) || std::isnan(m.sampling_ratio)) return DropReason::non_finite;
     return DropReason::bad_meta;
-  }
-  for (uint32_t idx : m.cell_indices) {
-    if (idx >= grid_cells) return DropReason::index_out_of_range;
   }
   if (!finite_pose(m.sender_pose) || !std::isfinite(m.origin_x_m) || !std::isfinite(m.origin_y_m)) {
     return DropReason::non_finite;

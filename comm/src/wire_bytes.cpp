@@ -9,7 +9,7 @@ using detail::CdrSize;
 size_t wire_bytes(const FeatureMsg& m) {
   CdrSize s;
   s.str(m.sender).prim(8).pose().prim(4, 2).prim(8, 3).prim(4, 2).prim(1);
-  s.seq(4, m.scales.size()).seq(4, m.cell_indices.size()).seq(1, m.values.size());
+  s.seq(4, m.scales.size()).seq(1, m.cell_mask.size()).seq(1, m.values.size());
   return s.bytes();
 }
 

@@ -67,6 +67,7 @@ TEST(CommQuantization, Int8RoundTripWithinHalfAStep) {
   // Cell-major, 3 channels: cell 3 = (12.7, -1, 0), cell 4 = (-6.3, 0.05, 0).
   const std::vector<float> v = {12.7f, -1.0f, 0.0f, -6.3f, 0.05f, 0.0f};
   FeatureMsg m;
+  m.rows = m.cols = 8;
   quantize_features(cells, v, 3, Quantization::int8, m);
   EXPECT_EQ(m.values.size(), 6u);
   EXPECT_FLOAT_EQ(m.scales[0], 0.1f);           // 12.7 / 127

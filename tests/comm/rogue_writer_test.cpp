@@ -62,11 +62,15 @@ TEST(CommRogueWriter, MalformedFeaturesAreDroppedPerReasonValidOnesArrive) {
   sent.push_back(bad([](FeatureMsg& m) { m.values.resize(m.values.size() - 3); }));
   sent.push_back(bad([](FeatureMsg& m) { m.scales.push_back(1.0f); }));
   sent.push_back(valid(9));
-  sent.push_back(bad([](FeatureMsg& m) { m.cell_indices[7] = 256 * 256; }));
+  sent.push_back(bad([](FeatureMsg& m) {  // a 255 x 255 grid's mask with a bit past it
+    m.rows = m.cols = 255;
+    m.cell_mask.resize(cell_mask_bytes(255 * 255));
+    m.cell_mask.back() |= 0x80;
+  }));
   sent.push_back(bad([nan](FeatureMsg& m) { m.scales[3] = nan; }));
   sent.push_back(bad([](FeatureMsg& m) { m.values[41] = 0x7C; }));  // fp16 +inf
   sent.push_back(valid(8));
-  sent.push_back(make_features("cav_1", 10, 7000));                // 7000 x 36 B = 252 KB > 200 KB
+  sent.push_back(make_features("cav_1", 10, 7000));  // 7000 x 32 B + 8 KB = 232 KB > 200 KB
   sent.push_back(bad([](FeatureMsg& m) { m.sender = "truck"; }));  // not a CAV
   sent.push_back(bad([](FeatureMsg& m) { m.step = 11; }));
   sent.push_back(bad([](FeatureMsg& m) { m.step = 6; }));

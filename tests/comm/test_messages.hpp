@@ -2,9 +2,12 @@
 // Test helpers: sample messages with every field set, and field-by-field comparison.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <string>
+#include <vector>
 
+#include "coopsim/comm/cell_mask.hpp"
 #include "coopsim/comm/messages.hpp"
 #include "coopsim/comm/participant.hpp"
 
@@ -21,7 +24,7 @@ inline ParticipantConfig domain(uint32_t id) {
 }
 
 // A feature message of `cells` cells x `channels` fp16 values with deterministic,
-// distinct contents (~cells * (4 + 2 * channels) bytes).
+// distinct contents (8 KB of cell mask + cells * 2 * channels bytes).
 inline FeatureMsg make_features(const std::string& sender, int64_t step, uint32_t cells,
                                 uint32_t channels = 16) {
   FeatureMsg m;
@@ -37,7 +40,12 @@ inline FeatureMsg make_features(const std::string& sender, int64_t step, uint32_
   m.sampling_ratio = 0.81f;
   m.quantization = Quantization::fp16;
   for (uint32_t c = 0; c < channels; ++c) m.scales.push_back(0.5f + 0.25f * c);
-  for (uint32_t k = 0; k < cells; ++k) m.cell_indices.push_back((k * 7919u) % (256u * 256u));
+  // k * 7919 mod 2^16 is a permutation (7919 is odd): `cells` distinct cells spread
+  // over the grid, sorted for the bitmask.
+  std::vector<uint32_t> idx;
+  for (uint32_t k = 0; k < cells; ++k) idx.push_back((k * 7919u) % (256u * 256u));
+  std::sort(idx.begin(), idx.end());
+  m.cell_mask = encode_cell_mask(idx, 256u * 256u);
   m.values.resize(size_t(cells) * channels * 2);
   // fp16 0x3C00 = 1.0 with varying mantissa bits: all finite.
   for (size_t i = 0; i < m.values.size(); i += 2) {
@@ -68,7 +76,7 @@ inline void expect_features_eq(const FeatureMsg& a, const FeatureMsg& b) {
   EXPECT_EQ(a.sampling_ratio, b.sampling_ratio);
   EXPECT_EQ(a.quantization, b.quantization);
   EXPECT_EQ(a.scales, b.scales);
-  EXPECT_EQ(a.cell_indices, b.cell_indices);
+  EXPECT_EQ(a.cell_mask, b.cell_mask);
   EXPECT_EQ(a.values, b.values);
 }
 

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "coopsim/comm/validation.hpp"
+#include "coopsim/common/error.hpp"
 #include "test_messages.hpp"
 
 using namespace coopsim::comm;
@@ -47,8 +48,37 @@ TEST(CommValidation, QuantizationKindSetsTheValueLength) {
   m.channels = 0;
   EXPECT_EQ(validate(m, ctx), DropReason::bad_meta);
   m.channels = 4;
-  m.cell_indices.back() = m.rows * m.cols - 1;  // last cell of the grid is inside
+  std::vector<uint32_t> cells = decode_cell_mask(m.cell_mask, 256 * 256);
+  cells.back() = m.rows * m.cols - 1;  // last cell of the grid is inside
+  m.cell_mask = encode_cell_mask(cells, 256 * 256);
   EXPECT_FALSE(validate(m, ctx));
+}
+
+TEST(CommValidation, MalformedCellMaskIsACountedDropWithItsReason) {
+  const ValidationContext ctx{10, nullptr};
+  FeatureMsg m = make_features("a", 10, 6, 4);
+  ASSERT_FALSE(validate(m, ctx));
+  FeatureMsg extra = m;         // one set bit more than value rows: popcount != values / channels
+  extra.cell_mask[0] |= 0x02u;  // cell 1 (make_features sends cells 0, 7919, ...)
+  ASSERT_EQ(cell_mask_count(extra.cell_mask), 7u);
+  EXPECT_EQ(validate(extra, ctx), DropReason::bad_lengths);
+  FeatureMsg fewer = m;  // one bit cleared: 5 cells for 6 x 4 values
+  const uint32_t first = decode_cell_mask(m.cell_mask, 256 * 256).front();
+  fewer.cell_mask[first / 8] &= static_cast<uint8_t>(~(1u << (first % 8)));
+  EXPECT_EQ(validate(fewer, ctx), DropReason::bad_lengths);
+  FeatureMsg short_mask = m;  // not ceil(rows * cols / 8) bytes
+  short_mask.cell_mask.pop_back();
+  EXPECT_EQ(validate(short_mask, ctx), DropReason::bad_lengths);
+  FeatureMsg past = m;  // 255 x 255 = 65025 cells: bit 1 of the last byte is cell 65025
+  past.rows = past.cols = 255;
+  past.cell_mask = encode_cell_mask({0, 1, 2, 3, 4, 65024}, 255 * 255);
+  EXPECT_FALSE(validate(past, ctx));  // the last cell itself is fine
+  past.cell_mask.back() |= 0x02u;
+  EXPECT_EQ(validate(past, ctx), DropReason::index_out_of_range);
+  EXPECT_STREQ(to_string(*check_cell_mask(past.cell_mask, 255 * 255)),
+               "cell mask has a bit set past rows * cols");
+  EXPECT_THROW(decode_cell_mask(past.cell_mask, 255 * 255), coopsim::Error);
+  EXPECT_THROW(decode_cell_mask(short_mask.cell_mask, 256 * 256), coopsim::Error);
 }
 
 TEST(CommValidation, OtherTopics) {
@@ -97,15 +127,16 @@ TEST(CommValidation, OtherTopics) {
 TEST(CommValidation, WireBytesHandComputed) {
   // "cav_1", 2 cells x 3 channels fp16: header 4; string 4+6 -> 10; step aligned to 16,
   // +8 -> 24; pose 40 -> 64; rows, cols -> 72; three doubles -> 96; channels, ratio,
-  // octet -> 105; scales aligned 108 + 4 + 12 -> 124; indices 4 + 8 -> 136; values
-  // 4 + 12 -> 152; total 4 + 152.
+  // octet -> 105; scales aligned 108 + 4 + 12 -> 124; cell mask of 256 x 256 bits
+  // 4 + 8192 -> 8320; values 4 + 12 -> 8336; total 4 + 8336.
   FeatureMsg m = make_features("cav_1", 1, 2, 3);
-  EXPECT_EQ(wire_bytes(m), 156u);
+  EXPECT_EQ(wire_bytes(m), 8340u);
   // Ready "ab": 4 + (4 + 3 -> 7, step aligned 8 + 8 -> 16) = 20.
   EXPECT_EQ(wire_bytes(ReadyMsg{"ab", 1}), 20u);
   // 2944 cells x 16 channels, the benchmark message: up to the octet 105 as above;
-  // scales 108 + 4 + 64 -> 176; indices 4 + 11776 -> 11956; values 4 + 94208 -> 106168.
-  EXPECT_EQ(wire_bytes(make_features("cav_1", 1, 2944, 16)), 4u + 106168u);
+  // scales 108 + 4 + 64 -> 176; mask 4 + 8192 -> 8372; values 4 + 94208 -> 102584
+  // (uint32 indices were 11,776 B where the mask is 8,192 B).
+  EXPECT_EQ(wire_bytes(make_features("cav_1", 1, 2944, 16)), 4u + 102584u);
 }
 
 TEST(CommValidation, DropCountersNameEveryReason) {

@@ -73,14 +73,14 @@ TEST(RunLoop, RogueFeatureWriterIsDroppedAndCountedWhileTheRunGoesOn) {
     comm::Writer<comm::FeatureMsg> w(p);
     int k = 0;
     while (!done.load()) {
-      comm::FeatureMsg m;  // malformed: cell index past rows * cols, step of the future
+      comm::FeatureMsg m;  // malformed: cell mask not 64 x 64 bits, step of the future
       m.sender = k % 2 ? "cav0" : "intruder";
       m.step = 1 + k;
       m.rows = m.cols = 64;
       m.channels = 16;
       m.cell_m = 1.6;
       m.scales.assign(16, 1.0f);
-      m.cell_indices = {70000};
+      m.cell_mask.assign(70000 / 8, 0xFF);
       m.values.assign(32, 0);
       w.write(m);
       ++k;

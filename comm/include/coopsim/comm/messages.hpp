@@ -38,10 +38,11 @@ inline size_t bytes_per_value(Quantization q) {
   return q == Quantization::fp16 ? 2 : 1;
 }
 
-// coopsim_features: sparse compressed features. `values` is cell-major: for cell k
-// (grid index cell_indices[k]) and channel c, the value starts at byte
-// (k * channels + c) * bytes_per_value(quantization); fp16 is little-endian IEEE half.
-// Dequantized value = decoded * scales[c] (int8: q * scale; fp16: half * scale).
+// coopsim_features: sparse compressed features. `cell_mask` has one bit per grid cell
+// (cell_mask.hpp); `values` is cell-major: for the k-th set bit and channel c, the
+// value starts at byte (k * channels + c) * bytes_per_value(quantization); fp16 is
+// little-endian IEEE half. Dequantized value = decoded * scales[c] (int8: q * scale;
+// fp16: half * scale).
 struct FeatureMsg {
   std::string sender;
   int64_t step = 0;
@@ -52,7 +53,7 @@ struct FeatureMsg {
   float sampling_ratio = 0.0f;
   Quantization quantization = Quantization::fp16;
   std::vector<float> scales;
-  std::vector<uint32_t> cell_indices;
+  std::vector<uint8_t> cell_mask;  // ceil(rows * cols / 8) bytes
   std::vector<uint8_t> values;
 };
 

@@ -14,8 +14,9 @@ namespace coopsim::comm {
 using coopsim::float_to_half;
 using coopsim::half_to_float;
 
-// Sets out.channels, quantization, scales, cell_indices and values from `values`
-// (cell_indices.size() x channels floats, cell-major). Other fields are untouched.
+// Sets out.channels, quantization, scales, cell_mask (over out.rows x out.cols, which
+// must be set) and values from `values` (cell_indices.size() x channels floats,
+// cell-major, cell_indices strictly increasing). Other fields are untouched.
 // A non-finite input value is a coopsim::Error (the sender's bug, never sent).
 void quantize_features(const std::vector<uint32_t>& cell_indices, const std::vector<float>& values,
                        uint32_t channels, Quantization kind, FeatureMsg& out);

@@ -21,9 +21,10 @@ enum class DropReason : uint8_t {
   future_step,         // step ahead of the receiver's current step
   stale_step,          // step older than the accepted window
   unknown_sender,      // not a CAV of the current world
-  bad_lengths,         // sequence lengths inconsistent with each other
+  bad_lengths,         // sequence lengths inconsistent with each other (cell mask size,
+                       // values != set bits x channels x bytes per value)
   bad_meta,            // grid meta / quantization kind / channel count out of limits
-  index_out_of_range,  // a cell index outside rows * cols
+  index_out_of_range,  // a cell outside rows * cols (a cell-mask padding bit set)
   non_finite,          // NaN or inf in a value, scale or pose
 };
 inline constexpr size_t kDropReasonCount = 9;
