@@ -70,12 +70,17 @@ LossTerms forward_loss(CoreModel::Impl& m, const PreparedSample& s, double recon
   const torch::Tensor feats =
       m.net->encoder->forward(J > 0 ? torch::cat({s.bev_ego, s.bev_partners}, 0) : s.bev_ego);
   const torch::Tensor ego = feats.narrow(0, 0, 1);
-  torch::Tensor warped;
+  CoreModel::Impl::Received received;
   if (J > 0) {
+    // The inference message exactly: valid cells only, the same selection, the mask
+    // warped with it (model.cpp encode / fuse).
     const torch::Tensor msgs = m.net->compressor->forward(feats.narrow(0, 1, J));
-    warped = m.receive(msgs * selection_mask(msgs, c.compression), s.ego_to_partner);
+    const int stride = c.net.feature_stride() * c.net.compressor_stride;
+    const torch::Tensor sent =
+        selection_mask(msgs, c.compression, valid_cells(s.bev_partners, stride));
+    received = m.receive(msgs * sent, sent, s.ego_to_partner);
   }
-  const torch::Tensor fused = m.net->fuse(ego, warped);
+  const torch::Tensor fused = m.net->fuse(ego, received.features, received.valid);
   const Heads h = m.heads(fused, c.uses_recon());
 
   LossTerms l;

@@ -54,7 +54,7 @@ void SparseMessage::validate(const std::string& where) const {
   if (rows == 0 || cols == 0 || channels == 0) throw Error(where, "empty message grid");
   if (!(cell_m > 0) || !std::isfinite(x_min_m) || !std::isfinite(y_min_m))
     throw Error(where, "bad grid geometry");
-  if (!(ratio > 0 && ratio <= 1)) throw Error(where, "ratio outside (0, 1]");
+  if (!(ratio >= 0 && ratio <= 1)) throw Error(where, "ratio outside [0, 1]");
   const std::uint32_t cells = static_cast<std::uint32_t>(rows) * cols;
   for (size_t i = 0; i < cell_indices.size(); ++i) {
     if (cell_indices[i] >= cells) throw Error(where, "cell index out of range");

@@ -44,11 +44,27 @@ BevGrid CoreModel::Impl::message_grid() const {
   return g;
 }
 
-torch::Tensor CoreModel::Impl::receive(const torch::Tensor& grids, const std::vector<Rigid2>& rel) {
-  if (grids.size(0) == 0) return torch::Tensor();
+CoreModel::Impl::Received CoreModel::Impl::receive(const torch::Tensor& grids,
+                                                   const torch::Tensor& sent_masks,
+                                                   const std::vector<Rigid2>& rel) {
+  if (grids.size(0) == 0) return {};
   // Warp the message itself (Sec. 3.3: I_j->i = Gamma(I_j^down)), then decompress in the
-  // ego frame: C' channels on the coarse grid make the sampling ~8x cheaper.
-  return net->decompressor->forward(warp_features(grids, rel, message_grid()));
+  // ego frame: C' channels on the coarse grid make the sampling ~8x cheaper. The mask
+  // rides along as one more channel, so it gets exactly the features' sampling.
+  const int64_t Cm = grids.size(1);
+  const torch::Tensor warped =
+      warp_features(torch::cat({grids, sent_masks}, 1), rel, message_grid());
+  // affine_grid's float arithmetic leaks ~1e-7 of a sent neighbour into cells whose
+  // every sample is unsent (even an identity warp): below kMaskFloor a cell counts as
+  // unsent, so "no data" is exactly 0 and not 1e-7 x relu(BN(0)).
+  constexpr double kMaskFloor = 1e-3;
+  torch::Tensor valid = warped.narrow(1, Cm, 1);
+  valid = valid * (valid >= kMaskFloor);
+  const int s = config.net.compressor_stride;
+  // The decompressor is per cell (pointwise + pixel shuffle): a message cell becomes
+  // s x s feature cells, and so does its mask.
+  if (s > 1) valid = valid.repeat_interleave(s, 2).repeat_interleave(s, 3);
+  return {net->decompressor->forward(warped.narrow(1, 0, Cm)) * valid, valid};
 }
 
 Heads CoreModel::Impl::heads(const torch::Tensor& fused, bool with_recon) {
@@ -76,7 +92,8 @@ Encoded CoreModel::encode(const PointCloud& cloud, const Pose& pose, std::uint32
 
   t0 = Clock::now();
   auto frame = std::make_shared<EncodedFrame>();
-  frame->features = m.net->encoder->forward(to_tensor(bev));
+  const torch::Tensor bev_t = to_tensor(bev);
+  frame->features = m.net->encoder->forward(bev_t);
   frame->pose = pose;
   out.timings.encode_ms = ms_since(t0);
 
@@ -92,7 +109,10 @@ Encoded CoreModel::encode(const PointCloud& cloud, const Pose& pose, std::uint32
     // message whatever thread or process encodes it.
     const std::uint64_t draw_seed = (m.config.seed * 0x9E3779B97F4A7C15ULL) ^
                                     (static_cast<std::uint64_t>(sender_id) << 40) ^ step;
-    const torch::Tensor cells = select_cells(grid, m.config.compression, draw_seed);
+    // Only cells where this agent's lidar saw something are candidates (ops.hpp).
+    const int stride = m.config.net.feature_stride() * m.config.net.compressor_stride;
+    const torch::Tensor valid = valid_cells(bev_t, stride)[0];
+    const torch::Tensor cells = select_cells(grid, m.config.compression, draw_seed, valid);
     const torch::Tensor values =
         grid.flatten(1).index_select(1, cells).t().contiguous();  // [points, C']
     msg.rows = static_cast<std::uint16_t>(grid.size(1));
@@ -104,6 +124,7 @@ Encoded CoreModel::encode(const PointCloud& cloud, const Pose& pose, std::uint32
     msg.cell_m = static_cast<float>(g.cell_m * m.config.net.feature_stride() *
                                     m.config.net.compressor_stride);
     msg.ratio = static_cast<float>(cells.numel()) / static_cast<float>(msg.rows * msg.cols);
+    // Fraction of the whole grid sent: K x R x (valid cells / all cells).
     const int64_t* ci = cells.data_ptr<int64_t>();
     msg.cell_indices.assign(ci, ci + cells.numel());
     const float* v = values.data_ptr<float>();
@@ -129,12 +150,12 @@ Perception CoreModel::fuse(const Encoded& ego, const std::vector<SparseMessage>&
   const torch::Tensor& feats = ego.features->features;
 
   auto t0 = Clock::now();
-  torch::Tensor warped;
+  CoreModel::Impl::Received received;
   if (m.net->sends_features() && !partners.empty()) {
     const int Cm = m.config.net.message_channels;
     const int64_t h = feats.size(2) / m.config.net.compressor_stride;
     const int64_t w = feats.size(3) / m.config.net.compressor_stride;
-    std::vector<torch::Tensor> grids;
+    std::vector<torch::Tensor> grids, sent;
     std::vector<Rigid2> rel;
     for (const SparseMessage& msg : partners) {
       const std::string where =
@@ -150,20 +171,24 @@ Perception CoreModel::fuse(const Encoded& ego, const std::vector<SparseMessage>&
       std::vector<int64_t> idx(msg.cell_indices.begin(), msg.cell_indices.end());
       torch::Tensor grid = torch::zeros({Cm, h * w});
       if (n > 0) {
+      torch::Tensor mask = torch::zeros({1, h * w});
         const torch::Tensor vt =
             torch::from_blob(const_cast<float*>(values.data()), {n, Cm}, torch::kFloat32).t();
-        grid.index_copy_(1, torch::from_blob(idx.data(), {n}, torch::kLong), vt);
+        const torch::Tensor it = torch::from_blob(idx.data(), {n}, torch::kLong);
+        grid.index_copy_(1, it, vt);
+        mask.index_fill_(1, it, 1.0);
       }
       grids.push_back(grid.view({Cm, h, w}));
       rel.push_back(relative_pose(ego.features->pose, msg.sender_pose));
+      sent.push_back(mask.view({1, h, w}));
     }
-    warped = m.receive(torch::stack(grids), rel);
+    received = m.receive(torch::stack(grids), torch::stack(sent), rel);
     p.partners_used = static_cast<int>(partners.size());
   }
   p.timings.decompress_warp_ms = ms_since(t0);
 
   t0 = Clock::now();
-  const torch::Tensor fused = m.net->fuse(feats, warped);
+  const torch::Tensor fused = m.net->fuse(feats, received.features, received.valid);
   p.timings.fuse_ms = ms_since(t0);
 
   t0 = Clock::now();

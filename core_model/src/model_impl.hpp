@@ -22,9 +22,15 @@ struct Heads {
 struct CoreModel::Impl {
   explicit Impl(const CoreConfig& c);
   // Receiver side for dense (training) or scattered (inference) message grids
-  // [J,C',h',w'] in partner frames -> warped, decompressed ego-frame features [J,C,h,w].
-  torch::Tensor receive(const torch::Tensor& message_grids,
-                        const std::vector<Rigid2>& ego_to_partner);
+  // [J,C',h',w'] in partner frames and their {0,1} masks of sent cells [J,1,h',w'] ->
+  // warped, decompressed ego-frame features [J,C,h,w] times the warped mask, and that
+  // mask (`valid`, [J,1,h,w] in [0,1]): unsent and out-of-view cells are exactly 0,
+  // not the decompressor's relu(BN(0)).
+  struct Received {
+    torch::Tensor features, valid;  // undefined when J = 0
+  };
+  Received receive(const torch::Tensor& message_grids, const torch::Tensor& sent_masks,
+                   const std::vector<Rigid2>& ego_to_partner);
   Heads heads(const torch::Tensor& fused, bool with_recon);
   BevGrid feature_grid() const;  // extent of the BEV grid, cells of feature stride
   BevGrid message_grid() const;  // ... cells of feature x compressor stride

@@ -110,7 +110,8 @@ torch::Tensor CollaborationImpl::depthwise_pairs(const torch::Tensor& a) {
   return out;
 }
 
-torch::Tensor CollaborationImpl::forward(const torch::Tensor& ego, const torch::Tensor& partners) {
+torch::Tensor CollaborationImpl::forward(const torch::Tensor& ego, const torch::Tensor& partners,
+                                         const torch::Tensor& valid) {
   const int64_t J = partners.size(0);
   if (J == 0) return ego;  // nothing to attend to: the single-agent path, bit for bit
   const torch::Tensor request = 1.0 - confidence(ego);        // R_i [1,1,H,W]
@@ -118,7 +119,12 @@ torch::Tensor CollaborationImpl::forward(const torch::Tensor& ego, const torch::
   const torch::Tensor a = w1->forward(torch::cat({ego.expand({J, -1, -1, -1}), partners}, 1));
   const torch::Tensor update = depthwise_pairs(a) * w2->forward(partners) * mask;
   // avg_j (update_j + I_i) = I_i + avg_j update_j
-  return ego + update.mean(0, true);
+  if (!valid.defined()) return ego + update.mean(0, true);
+  // A zero (unsent) partner cell still has P_j, W2 0 and the DConv bias != 0: weigh each
+  // update by its validity, average over the partners present (a soft border counts
+  // partially), and leave I_i alone where none is.
+  const torch::Tensor present = valid.sum(0, true).clamp_min(1.0);
+  return ego + (update * valid).sum(0, true) / present;
 }
 
 ReconDecoderImpl::ReconDecoderImpl(const NetworkConfig& c, int bev_channels) {
@@ -187,11 +193,14 @@ bool CoreNetImpl::sends_features() const {
   return method == Method::kFCooper || method == Method::kCore || method == Method::kCoreNoRecon;
 }
 
-torch::Tensor CoreNetImpl::fuse(const torch::Tensor& ego, const torch::Tensor& warped) {
+torch::Tensor CoreNetImpl::fuse(const torch::Tensor& ego, const torch::Tensor& warped,
+                                const torch::Tensor& valid) {
   if (!warped.defined() || warped.size(0) == 0) return ego;
-  if (method == Method::kFCooper)  // F-Cooper: element-wise max over all agents
-    return std::get<0>(torch::cat({ego, warped}, 0).max(0, true));
-  if (collab) return collab->forward(ego, warped);
+  // F-Cooper: element-wise max over all agents. Masked partner cells are exactly 0
+  // (receive) and every feature is a ReLU output >= 0, so max(ego, 0) = ego: a cell
+  // without data never wins the max.
+  if (method == Method::kFCooper) return std::get<0>(torch::cat({ego, warped}, 0).max(0, true));
+  if (collab) return collab->forward(ego, warped, valid);
   return ego;
 }
 

@@ -69,14 +69,17 @@ TORCH_MODULE(Decompressor);
 
 // f_COL, Sec. 3.3: P = softmax(1x1 convs)[object channel], R = 1 - P,
 // M(j->i) = R_i * P_j, update_j = DConv_lxl(W1 [I_i, I_j->i]) * (W2 I_j->i) * M + I_i,
-// DConv depthwise (groups = C) 2C -> C; result = average over partners. The DConv
+// DConv depthwise (groups = C) 2C -> C; result = average over the partners that have
+// data at a cell (weights = their validity masks; no partner there: I_i). The DConv
 // weights live in a Conv2d [C, 2, l, l] but are applied as l*l shifted multiply-adds
 // (grouped conv with 2 channels per group was ~25 ms at 128 x 128 on one core).
 struct CollaborationImpl : torch::nn::Module {
   explicit CollaborationImpl(const NetworkConfig& c);
   torch::Tensor confidence(const torch::Tensor& x);  // [N,1,H,W] in [0,1]
-  // ego [1,C,H,W], partners [J,C,H,W] (J may be 0) -> [1,C,H,W]
-  torch::Tensor forward(const torch::Tensor& ego, const torch::Tensor& partners);
+  // ego [1,C,H,W], partners [J,C,H,W] (J may be 0), valid [J,1,H,W] in [0,1]
+  // (undefined: every partner everywhere) -> [1,C,H,W]
+  torch::Tensor forward(const torch::Tensor& ego, const torch::Tensor& partners,
+                        const torch::Tensor& valid = {});
   torch::Tensor depthwise_pairs(const torch::Tensor& a);  // DConv of [J,2C,H,W]
   Pointwise conf1{nullptr}, conf2{nullptr}, w1{nullptr}, w2{nullptr};
   torch::nn::Conv2d dconv{nullptr};
@@ -118,8 +121,10 @@ TORCH_MODULE(SegHead);
 struct CoreNetImpl : torch::nn::Module {
   explicit CoreNetImpl(const CoreConfig& c);
   bool sends_features() const;  // fcooper, core, core_norecon
-  // Warped partner features -> fused ego-frame features; J = 0 gives `ego`.
-  torch::Tensor fuse(const torch::Tensor& ego, const torch::Tensor& warped_partners);
+  // Warped partner features and their validity masks (CoreModel::Impl::receive) ->
+  // fused ego-frame features; J = 0 gives `ego`. A masked partner cell never weighs in.
+  torch::Tensor fuse(const torch::Tensor& ego, const torch::Tensor& warped_partners,
+                     const torch::Tensor& valid = {});
 
   Method method;
   Encoder encoder{nullptr};

@@ -2,6 +2,7 @@
 
 #include <ATen/CPUGeneratorImpl.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "coopsim/common/error.hpp"
@@ -16,26 +17,44 @@ torch::Tensor to_tensor(const BevImage& img) {
       .clone();
 }
 
+torch::Tensor valid_cells(const torch::Tensor& bev, int stride) {
+  // The density channel is last (bev.hpp); > 0 exactly when a point fell in the cell.
+  const torch::Tensor occupied = (bev.narrow(1, bev.size(1) - 1, 1) > 0).to(torch::kFloat32);
+  return stride == 1 ? occupied : F::max_pool2d(occupied, F::MaxPool2dFuncOptions(stride));
+}
+
 torch::Tensor select_cells(const torch::Tensor& message, const CompressionConfig& c,
-                           std::optional<std::uint64_t> seed) {
-  const torch::Tensor act = message.abs().sum(0).flatten();
-  const int64_t n = act.numel();
-  const int64_t k = std::max<int64_t>(1, std::llround(c.top_k * n));
-  const int64_t m = std::max<int64_t>(1, std::llround(c.uniform * k));
+                           std::optional<std::uint64_t> seed, const torch::Tensor& valid) {
+  torch::Tensor act = message.abs().sum(0).flatten();
+  int64_t n = act.numel();
+  torch::Tensor candidates;  // undefined: every cell of the grid
+  if (valid.defined()) {
+    candidates = (valid.flatten() > 0.5).nonzero().flatten();
+    n = candidates.numel();
+    act = act.index_select(0, candidates);
+  }
+  if (n == 0) return torch::zeros({0}, torch::kLong);
+  const int64_t k = std::clamp<int64_t>(std::llround(c.top_k * n), 1, n);
+  const int64_t m = std::clamp<int64_t>(std::llround(c.uniform * k), 1, k);
   torch::Tensor top = k == n ? torch::arange(n, torch::kLong) : std::get<1>(act.topk(k));
   if (m < k) {
     c10::optional<at::Generator> gen;
     if (seed) gen = at::make_generator<at::CPUGeneratorImpl>(*seed);
     top = top.index_select(0, torch::randperm(k, gen, torch::kLong).narrow(0, 0, m));
   }
+  if (candidates.defined()) top = candidates.index_select(0, top);
   return std::get<0>(top.sort());
 }
 
-torch::Tensor selection_mask(const torch::Tensor& messages, const CompressionConfig& c) {
+torch::Tensor selection_mask(const torch::Tensor& messages, const CompressionConfig& c,
+                             const torch::Tensor& valid) {
   const int64_t J = messages.size(0), h = messages.size(2), w = messages.size(3);
   torch::Tensor mask = torch::zeros({J, h * w});
-  for (int64_t j = 0; j < J; ++j)
-    mask[j].index_fill_(0, select_cells(messages[j].detach(), c), 1.0);
+  for (int64_t j = 0; j < J; ++j) {
+    const torch::Tensor cells =
+        select_cells(messages[j].detach(), c, std::nullopt, valid.defined() ? valid[j] : valid);
+    mask[j].index_fill_(0, cells, 1.0);
+  }
   return mask.view({J, 1, h, w});
 }
 

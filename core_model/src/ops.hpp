@@ -15,21 +15,33 @@ namespace coopsim::core_model {
 
 torch::Tensor to_tensor(const BevImage& img);  // [1,C,H,W] float (copy)
 
-// Cells of one message grid [C',h,w] to send: the top K of h*w by channel-summed
-// |activation|, then a uniform R of those (torch's global generator). Sorted int64.
+// Valid message cells of BEV inputs [N,C,H,W]: {0,1} [N,1,H/s,W/s], 1 where the
+// agent's own lidar put at least one point (density channel > 0) in any of the s x s
+// BEV cells a message cell covers (s = feature x compressor stride). A cell without
+// points carries only the network's biases, never information: it is never sent.
+torch::Tensor valid_cells(const torch::Tensor& bev, int stride);
+
+// Cells of one message grid [C',h,w] to send, among the valid cells (`valid` [1,h,w]
+// or [h,w] {0,1}; undefined: all cells): the top K of the n valid cells by
+// channel-summed |activation|, K = round(top_k n), then a uniform R of those,
+// round(uniform K). No valid cell: none sent. Sorted int64.
 // `seed`: the uniform draw's own generator (inference: a pure function of the sender
 // and the step, so agents running in parallel threads never share a random stream);
 // unset: torch's global generator (training, seeded per epoch, one thread).
 torch::Tensor select_cells(const torch::Tensor& message, const CompressionConfig& c,
-                           std::optional<std::uint64_t> seed = std::nullopt);
-// Training: the same selection as a {0,1} mask [J,1,h,w] (scatter into zeros == mask).
-torch::Tensor selection_mask(const torch::Tensor& messages, const CompressionConfig& c);
+                           std::optional<std::uint64_t> seed = std::nullopt,
+                           const torch::Tensor& valid = {});
+// Training: the same selection as a {0,1} mask [J,1,h,w] (scatter into zeros == mask);
+// `valid` [J,1,h,w] as from valid_cells, undefined: all cells.
+torch::Tensor selection_mask(const torch::Tensor& messages, const CompressionConfig& c,
+                             const torch::Tensor& valid = {});
 
 // affine_grid theta [2,3] that samples, for each cell of the ego grid, the matching
 // point of the partner grid: ego_to_partner maps ego metres to partner metres. Both
 // grids cover `grid`'s extent (any resolution: normalized coordinates).
 torch::Tensor warp_theta(const Rigid2& ego_to_partner, const BevGrid& grid);
-// feats [J,C,H,W] in partner frames -> ego frame (bilinear, zeros outside).
+// feats [J,C,H,W] in partner frames -> ego frame (bilinear, zeros outside). A mask
+// channel warped with the features (cat along C) gets the very same sampling.
 torch::Tensor warp_features(const torch::Tensor& feats, const std::vector<Rigid2>& ego_to_partner,
                             const BevGrid& grid);
 

@@ -54,14 +54,17 @@ TEST(Model, MessagesCarryTheConfiguredRatioAndFuse) {
   const Encoded ego = model.encode(synth::scene_cloud(kScene, 1), Pose{}, 1, 10);
   const Encoded partner = model.encode(synth::scene_cloud(kScene, 2), partner_pose, 2, 10);
   const SparseMessage& m = partner.message;
-  // 16 x 16 message grid: top K = round(0.9 * 256) = 230, then R: round(0.9 * 230) = 207.
+  // 16 x 16 message grid, every cell hit by the ground points: top K = round(0.9 * 256)
+  // = 230, then R: round(0.9 * 230) = 207.
   EXPECT_EQ(m.rows, 16);
   EXPECT_EQ(m.channels, 8);
   EXPECT_EQ(m.points(), 207u);
   EXPECT_FLOAT_EQ(m.ratio, 207.0f / 256.0f);
   EXPECT_FLOAT_EQ(m.cell_m, 1.6f);
   EXPECT_EQ(m.sender_id, 2u);
-  EXPECT_EQ(m.values_fp16.size(), 207u * 8);
+  EXPECT_EQ(m.quant, WireQuant::kInt8);  // the default wire form
+  EXPECT_EQ(m.values_int8.size(), 207u * 8);
+  EXPECT_EQ(m.channel_scale.size(), 8u);
   const SparseMessage received = m;
   const Perception p = model.fuse(ego, {received, received});
   EXPECT_EQ(p.partners_used, 2);
@@ -87,7 +90,8 @@ TEST(Model, MessageCellsDoNotDependOnTheGlobalRandomStream) {
   const SparseMessage b = model.encode(cloud, Pose{}, 2, 10).message;
   ASSERT_LT(a.points(), 256u);  // the uniform draw is in use (ratio < 1)
   EXPECT_EQ(a.cell_indices, b.cell_indices);
-  EXPECT_EQ(a.values_fp16, b.values_fp16);
+  EXPECT_EQ(a.values_int8, b.values_int8);
+  EXPECT_EQ(a.channel_scale, b.channel_scale);
   EXPECT_NE(model.encode(cloud, Pose{}, 2, 11).message.cell_indices, a.cell_indices);
 }
 
@@ -235,4 +239,24 @@ TEST(Model, InitFromCopiesTheSharedTensorsOnly) {
   EXPECT_THROW(w.init_from(path), Error);
   EXPECT_THROW(w.init_from(dir + "/missing.pt"), Error);
   std::filesystem::remove_all(dir);
+}
+
+// The default int8 message carries what the fp16 one does within half a quantization
+// step per channel (s_c / 2, s_c = max |v_c| / 127), on the model's own features.
+TEST(Model, Int8MessageIsWithinHalfAStepOfTheFp16One) {
+  CoreConfig c = small_config(Method::kCore);
+  c.compression.quant = WireQuant::kFp16;
+  CoreModel half(c);
+  c.compression.quant = WireQuant::kInt8;
+  CoreModel int8(c);  // same seed: same weights
+  const PointCloud cloud = synth::scene_cloud(kScene, 3);
+  const SparseMessage a = half.encode(cloud, Pose{}, 2, 7).message;
+  const SparseMessage b = int8.encode(cloud, Pose{}, 2, 7).message;
+  ASSERT_EQ(a.cell_indices, b.cell_indices);
+  ASSERT_EQ(b.values_int8.size(), a.values_fp16.size());
+  const std::vector<float> va = a.values(), vb = b.values();
+  for (size_t i = 0; i < va.size(); ++i) {
+    const float step = b.channel_scale[i % b.channels];
+    EXPECT_LE(std::fabs(va[i] - vb[i]), 0.5f * step + std::fabs(va[i]) * 1e-3f + 1e-6f) << i;
+  }
 }

@@ -50,11 +50,16 @@ struct NetworkConfig {
   }
 };
 
+// Which cells and how many bytes a message sends. The ratio K x R applies to the valid
+// cells (those with at least one of the sender's own lidar points): empty cells are
+// never sent, so the fraction of the grid sent is K x R x (valid / all cells).
 struct CompressionConfig {
-  double top_k = 0.9;    // fraction of message cells kept by channel-summed |activation|
+  double top_k = 0.9;    // fraction of valid message cells kept by channel-summed |activation|
   double uniform = 0.9;  // fraction of those kept uniformly at random
-  WireQuant quant = WireQuant::kFp16;
-  double ratio() const { return top_k * uniform; }
+  // int8 (per-channel scale) by default: 16 B a cell at C' = 16 instead of fp16's 32,
+  // which puts the default message under the paper's 115.3 KB; fp16 stays selectable.
+  WireQuant quant = WireQuant::kInt8;
+  double ratio() const { return top_k * uniform; }  // of the valid cells
 };
 
 struct DetectionConfig {

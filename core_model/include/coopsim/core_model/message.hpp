@@ -2,11 +2,16 @@
 // The sparse feature message one agent broadcasts (CORE's f_COM output), as plain
 // data so that comm/ can map the same fields onto its IDL type.
 //
-// Values are [point][channel] (channels innermost), quantized for the wire:
-//   fp16 (default): IEEE half, round-to-nearest-even. |error| <= 2^-11 |v| for
+// Only cells where the sender's lidar put points are ever sent (ops.hpp valid_cells);
+// the receiver treats every cell not listed as "no data" (validity mask, exactly 0
+// after decompression). Values are [point][channel] (channels innermost), quantized
+// for the wire (compression.quant):
+//   int8 (default): q = round(v / s_c), s_c = max_points |v_c| / 127 per channel;
+//                   |error| <= s_c / 2. 1 B a value: 16 B a cell at C' = 16.
+//   fp16:           IEEE half, round-to-nearest-even. |error| <= 2^-11 |v| for
 //                   |v| >= 2^-14, <= 2^-25 below; |v| > 65504 is refused (Error).
-//   int8:           q = round(v / s_c), s_c = max_points |v_c| / 127 per channel;
-//                   |error| <= s_c / 2.
+// cell_indices are the in-memory form; on the wire they are a bitmask of rows x cols
+// bits (comm/cell_mask.hpp).
 // It has no serialization of its own: on the wire it is comm's FeatureMsg (agent's
 // wire adapter maps the fields, comm validates what arrives and counts its bytes), the
 // one wire form and byte count of runs, eval and the server.
@@ -27,8 +32,10 @@ struct SparseMessage {
   // Message grid: rows x cols cells of cell_m over the sender's BEV extent.
   std::uint16_t rows = 0, cols = 0, channels = 0;
   float x_min_m = 0, y_min_m = 0, cell_m = 0;
-  float ratio = 1.0f;  // fraction of cells sent (K x R)
-  WireQuant quant = WireQuant::kFp16;
+  // Fraction of the whole grid sent: K x R of the valid cells, so K x R x (valid / all);
+  // 0 for an agent that saw nothing.
+  float ratio = 1.0f;
+  WireQuant quant = WireQuant::kInt8;
   std::vector<std::uint32_t> cell_indices;  // row * cols + col, strictly increasing
   std::vector<std::uint16_t> values_fp16;   // fp16 bits, size = points x channels
   std::vector<std::int8_t> values_int8;     // int8, size = points x channels
