@@ -22,20 +22,25 @@ AnchorGrid make_anchors(const BevGrid& bev, int feature_stride, const DetectionC
   g.rows = bev.rows() / feature_stride;
   g.cols = bev.cols() / feature_stride;
   const double cell = bev.cell_m * feature_stride;
-  g.anchors.reserve(static_cast<size_t>(kAnchorsPerCell) * g.rows * g.cols);
-  for (int a = 0; a < kAnchorsPerCell; ++a)
+  g.per_cell = d.anchors_per_cell();
+  g.anchors.reserve(static_cast<size_t>(g.per_cell) * g.rows * g.cols);
+  for (int a = 0; a < g.per_cell; ++a) {
+    const AnchorSize& size = d.anchor_sizes[static_cast<size_t>(a / 2)];
     for (int r = 0; r < g.rows; ++r)
       for (int c = 0; c < g.cols; ++c) {
         BevBox b;
         b.x_m = bev.x_min_m + (c + 0.5) * cell;
         b.y_m = bev.y_min_m + (r + 0.5) * cell;
-        b.z_m = d.anchor_z_m;
-        b.length_m = d.anchor_length_m;
-        b.width_m = d.anchor_width_m;
-        b.height_m = d.anchor_height_m;
-        b.yaw_rad = a * 0.5 * kPi;
+        b.z_m = size.z_m;
+        b.length_m = size.length_m;
+        b.width_m = size.width_m;
+        b.height_m = size.height_m;
+        b.yaw_rad = (a % 2) * 0.5 * kPi;
         g.anchors.push_back(b);
       }
+  }
+  for (const AnchorSize& s : d.anchor_sizes)
+    g.max_half_diag_m = std::max(g.max_half_diag_m, 0.5 * std::hypot(s.length_m, s.width_m));
   return g;
 }
 
@@ -77,7 +82,7 @@ Targets assign_targets(const AnchorGrid& grid, const std::vector<BevBox>& gt,
   std::vector<double> gt_best_iou(gt.size(), 0.0);
   std::vector<size_t> gt_best_anchor(gt.size(), n);
   for (size_t g = 0; g < gt.size(); ++g) {
-    const double reach = half_diag(gt[g]) + half_diag(grid.anchors[0]);
+    const double reach = half_diag(gt[g]) + grid.max_half_diag_m;
     for (size_t i = 0; i < n; ++i) {
       const BevBox& a = grid.anchors[i];
       if (std::fabs(a.x_m - gt[g].x_m) > reach || std::fabs(a.y_m - gt[g].y_m) > reach) continue;

@@ -92,10 +92,19 @@ CoreConfig load_core_config(YamlReader& r) {
   {
     YamlReader d = r.child("detection");
     auto& x = c.detection;
-    d.get("anchor_length_m", x.anchor_length_m, 0.1, 30.0);
-    d.get("anchor_width_m", x.anchor_width_m, 0.1, 30.0);
-    d.get("anchor_height_m", x.anchor_height_m, 0.1, 30.0);
-    d.get("anchor_z_m", x.anchor_z_m, -20.0, 20.0);
+    if (d.has("anchor_sizes")) {  // [[length_m, width_m, height_m, z_m], ...]
+      std::vector<std::vector<double>> sizes;
+      d.get("anchor_sizes", sizes);
+      if (sizes.empty() || sizes.size() > 8)
+        throw Error(r.file() + ": detection.anchor_sizes", "needs 1 to 8 sizes");
+      x.anchor_sizes.clear();
+      for (const auto& s : sizes) {
+        if (s.size() != 4)
+          throw Error(r.file() + ": detection.anchor_sizes",
+                      "each size is [length_m, width_m, height_m, z_m]");
+        x.anchor_sizes.push_back({s[0], s[1], s[2], s[3]});
+      }
+    }
     d.get("pos_iou", x.pos_iou, 0.0, 1.0);
     d.get("neg_iou", x.neg_iou, 0.0, 1.0);
     d.get("focal_alpha", x.focal_alpha, 0.0, 1.0);
@@ -161,6 +170,15 @@ void validate(const CoreConfig& c, const std::string& where) {
   need(c.net.collab_kernel % 2 == 1, where + ": network.collab_kernel", "must be odd");
   need(c.detection.neg_iou <= c.detection.pos_iou, where + ": detection.neg_iou",
        "must not exceed pos_iou");
+  need(!c.detection.anchor_sizes.empty() && c.detection.anchor_sizes.size() <= 8,
+       where + ": detection.anchor_sizes", "needs 1 to 8 sizes");
+  for (const AnchorSize& a : c.detection.anchor_sizes) {
+    need(a.length_m >= 0.1 && a.length_m <= 30 && a.width_m >= 0.1 && a.width_m <= 30 &&
+             a.height_m >= 0.1 && a.height_m <= 30,
+         where + ": detection.anchor_sizes", "length, width and height must be in [0.1, 30] m");
+    need(a.z_m >= -20 && a.z_m <= 20, where + ": detection.anchor_sizes",
+         "z_m must be in [-20, 20] m");
+  }
   const TrainConfig& t = c.train;
   need(t.aug_scale_min <= t.aug_scale_max, where + ": train.aug_scale_min",
        "must not exceed aug_scale_max");
@@ -182,6 +200,7 @@ std::string shape_json(const CoreConfig& c) {
   j["encoder_strides"] = c.net.encoder_strides;
   j["feature_channels"] = c.net.feature_channels;
   j["det_head_layers"] = c.net.det_head_layers;
+  j["anchors_per_cell"] = c.detection.anchors_per_cell();
   j["seg_channels"] = c.net.seg_channels;
   j["seg_layers"] = c.net.seg_layers;
   // The shapes of the modules a method has, and only those: a none checkpoint fits
@@ -213,7 +232,9 @@ std::string config_json(const CoreConfig& c) {
   j["uniform"] = c.compression.uniform;
   j["quant"] = c.compression.quant == WireQuant::kFp16 ? "fp16" : "int8";
   const auto& d = c.detection;
-  j["anchor_lwhz_m"] = {d.anchor_length_m, d.anchor_width_m, d.anchor_height_m, d.anchor_z_m};
+  j["anchor_lwhz_m"] = nlohmann::json::array();
+  for (const AnchorSize& a : d.anchor_sizes)
+    j["anchor_lwhz_m"].push_back({a.length_m, a.width_m, a.height_m, a.z_m});
   j["iou_pos_neg"] = {d.pos_iou, d.neg_iou};
   j["score_threshold"] = d.score_threshold;
   j["nms_iou"] = d.nms_iou;

@@ -88,9 +88,10 @@ LossTerms forward_loss(CoreModel::Impl& m, const PreparedSample& s, double recon
   const torch::Tensor logits = h.cls.flatten();
   l.cls = focal_loss(logits, s.cls_target, c.detection.focal_alpha, c.detection.focal_gamma,
                      s.positives);
-  const torch::Tensor codes = h.reg.view({kAnchorsPerCell, kBoxCode, h.reg.size(2), h.reg.size(3)})
-                                  .permute({0, 2, 3, 1})
-                                  .reshape({-1, kBoxCode});
+  const torch::Tensor codes =
+      h.reg.view({c.detection.anchors_per_cell(), kBoxCode, h.reg.size(2), h.reg.size(3)})
+          .permute({0, 2, 3, 1})
+          .reshape({-1, kBoxCode});
   const torch::Tensor pos = (s.cls_target > 0.5).nonzero().flatten();
   if (pos.numel() > 0) {
     l.reg =

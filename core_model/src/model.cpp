@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include "coopsim/common/error.hpp"
+#include "coopsim/core_model/compute_threads.hpp"
 #include "model_impl.hpp"
 #include "ops.hpp"
 
@@ -17,7 +18,7 @@ double ms_since(Clock::time_point t0) {
 
 CoreModel::Impl::Impl(const CoreConfig& c) : config(c) {
   validate(c, "CoreModel");
-  at::set_num_threads(c.threads);
+  set_compute_threads(c.threads);  // torch and OpenBLAS from one budget
   // Softmax confidences and masked products underflow into denormals, which x86 handles
   // ~100x slower; flushing them to zero changes no result that matters.
   at::globalContext().setFlushDenormal(true);
@@ -123,8 +124,8 @@ Encoded CoreModel::encode(const PointCloud& cloud, const Pose& pose, std::uint32
     msg.y_min_m = static_cast<float>(g.y_min_m);
     msg.cell_m = static_cast<float>(g.cell_m * m.config.net.feature_stride() *
                                     m.config.net.compressor_stride);
-    msg.ratio = static_cast<float>(cells.numel()) / static_cast<float>(msg.rows * msg.cols);
     // Fraction of the whole grid sent: K x R x (valid cells / all cells).
+    msg.ratio = static_cast<float>(cells.numel()) / static_cast<float>(msg.rows * msg.cols);
     const int64_t* ci = cells.data_ptr<int64_t>();
     msg.cell_indices.assign(ci, ci + cells.numel());
     const float* v = values.data_ptr<float>();
@@ -170,8 +171,8 @@ Perception CoreModel::fuse(const Encoded& ego, const std::vector<SparseMessage>&
       const int64_t n = static_cast<int64_t>(msg.points());
       std::vector<int64_t> idx(msg.cell_indices.begin(), msg.cell_indices.end());
       torch::Tensor grid = torch::zeros({Cm, h * w});
-      if (n > 0) {
       torch::Tensor mask = torch::zeros({1, h * w});
+      if (n > 0) {
         const torch::Tensor vt =
             torch::from_blob(const_cast<float*>(values.data()), {n, Cm}, torch::kFloat32).t();
         const torch::Tensor it = torch::from_blob(idx.data(), {n}, torch::kLong);
@@ -179,8 +180,8 @@ Perception CoreModel::fuse(const Encoded& ego, const std::vector<SparseMessage>&
         mask.index_fill_(1, it, 1.0);
       }
       grids.push_back(grid.view({Cm, h, w}));
-      rel.push_back(relative_pose(ego.features->pose, msg.sender_pose));
       sent.push_back(mask.view({1, h, w}));
+      rel.push_back(relative_pose(ego.features->pose, msg.sender_pose));
     }
     received = m.receive(torch::stack(grids), torch::stack(sent), rel);
     p.partners_used = static_cast<int>(partners.size());
@@ -194,9 +195,10 @@ Perception CoreModel::fuse(const Encoded& ego, const std::vector<SparseMessage>&
   t0 = Clock::now();
   const Heads h = m.heads(fused, false);
   const torch::Tensor scores = torch::sigmoid(h.cls).flatten().contiguous();
-  const torch::Tensor codes = h.reg.view({kAnchorsPerCell, kBoxCode, h.reg.size(2), h.reg.size(3)})
-                                  .permute({0, 2, 3, 1})
-                                  .contiguous();
+  const torch::Tensor codes =
+      h.reg.view({m.config.detection.anchors_per_cell(), kBoxCode, h.reg.size(2), h.reg.size(3)})
+          .permute({0, 2, 3, 1})
+          .contiguous();
   p.mask_grid = mask_grid ? *mask_grid : m.config.bev.grid;
   torch::Tensor logits = h.seg;
   if (mask_grid) logits = resample(logits, m.config.bev.grid, *mask_grid);

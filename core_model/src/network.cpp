@@ -143,13 +143,13 @@ torch::Tensor ReconDecoderImpl::forward(const torch::Tensor& x) {
   return out->forward(blocks->forward(x));
 }
 
-DetHeadImpl::DetHeadImpl(const NetworkConfig& c) {
+DetHeadImpl::DetHeadImpl(const NetworkConfig& c, int anchors_per_cell) {
   const int C = c.feature_channels;
   for (int i = 0; i < c.det_head_layers; ++i) trunk->push_back(ConvBnRelu(C, C, 3, 1));
   trunk->push_back(nn::Identity());
   register_module("trunk", trunk);
-  cls = register_module("cls", Pointwise(C, 2));
-  reg = register_module("reg", Pointwise(C, 14));
+  cls = register_module("cls", Pointwise(C, anchors_per_cell));
+  reg = register_module("reg", Pointwise(C, 7 * anchors_per_cell));  // kBoxCode per anchor
   // Focal-loss prior (RetinaNet): start at p = 0.01 so the many negatives don't swamp.
   torch::NoGradGuard guard;
   cls->bias.fill_(-std::log((1.0 - 0.01) / 0.01));
@@ -185,7 +185,7 @@ CoreNetImpl::CoreNetImpl(const CoreConfig& c) : method(c.method) {
     collab = register_module("collab", Collaboration(c.net));
   if (method == Method::kCore)
     recon = register_module("recon", ReconDecoder(c.net, c.bev.channels()));
-  det = register_module("det", DetHead(c.net));
+  det = register_module("det", DetHead(c.net, c.detection.anchors_per_cell()));
   seg = register_module("seg", SegHead(c.net));
 }
 

@@ -97,7 +97,7 @@ struct ReconDecoderImpl : torch::nn::Module {
 TORCH_MODULE(ReconDecoder);
 
 struct DetHeadImpl : torch::nn::Module {
-  explicit DetHeadImpl(const NetworkConfig& c);
+  DetHeadImpl(const NetworkConfig& c, int anchors_per_cell);
   // -> {cls logits [1,A,H,W], reg [1,7A,H,W]}
   std::pair<torch::Tensor, torch::Tensor> forward(const torch::Tensor& x);
   torch::nn::Sequential trunk;

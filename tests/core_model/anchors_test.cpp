@@ -8,6 +8,12 @@ using namespace coopsim;
 using namespace coopsim::core_model;
 
 namespace {
+// The hand-computed IoUs below use one OPV2V car anchor, 3.9 x 1.6 x 1.56 m.
+DetectionConfig one_car_size() {
+  DetectionConfig d;
+  d.anchor_sizes = {{3.9, 1.6, 1.56, -1.12}};
+  return d;
+}
 // 16 m square at 0.4 m, stride 2 -> 20 x 20 feature cells of 0.8 m, 800 anchors.
 AnchorGrid grid16(const DetectionConfig& d) {
   return make_anchors(BevGrid::square(16.0, 40), 2, d);
@@ -23,7 +29,7 @@ BevBox like(const BevBox& a, double dx, double dy) {
 }  // namespace
 
 TEST(Anchors, LayoutIsAnchorRowCol) {
-  DetectionConfig d;
+  const DetectionConfig d = one_car_size();
   const AnchorGrid g = grid16(d);
   ASSERT_EQ(g.size(), 800u);
   const BevBox& a = g.anchors[index(g, 1, 3, 5)];
@@ -34,7 +40,7 @@ TEST(Anchors, LayoutIsAnchorRowCol) {
 }
 
 TEST(Anchors, EncodeDecodeRoundTrip) {
-  DetectionConfig d;
+  const DetectionConfig d = one_car_size();
   const AnchorGrid g = grid16(d);
   const BevBox& a = g.anchors[index(g, 1, 10, 10)];
   BevBox gt;
@@ -58,7 +64,7 @@ TEST(Anchors, EncodeDecodeRoundTrip) {
 }
 
 TEST(Anchors, HandMadeAssignment) {
-  DetectionConfig d;
+  const DetectionConfig d = one_car_size();
   const AnchorGrid g = grid16(d);
   const BevBox gt = g.anchors[index(g, 0, 10, 10)];
   const Targets t = assign_targets(g, {gt}, d);
@@ -96,7 +102,7 @@ TEST(Anchors, HandMadeAssignment) {
 }
 
 TEST(Anchors, DecodeThresholdsAndSuppresses) {
-  DetectionConfig d;
+  const DetectionConfig d = one_car_size();
   const AnchorGrid g = grid16(d);
   std::vector<float> scores(g.size(), 0.1f), codes(g.size() * 7, 0.0f);
   scores[index(g, 0, 10, 10)] = 0.9f;   // a box
@@ -108,4 +114,28 @@ TEST(Anchors, DecodeThresholdsAndSuppresses) {
   EXPECT_FLOAT_EQ(out[0].score, 0.9f);
   EXPECT_NEAR(out[0].x_m, g.anchors[index(g, 0, 10, 10)].x_m, 1e-9);
   EXPECT_FLOAT_EQ(out[1].score, 0.3f);
+}
+
+TEST(Anchors, DefaultSizesGiveTrucksAndBusesTheirOwnPositiveAnchors) {
+  const DetectionConfig d;  // car (4.5 x 1.8) and truck/bus (12 x 2.5) sizes
+  const AnchorGrid g = make_anchors(BevGrid::square(32.0, 80), 2, d);
+  ASSERT_EQ(d.anchors_per_cell(), 4);
+  ASSERT_EQ(g.size(), 4u * 40 * 40);
+  EXPECT_EQ(g.anchors[index(g, 2, 0, 0)].length_m, 12.0);
+  EXPECT_NEAR(g.anchors[index(g, 3, 0, 0)].yaw_rad, kPi / 2, 1e-12);
+  // A 12 x 2.55 m bus on an anchor centre: positives on the truck size only.
+  BevBox bus = g.anchors[index(g, 2, 20, 20)];
+  bus.width_m = 2.55, bus.height_m = 3.2;
+  const Targets t = assign_targets(g, {bus}, d);
+  ASSERT_GT(t.positives, 1);
+  for (size_t i = 0; i < g.size(); ++i) {
+    if (t.labels[i] != 1.0f) continue;
+    EXPECT_EQ(g.anchors[i].length_m, 12.0) << "a car anchor matched the bus at " << i;
+    EXPECT_GE(bev_iou(g.anchors[i], bus), d.pos_iou);
+  }
+  // A car still matches the car size.
+  BevBox car = g.anchors[index(g, 0, 10, 10)];
+  const Targets c = assign_targets(g, {car}, d);
+  EXPECT_EQ(c.labels[index(g, 0, 10, 10)], 1.0f);
+  EXPECT_NE(c.labels[index(g, 2, 10, 10)], 1.0f);
 }

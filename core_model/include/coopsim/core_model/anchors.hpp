@@ -2,7 +2,8 @@
 // Anchors, target assignment and the box encoding of the detection head (plain C++).
 //
 // Anchors sit at the centre of every feature-grid cell (BEV grid / feature stride),
-// two per cell (yaw 0 and 90 deg), indexed [anchor][row][col]:
+// per cell one pair (yaw 0 and 90 deg) per anchor size of DetectionConfig (anchor a
+// has size a / 2 and yaw (a % 2) x 90 deg), indexed [anchor][row][col]:
 //   index = (a * rows + row) * cols + col
 // which is the flattening of the head's [A, H, W] output.
 // Encoding (SECOND/OpenCOOD): d = sqrt(la^2 + wa^2),
@@ -16,12 +17,13 @@
 
 namespace coopsim::core_model {
 
-constexpr int kAnchorsPerCell = 2;
 constexpr int kBoxCode = 7;
 using BoxCode = std::array<float, kBoxCode>;
 
 struct AnchorGrid {
   int rows = 0, cols = 0;  // feature grid
+  int per_cell = 0;        // DetectionConfig::anchors_per_cell()
+  double max_half_diag_m = 0.0;
   std::vector<BevBox> anchors;
   size_t size() const { return anchors.size(); }
 };

@@ -62,9 +62,20 @@ struct CompressionConfig {
   double ratio() const { return top_k * uniform; }  // of the valid cells
 };
 
+// One anchor size per vehicle class: the centre z is in the lidar frame (ground at
+// -1.9 m, so z = h / 2 - 1.9).
+struct AnchorSize {
+  double length_m = 4.5, width_m = 1.8, height_m = 1.5, z_m = -1.15;
+};
+
 struct DetectionConfig {
-  double anchor_length_m = 3.9, anchor_width_m = 1.6, anchor_height_m = 1.56;
-  double anchor_z_m = -1.12;  // box centre in the lidar frame (ground at -1.9 m)
+  // The scenarios' vTypes: passenger cars 4.5 x 1.8 x 1.5 m and vans 5.2 x 2.0 x 2.3
+  // (IoU 0.78 with the car anchor) share the first size; trucks and buses 12 x 2.5 x
+  // 3.2-3.6 m the second (their best IoU with a car anchor was about 0.21, below any
+  // positive threshold, so they were learnt only through the forced best match). Each
+  // size at yaw 0 and 90 deg: anchors_per_cell() = 2 x sizes.
+  std::vector<AnchorSize> anchor_sizes = {{4.5, 1.8, 1.5, -1.15}, {12.0, 2.5, 3.4, -0.2}};
+  int anchors_per_cell() const { return 2 * static_cast<int>(anchor_sizes.size()); }
   double pos_iou = 0.6, neg_iou = 0.45;
   double focal_alpha = 0.25, focal_gamma = 2.0;
   double smooth_l1_beta = 1.0 / 9.0;
@@ -92,9 +103,10 @@ struct TrainConfig {
   double warm_lr_scale = 0.1;
   int warmup_steps = 300;
   double min_lr_ratio = 0.01;
-  // lambda of L_REC. 1.0 (the paper's) left recon ~1% of core's loss on real data; see
-  // the measurement in weights/README.md ("Training protocol").
-  double recon_weight = 1.0;
+  // lambda of L_REC. The paper's 1 made recon 1.4% of the shipped core's loss and 3.1%
+  // of a warm-started epoch on intersection data (the holistic BEV is mostly empty, so
+  // its MSE is ~0.03); 10 makes it 24% of that epoch (weights/README.md).
+  double recon_weight = 10.0;
   int epochs = 20;
   int patience = 3;  // early stopping on validation loss
   std::uint64_t seed = 42;
