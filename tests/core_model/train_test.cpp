@@ -57,8 +57,13 @@ TEST(Train, CoreOverfitsAHandfulOfFramesByAnOrderOfMagnitude) {
   CoreConfig c = synth::small_config(Method::kCore);
   c.train.epochs = 60;
   c.train.patience = 60;
-  c.train.warmup_steps = 10;
-  c.train.augment = false;  // overfitting means seeing the very frames again
+  // The network's capacity, not the protocol: constant lr, no decay, lambda 1, the very
+  // frames again (the schedule and augmentation have tests of their own).
+  c.train.warmup_steps = 0;
+  c.train.min_lr_ratio = 1.0;
+  c.train.weight_decay = 0.0;
+  c.train.recon_weight = 1.0;
+  c.train.augment = false;
   c.train.out_dir = tmp_dir("overfit");
   CoreModel model(c);
   const VectorSampleSource set(frames(c.bev.grid));
