@@ -30,7 +30,7 @@ struct TrainOptions {
   double distill_weight = -1;  // < 0: the config's train.distill_weight
   bool no_augment = false;
   int epochs = 20, patience = 3;
-  bool resume = false, quiet = false, gt_partners_only = false;
+  bool resume = false, quiet = false;
   std::size_t max_samples = 0, max_val_samples = 0;
   int max_partners = PartnerRule::kDefaultMaxPartners;  // common/partners.hpp
   double comm_range_m = PartnerRule::kDefaultRangeM;
@@ -72,7 +72,6 @@ void run_train(const TrainOptions& o, const CLI::App& sub) {
   train_src.max_samples = o.max_samples;
   train_src.max_partners = o.max_partners;
   train_src.comm_range_m = o.comm_range_m;
-  train_src.gt_partners_only = o.gt_partners_only;
   core_model::DatasetSourceConfig val_src = train_src;
   if (!o.val_data.empty()) val_src.roots = o.val_data;
   val_src.split = o.val_split;
@@ -147,8 +146,6 @@ void add_train_command(CLI::App& app) {
   sub->add_option("--comm-range", opts->comm_range_m, "Partners within this range, m")
       ->check(CLI::Range(1.0, 1000.0))
       ->capture_default_str();
-  sub->add_flag("--gt-partners-only", opts->gt_partners_only,
-                "Targets: vehicles seen by the ego or its partners (eval's rule), not by any CAV");
   sub->add_option("--init-from", opts->init_from,
                   "Warm start: copy the tensors of another method's checkpoint that fit "
                   "(e.g. none.pt's encoder and heads into core)");

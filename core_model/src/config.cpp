@@ -170,16 +170,6 @@ void validate(const CoreConfig& c, const std::string& where) {
   need(c.net.collab_kernel % 2 == 1, where + ": network.collab_kernel", "must be odd");
   need(c.detection.neg_iou <= c.detection.pos_iou, where + ": detection.neg_iou",
        "must not exceed pos_iou");
-  const TrainConfig& t = c.train;
-  need(t.aug_scale_min <= t.aug_scale_max, where + ": train.aug_scale_min",
-       "must not exceed aug_scale_max");
-  need(t.learning_rate > 0 && t.weight_decay >= 0 && t.warm_lr_scale >= 0 && t.warm_lr_scale <= 1 &&
-           t.min_lr_ratio >= 0 && t.min_lr_ratio <= 1 && t.warmup_steps >= 0,
-       where + ": train", "learning rate, decay, warm_lr_scale or min_lr_ratio out of range");
-  need(t.resume_from.empty() || t.init_from.empty(), where + ": train.init_from",
-       "cannot be combined with resume_from (the resumed run has its own warm start)");
-  need(t.distill_from.empty() || c.method != Method::kEarly, where + ": train.distill_from",
-       "the student is the early model itself: distil a fusion method (core, fcooper, ...)");
   need(!c.detection.anchor_sizes.empty() && c.detection.anchor_sizes.size() <= 8,
        where + ": detection.anchor_sizes", "needs 1 to 8 sizes");
   for (const AnchorSize& a : c.detection.anchor_sizes) {
@@ -250,11 +240,6 @@ std::string config_json(const CoreConfig& c) {
   j["nms_iou"] = d.nms_iou;
   j["learning_rate"] = c.train.learning_rate;
   j["recon_weight"] = c.train.recon_weight;
-  j["weight_decay"] = c.train.weight_decay;
-  j["warm_lr_scale"] = c.train.warm_lr_scale;
-  j["schedule"] = {c.train.warmup_steps, c.train.min_lr_ratio};
-  j["augment"] = c.train.augment;
-  if (!c.train.distill_from.empty()) j["distill"] = {c.train.distill_from, c.train.distill_weight};
   j["weight_decay"] = c.train.weight_decay;
   j["warm_lr_scale"] = c.train.warm_lr_scale;
   j["schedule"] = {c.train.warmup_steps, c.train.min_lr_ratio};

@@ -85,7 +85,6 @@ LossTerms forward_loss(CoreModel::Impl& m, const PreparedSample& s, double recon
 
   LossTerms l;
   l.fused = fused;
-  l.fused = fused;
   const torch::Tensor logits = h.cls.flatten();
   l.cls = focal_loss(logits, s.cls_target, c.detection.focal_alpha, c.detection.focal_gamma,
                      s.positives);
