@@ -24,10 +24,11 @@ TEST(Network, ModuleShapesOnTheSmallGrid) {
             (std::vector<int64_t>{1, 16, 32, 32}));
   EXPECT_EQ(net->recon->forward(f).sizes(), x.sizes());
   const auto [cls, reg] = net->det->forward(f);
-  EXPECT_EQ(cls.sizes(), (std::vector<int64_t>{3, 2, 32, 32}));
-  EXPECT_EQ(reg.sizes(), (std::vector<int64_t>{3, 14, 32, 32}));
+  const int64_t A = c.detection.anchors_per_cell();
+  EXPECT_EQ(cls.sizes(), (std::vector<int64_t>{3, A, 32, 32}));
+  EXPECT_EQ(reg.sizes(), (std::vector<int64_t>{3, 7 * A, 32, 32}));
   EXPECT_EQ(net->seg->forward(f).sizes(), (std::vector<int64_t>{3, 4, 64, 64}));
-  EXPECT_EQ(model.impl().anchors.size(), 2u * 32 * 32);
+  EXPECT_EQ(model.impl().anchors.size(), static_cast<size_t>(A) * 32 * 32);
 }
 
 TEST(Network, SelectionKeepsTopKThenUniformR) {
