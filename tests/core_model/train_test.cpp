@@ -65,7 +65,7 @@ TEST(Train, CoreOverfitsAHandfulOfFramesByAnOrderOfMagnitude) {
   c.train.recon_weight = 1.0;
   c.train.augment = false;
   // The synthetic cars' own size as the one anchor: with the default car + truck sizes
-  // (4 anchors a cell) cls fell only 17x in 60 epochs (0.25 against 0.10 needed), and
+  // (4 anchors a cell) cls fell only 4x in 60 epochs (1.0 to 0.25, 0.10 needed), and
   // one of the two cars was found; the capacity in question is the network's.
   c.detection.anchor_sizes = {{3.9, 1.6, 1.56, -1.12}};
   c.train.out_dir = tmp_dir("overfit");
