@@ -10,6 +10,7 @@
 #include "coopsim/common/geometry.hpp"
 #include "coopsim/jobs/eval_model_method.hpp"
 #include "coopsim/server/eval_gt_methods.hpp"
+#include "coopsim/server/eval_robustness_plot.hpp"
 #include "coopsim/server/eval_runner.hpp"
 #include "eval_append.hpp"
 #include "model_options.hpp"
@@ -29,6 +30,8 @@ struct EvalOptions {
   server::PerturbConfig perturb;
   double yaw_sigma_deg = 0.0;
   double ap_score_floor = 0.01;
+  bool keep_own_boxes = false;
+  std::string plot_robustness;
 };
 
 // "AP@0.7 0.493 [0.451, 0.532]": the point estimate with its bootstrap interval.
@@ -75,6 +78,7 @@ std::unique_ptr<server::EvalMethod> make_method(const EvalOptions& o, const CLI:
   mc.max_partners = o.max_partners;
   mc.comm_range_m = o.config.partner_range_m;
   mc.ap_score_floor = o.ap_score_floor;
+  mc.drop_own_boxes = !o.keep_own_boxes;
   return std::make_unique<jobs::ModelEvalMethod>(mc);
 }
 
@@ -84,12 +88,13 @@ void add_eval_command(CLI::App& app) {
   auto opts = std::make_shared<EvalOptions>();
   auto* sub = app.add_subcommand("eval", torch_command_description("eval"));
   sub->add_option("--data", opts->config.data_dirs,
-                  "Dataset folder (OPV2V layout); repeat to pool several (e.g. one per SUMO seed)")
-      ->required();
+                  "Dataset folder (OPV2V layout); repeat to pool several (e.g. one per SUMO seed)");
   sub->add_option(
-         "--method", opts->method,
-         "Method to score: gt, gt-perturbed, none, early, late, fcooper, core, core_norecon")
-      ->required();
+      "--method", opts->method,
+      "Method to score: gt, gt-perturbed, none, early, late, fcooper, core, core_norecon");
+  sub->add_option("--plot-robustness", opts->plot_robustness,
+                  "Instead of scoring: plot AP@0.7 vs pose noise and vs latency per method from "
+                  "a sweep's --append-to file (scripts/robustness_sweep.sh) into --out");
   sub->add_option("--weights", opts->weights, "Model weights (model methods only)");
   add_model_options(*sub, opts->model, false);
   sub->add_option(
@@ -137,6 +142,9 @@ void add_eval_command(CLI::App& app) {
                   "recall are also reported at detection.score_threshold)")
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
+  sub->add_flag("--keep-own-boxes", opts->keep_own_boxes,
+                "Model methods: keep boxes on the ego's own body (partners see the ego; the GT "
+                "excludes it, so each such box is a false positive; default: dropped)");
   sub->add_option("--pose-noise-m", opts->config.perturbation.pose_noise_m,
                   "Gaussian noise sigma on each partner's x and y as handed to the method, m")
       ->check(CLI::Range(0.0, 100.0))
@@ -167,6 +175,13 @@ void add_eval_command(CLI::App& app) {
       ->check(CLI::Range(0, 1000));
   sub->callback([opts, sub] {
     EvalOptions& o = *opts;
+    if (!o.plot_robustness.empty()) {
+      for (const auto& png : server::write_robustness_plots(o.plot_robustness, o.config.out_dir))
+        std::printf("-> %s\n", png.c_str());
+      return;
+    }
+    if (o.config.data_dirs.empty()) throw UsageError("eval --data", "is required");
+    if (o.method.empty()) throw UsageError("eval --method", "is required");
     o.config.egos = o.egos == "all" ? server::EgoRule::kAll : server::EgoRule::kFirst;
     o.config.sorting = o.per_frame ? server::ApSorting::kPerFrame : server::ApSorting::kGlobal;
     o.config.area = o.eval_radius_m > 0.0 ? server::EvalArea::disc(o.eval_radius_m)
@@ -215,6 +230,7 @@ void add_eval_command(CLI::App& app) {
     std::printf("\n-> %s\n", s.eval_json_path.c_str());
     if (!o.append_to.empty()) {
       AppendInfo info{o.append_key.empty() ? method->name() : o.append_key,
+                      method->name(),
                       method->settings_json(),
                       o.config.data_dirs,
                       o.config.split,

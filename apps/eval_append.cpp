@@ -114,6 +114,7 @@ void append_eval_summary(const std::string& path, const server::EvalSummary& s,
                        {"latency_steps", info.perturbation.latency_steps}};
   m["kb_per_message"] = s.bytes_per_message ? s.bytes_per_message->mean / 1024.0 : 0.0;
   m["messages"] = s.bytes_per_message ? s.bytes_per_message->count : 0;
+  m["method"] = info.method;
   m["frames"] = s.frames;
   m["data"] = info.data;
   m["split"] = info.split;

@@ -18,6 +18,7 @@ namespace coopsim::cli {
 
 struct AppendInfo {
   std::string key;                // object name, e.g. "core"
+  std::string method;             // the method scored (the rows of a sweep share it)
   std::string settings_json;      // the method's settings (weights, ratio)
   std::vector<std::string> data;  // dataset roots
   std::string split, full_eval_json;

@@ -1,5 +1,6 @@
 #include "coopsim/jobs/eval_model_method.hpp"
 
+#include <algorithm>
 #include <nlohmann/json.hpp>
 #include <utility>
 
@@ -36,6 +37,26 @@ std::string link_name(std::int64_t from, std::int64_t to) {
 
 }  // namespace
 
+std::optional<BevBox> own_footprint(const server::EvalFrame& f) {
+  for (const auto& r : f.others) {
+    for (const auto& o : r.objects) {
+      if (o.id != f.ego.cav_id) continue;
+      dataset::ObjectRecord now = o;
+      now.box.pose = f.ego.ego_pose;  // the size from the listing, the pose the ego's own
+      return dataset::to_ego_box(now, f.ego.lidar_pose);
+    }
+  }
+  return std::nullopt;
+}
+
+std::size_t drop_own_boxes(std::vector<BevBox>& boxes, const BevBox& own, double iou) {
+  const std::size_t before = boxes.size();
+  boxes.erase(std::remove_if(boxes.begin(), boxes.end(),
+                             [&](const BevBox& b) { return bev_iou(b, own) > iou; }),
+              boxes.end());
+  return before - boxes.size();
+}
+
 ModelEvalMethod::ModelEvalMethod(const ModelMethodConfig& config) : config_(config) {
   if (config.weights.empty()) throw UsageError("eval --weights", "model methods need --weights");
   if (!(config.ap_score_floor >= 0.0 &&
@@ -64,6 +85,8 @@ std::string ModelEvalMethod::settings_json() const {
   j["max_partners"] = config_.max_partners;
   j["operating_score_threshold"] = config_.model.detection.score_threshold;
   j["ap_score_floor"] = config_.ap_score_floor;
+  j["drop_own_boxes"] = config_.drop_own_boxes;
+  j["own_boxes_dropped"] = own_boxes_dropped_;
   j["config"] = nlohmann::json::parse(cm::config_json(config_.model));
   return j.dump();
 }
@@ -127,6 +150,10 @@ server::MethodOutput ModelEvalMethod::infer(const server::EvalFrame& f) {
       p = model_->fuse(model_->encode(f.ego.cloud, ego_pose, ego_id, step), msgs, &f.mask_grid);
       break;
     }
+  }
+  if (config_.drop_own_boxes) {
+    if (const auto own = own_footprint(f))
+      own_boxes_dropped_ += drop_own_boxes(p.boxes, *own, config_.model.detection.nms_iou);
   }
   out.boxes = std::move(p.boxes);
   out.has_masks = true;

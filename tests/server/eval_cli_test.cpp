@@ -180,3 +180,32 @@ TEST_F(EvalCli, PooledRootsBootstrapIntervalsAndAppendedRows) {
   EXPECT_NE(log().find("AP@0.7 1.000 IoU(vehicle)"), std::string::npos) << log();
   EXPECT_EQ(log().find("bootstrap over"), std::string::npos) << log();
 }
+
+// The robustness sweep's rows (method + perturbation) become the two plots.
+TEST_F(EvalCli, RobustnessRowsArePlotted) {
+  const std::string rows = (root_ / "sweep.json").string();
+  ASSERT_EQ(run("sweep0", "--method gt --bootstrap 0 --append-to " + rows + " --append-key gt_0"),
+            0)
+      << log();
+  ASSERT_EQ(run("sweep1",
+                "--method gt --bootstrap 0 --pose-noise-m 0.4 --pose-noise-deg 0.4 "
+                "--append-to " +
+                    rows + " --append-key gt_noise0.4"),
+            0)
+      << log();
+  ASSERT_EQ(run("sweep2", "--method gt --bootstrap 0 --latency-steps 1 --append-to " + rows +
+                              " --append-key gt_latency1"),
+            0)
+      << log();
+  std::ifstream in(rows);
+  const json all = json::parse(in);
+  EXPECT_EQ(all["gt_noise0.4"]["perturbation"]["pose_noise_m"], 0.4);
+  EXPECT_EQ(all["gt_latency1"]["perturbation"]["latency_steps"], 1);
+  EXPECT_EQ(all["gt_latency1"]["frames"], 3) << "frame 0 has no frame before it";
+  EXPECT_EQ(all["gt_0"]["method"], "gt");
+  const std::string cmd = std::string(COOPSIM_BINARY_DIR) + "/bin/coopsim eval --plot-robustness " +
+                          rows + " --out " + (root_ / "plots").string() + " > /dev/null 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  EXPECT_GT(fs::file_size(root_ / "plots" / "robustness_noise.png"), 1000u);
+  EXPECT_GT(fs::file_size(root_ / "plots" / "robustness_latency.png"), 1000u);
+}

@@ -30,8 +30,17 @@
 // deployed late fusion, and below it the curve is continued by the ego's own weak boxes
 // only (partners never send weak boxes): the honest reading of "late at a floor".
 // Intervals and thresholds are per method: `none` and late's ego part share the curve.
+//
+// The ego's own body: the scene's GT excludes the ego (it is no target of its own
+// perception), but partners' lidars hit it, so their boxes (late), points (early) or
+// features (intermediate) put a confident box on the ego itself, scored as a false
+// positive in every partnered frame. A deployed agent knows its own pose and size and
+// drops such a box; so does every model method here (drop_own_boxes, on the final
+// boxes, the same rule for all methods), counted in settings_json's own_boxes_dropped.
 #include <memory>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "coopsim/common/partners.hpp"
 #include "coopsim/core_model/config.hpp"
@@ -49,7 +58,17 @@ struct ModelMethodConfig {
   double comm_range_m = PartnerRule::kDefaultRangeM;  // common/partners.hpp
   int max_partners = PartnerRule::kDefaultMaxPartners;
   double ap_score_floor = 0.01;  // decode threshold for AP, in [0, operating threshold]
+  bool drop_own_boxes = true;    // drop boxes on the ego's own body (see above)
 };
+
+// The ego's own box in its lidar frame: its current pose (ego.ego_pose) with the size a
+// record of the frame lists for it; empty when no record lists the ego (then no
+// partner saw it either).
+std::optional<BevBox> own_footprint(const server::EvalFrame& frame);
+
+// Removes the boxes whose BEV IoU with `own` exceeds iou (the NMS overlap: "the same
+// object"); returns how many were removed.
+std::size_t drop_own_boxes(std::vector<BevBox>& boxes, const BevBox& own, double iou);
 
 class ModelEvalMethod : public server::EvalMethod {
  public:
@@ -65,6 +84,7 @@ class ModelEvalMethod : public server::EvalMethod {
  private:
   ModelMethodConfig config_;
   std::unique_ptr<core_model::CoreModel> model_;
+  std::size_t own_boxes_dropped_ = 0;
 };
 
 }  // namespace coopsim::jobs

@@ -1,0 +1,85 @@
+#include "coopsim/server/eval_robustness_plot.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+
+#include "coopsim/common/error.hpp"
+#include "coopsim/common/image.hpp"
+#include "coopsim/server/plot.hpp"
+
+namespace coopsim::server {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Point {
+  double noise_m, noise_deg, latency_steps, ap70;
+};
+
+// The series of one plot: per method, the points that vary `x` alone, sorted by x.
+LinePlot curves(const std::map<std::string, std::vector<Point>>& rows, bool latency) {
+  LinePlot p;
+  p.title = latency ? "AP@0.7 VS LATENCY" : "AP@0.7 VS PARTNER POSE NOISE";
+  p.x_label = latency ? "latency, ms (100 ms steps)" : "pose noise sigma: m on x, y and deg on yaw";
+  p.y_label = "AP@0.7";
+  for (const auto& [method, points] : rows) {
+    LineSeries s;
+    s.name = method;
+    std::vector<std::pair<double, double>> xy;
+    for (const Point& q : points) {
+      const bool on_curve = latency ? q.noise_m == 0 && q.noise_deg == 0
+                                    : q.latency_steps == 0 && q.noise_m == q.noise_deg;
+      if (on_curve) xy.push_back({latency ? 100.0 * q.latency_steps : q.noise_m, q.ap70});
+    }
+    std::sort(xy.begin(), xy.end());
+    for (const auto& [x, y] : xy) {
+      s.x.push_back(x);
+      s.y.push_back(y);
+    }
+    if (!s.x.empty()) p.series.push_back(s);
+  }
+  return p;
+}
+
+}  // namespace
+
+std::vector<std::string> write_robustness_plots(const std::string& sweep_json,
+                                                const std::string& out_dir) {
+  std::ifstream in(sweep_json);
+  if (!in) throw Error(sweep_json, "cannot open");
+  nlohmann::json all;
+  try {
+    all = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    throw Error(sweep_json, std::string("not valid JSON: ") + e.what());
+  }
+  if (!all.is_object()) throw Error(sweep_json, "not a JSON object of eval rows");
+  std::map<std::string, std::vector<Point>> rows;  // by method
+  for (const auto& [key, r] : all.items()) {
+    if (!r.contains("method") || !r.contains("ap70") || !r.contains("perturbation"))
+      throw Error(sweep_json, "row '" + key + "' lacks method, ap70 or perturbation");
+    if (r["ap70"].is_null()) continue;  // undefined AP: no point to draw
+    const auto& p = r["perturbation"];
+    rows[r["method"].get<std::string>()].push_back(
+        {p.value("pose_noise_m", 0.0), p.value("pose_noise_deg", 0.0),
+         static_cast<double>(p.value("latency_steps", 0)), r["ap70"].get<double>()});
+  }
+  fs::create_directories(out_dir);
+  std::vector<std::string> files;
+  for (const bool latency : {false, true}) {
+    const LinePlot plot = curves(rows, latency);
+    if (plot.series.empty()) continue;
+    files.push_back(
+        (fs::path(out_dir) / (latency ? "robustness_latency.png" : "robustness_noise.png"))
+            .string());
+    write_png(files.back(), render_line_plot(plot));
+  }
+  if (files.empty()) throw Error(sweep_json, "no row on a noise or latency curve");
+  return files;
+}
+
+}  // namespace coopsim::server
