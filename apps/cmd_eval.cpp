@@ -161,6 +161,11 @@ void add_eval_command(CLI::App& app) {
                   "needs a dataset from gen-data --every 1)")
       ->check(CLI::Range(0, 100))
       ->capture_default_str();
+  sub->add_option("--skip-first-steps", opts->config.perturbation.skip_first_steps,
+                  "Skip the ego-frames within this many steps of the recording's start (a "
+                  "latency sweep gives its largest K, so every K scores the same frames)")
+      ->check(CLI::Range(0, 100))
+      ->capture_default_str();
   sub->add_option("--seed", opts->perturb.seed, "gt-perturbed: random seed");
   sub->add_option("--drop-fraction", opts->perturb.drop_fraction,
                   "gt-perturbed: fraction of visible GT boxes dropped per frame")

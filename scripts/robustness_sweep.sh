@@ -12,9 +12,9 @@
 #       [--coopsim build/release/bin/coopsim] [-- extra coopsim eval options...]
 #
 # Latency needs datasets sampled every step (`gen-data --every 1`): --latency-data
-# names them (default: the --data roots). The ego-frames whose delayed step precedes
-# the recording are skipped at every latency (`eval --latency-steps` counts them), so
-# compare latency rows with each other, not with the noise rows of other data. `late`
+# names them (default: the --data roots). Every latency row skips the ego-frames within
+# the largest K of the recording's start (--skip-first-steps), so all K score the same
+# frames; compare latency rows with each other, not with noise rows of other data. `late`
 # runs the `none` weights (its network). A failed eval is reported and the sweep goes on.
 set -euo pipefail
 
@@ -47,6 +47,8 @@ done
 [[ ${#data[@]} -gt 0 ]] || { echo "robustness_sweep.sh: give --data DIR" >&2; exit 2; }
 [[ ${#latency_data[@]} -gt 0 ]] || latency_data=("${data[@]}")
 [[ -x "$coopsim" ]] || { echo "robustness_sweep.sh: $coopsim is not built" >&2; exit 1; }
+max_latency=0
+for k in $latency; do [[ $k -gt $max_latency ]] && max_latency=$k; done
 mkdir -p "$out"
 rows="$out/robustness.json"
 failed=0
@@ -72,7 +74,8 @@ for m in $methods; do
     one_eval "${m}_noise${s}" "$m" "${data[@]}" --pose-noise-m "$s" --pose-noise-deg "$s"
   done
   for k in $latency; do
-    one_eval "${m}_latency${k}" "$m" "${latency_data[@]}" --latency-steps "$k"
+    one_eval "${m}_latency${k}" "$m" "${latency_data[@]}" --latency-steps "$k" \
+        --skip-first-steps "$max_latency"
   done
 done
 

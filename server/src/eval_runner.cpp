@@ -95,7 +95,9 @@ std::vector<WorkItem> plan_work(const EvalConfig& cfg, std::vector<Root>& roots,
       const std::size_t n_egos = cfg.egos == EgoRule::kAll ? cavs.size() : 1;
       for (std::size_t e = 0; e < n_egos; ++e) {
         for (const int frame : root.reader.frames(cfg.split, scenario, cavs[e])) {
-          if (frame - cfg.perturbation.latency_steps < *recorded.begin()) {
+          const int skip =
+              std::max(cfg.perturbation.latency_steps, cfg.perturbation.skip_first_steps);
+          if (frame - skip < *recorded.begin()) {
             ++skipped_latency;  // nothing could have been heard K steps earlier
             continue;
           }
@@ -162,7 +164,8 @@ EvalFrame load_eval_frame(const EvalConfig& cfg, const Root& root, const WorkIte
 EvalSummary run_eval(const EvalConfig& cfg, EvalMethod& method) {
   if (cfg.png_frames < 0) throw Error("eval", "png_frames < 0");
   if (cfg.data_dirs.empty()) throw Error("eval", "no dataset root given");
-  if (cfg.perturbation.latency_steps < 0) throw Error("eval", "latency_steps < 0");
+  if (cfg.perturbation.latency_steps < 0 || cfg.perturbation.skip_first_steps < 0)
+    throw Error("eval", "latency_steps or skip_first_steps < 0");
   if (!(cfg.perturbation.pose_noise_m >= 0) || !(cfg.perturbation.pose_noise_deg >= 0))
     throw Error("eval", "pose noise sigma < 0");
   std::vector<Root> roots;

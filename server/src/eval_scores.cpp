@@ -168,6 +168,7 @@ nlohmann::json EvalScores::to_json_summary(const EvalMethod& method, std::size_t
                        {"pose_noise_deg", p.pose_noise_deg},
                        {"noise_seed", p.noise_seed},
                        {"latency_steps", p.latency_steps},
+                       {"skip_first_steps", p.skip_first_steps},
                        {"frames_skipped_latency", summary.frames_skipped_latency},
                        {"partners_unheard_latency", summary.partners_unheard_latency}};
   if (bytes.messages() > 0) {

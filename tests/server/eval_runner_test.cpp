@@ -306,6 +306,14 @@ TEST(EvalRunner, LatencyReadsThePartnersFrameKStepsEarlier) {
     ASSERT_EQ(l["partner_input_frames"].size(), 1u);
     EXPECT_EQ(l["partner_input_frames"][0], l["frame"].get<int>() - 2);
   }
+  // A sweep's K = 0 row with --skip-first-steps 2 scores the same frames, undelayed.
+  cfg.perturbation.latency_steps = 0;
+  cfg.perturbation.skip_first_steps = 2;
+  RecordingMethod undelayed;
+  EXPECT_EQ(run_eval(cfg, undelayed).frames, 3u);
+  for (const auto& seen : undelayed.seen) EXPECT_NEAR(seen.time_s, seen.frame * spec.step_s, 1e-9);
+  cfg.perturbation.latency_steps = 2;
+  cfg.perturbation.skip_first_steps = 0;
   // The partner's frame 1 missing: at frame 3 it is not heard.
   fs::remove(dataset::frame_file(data, "test", "synthetic", 1, 1, ".yaml"));
   RecordingMethod m2;

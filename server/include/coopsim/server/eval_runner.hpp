@@ -65,6 +65,10 @@ struct PartnerPerturbation {
   // partner whose delayed frame alone is missing (not a CAV with data yet) is not
   // heard, and counted; a dataset with no delayed frame at all is an Error.
   int latency_steps = 0;
+  // Ego-frames within max(latency_steps, skip_first_steps) steps of the recording's
+  // start are skipped: a latency sweep passes its largest K, so every K is scored on
+  // the same frames.
+  int skip_first_steps = 0;
   bool any() const { return pose_noise_m > 0 || pose_noise_deg > 0 || latency_steps > 0; }
 };
 
