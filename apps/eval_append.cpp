@@ -111,7 +111,8 @@ void append_eval_summary(const std::string& path, const server::EvalSummary& s,
   m["time_steps"] = s.time_steps;
   m["perturbation"] = {{"pose_noise_m", info.perturbation.pose_noise_m},
                        {"pose_noise_deg", info.perturbation.pose_noise_deg},
-                       {"latency_steps", info.perturbation.latency_steps}};
+                       {"latency_steps", info.perturbation.latency_steps},
+                       {"skip_first_steps", info.perturbation.skip_first_steps}};
   m["kb_per_message"] = s.bytes_per_message ? s.bytes_per_message->mean / 1024.0 : 0.0;
   m["messages"] = s.bytes_per_message ? s.bytes_per_message->count : 0;
   m["method"] = info.method;

@@ -17,7 +17,7 @@ namespace fs = std::filesystem;
 namespace {
 
 struct Point {
-  double noise_m, noise_deg, latency_steps, ap70;
+  double noise_m, noise_deg, latency_steps, skip_first_steps, ap70;
 };
 
 // The series of one plot: per method, the points that vary `x` alone, sorted by x.
@@ -29,10 +29,19 @@ LinePlot curves(const std::map<std::string, std::vector<Point>>& rows, bool late
   for (const auto& [method, points] : rows) {
     LineSeries s;
     s.name = method;
+    // A latency sweep scores all its K on the frames of its largest K
+    // (skip_first_steps > 0): its K = 0 row is that curve's origin, not the noise
+    // curve's, whose rows skip nothing. Without such a row the plain origin serves both.
+    bool latency_origin = false;
+    for (const Point& q : points)
+      latency_origin = latency_origin || (q.latency_steps == 0 && q.skip_first_steps > 0 &&
+                                          q.noise_m == 0 && q.noise_deg == 0);
     std::vector<std::pair<double, double>> xy;
     for (const Point& q : points) {
-      const bool on_curve = latency ? q.noise_m == 0 && q.noise_deg == 0
-                                    : q.latency_steps == 0 && q.noise_m == q.noise_deg;
+      const bool no_noise = q.noise_m == 0 && q.noise_deg == 0;
+      const bool on_curve =
+          latency ? no_noise && (q.latency_steps > 0 || (q.skip_first_steps > 0) == latency_origin)
+                  : q.latency_steps == 0 && q.skip_first_steps == 0 && q.noise_m == q.noise_deg;
       if (on_curve) xy.push_back({latency ? 100.0 * q.latency_steps : q.noise_m, q.ap70});
     }
     std::sort(xy.begin(), xy.end());
@@ -66,7 +75,8 @@ std::vector<std::string> write_robustness_plots(const std::string& sweep_json,
     const auto& p = r["perturbation"];
     rows[r["method"].get<std::string>()].push_back(
         {p.value("pose_noise_m", 0.0), p.value("pose_noise_deg", 0.0),
-         static_cast<double>(p.value("latency_steps", 0)), r["ap70"].get<double>()});
+         static_cast<double>(p.value("latency_steps", 0)),
+         static_cast<double>(p.value("skip_first_steps", 0)), r["ap70"].get<double>()});
   }
   fs::create_directories(out_dir);
   std::vector<std::string> files;
