@@ -82,6 +82,7 @@ void AgentHost::run(const sim_bridge::WorldState& w, const std::set<std::string>
     in.speed_mps = v->speed_mps;
     in.target_speed_mps = limits_.at({v->box.pose.x_m, v->box.pose.y_m});
     in.front_offset_m = 0.5 * v->box.length_m - lidar_.mount_x_m;
+    in.own_box = v->box;
     in.cloud = &s.clouds[i];
     in.cavs = all_cavs;
     in.visible_ids = s.visible_by_cav[i];

@@ -251,6 +251,9 @@ AgentStepResult CavAgent::collaborate(const AgentStepInput& in) {
     p.timings.bev_ms = p.timings.encode_ms = p.timings.compress_ms = 0;  // counted in publish
   }
   add_model_timings(p.timings, r.timings_ms);
+  if (in.own_box.length_m > 0.0)  // the eval's rule: partners see the ego, it is not a target
+    core_model::drop_boxes_on_own_body(p.boxes, to_sensor_box(in.own_box, in.sensor_pose),
+                                       ctx_.model.detection.nms_iou);
 
   // 4. Plan on what was perceived and tell the world.
   const auto t2 = Clock::now();

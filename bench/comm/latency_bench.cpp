@@ -239,7 +239,10 @@ int main(int argc, char** argv) {
   std::printf(
       "one-way latency, coopsim_features of %zu wire bytes (%zu cells x 16 ch fp16), "
       "loopback, 2 processes, %.0f s each\n",
-      wire, probe.cell_indices.size(), seconds);
+      wire,
+      probe.values.size() /
+          std::max<size_t>(1, probe.channels * bytes_per_value(probe.quantization)),
+      seconds);
   const Stats shared = run_ping(domain, bytes, seconds, "/proc/self/exe", false);
   const Stats own = run_ping(domain + 1, bytes, seconds, "/proc/self/exe", true);
   const Stats ref = run_ddsperf(domain + 2, wire, seconds);

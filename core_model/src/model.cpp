@@ -228,6 +228,14 @@ std::vector<std::uint8_t> Perception::mask(SegClass c) const {
   return out;
 }
 
+std::size_t drop_boxes_on_own_body(std::vector<BevBox>& boxes, const BevBox& own, double iou) {
+  const std::size_t before = boxes.size();
+  boxes.erase(std::remove_if(boxes.begin(), boxes.end(),
+                             [&](const BevBox& b) { return bev_iou(b, own) > iou; }),
+              boxes.end());
+  return before - boxes.size();
+}
+
 std::vector<BevBox> late_fuse(const Pose& ego_pose, const std::vector<BevBox>& ego_boxes,
                               const std::vector<std::pair<Pose, std::vector<BevBox>>>& partners,
                               const DetectionConfig& d) {

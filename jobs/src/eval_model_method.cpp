@@ -49,14 +49,6 @@ std::optional<BevBox> own_footprint(const server::EvalFrame& f) {
   return std::nullopt;
 }
 
-std::size_t drop_own_boxes(std::vector<BevBox>& boxes, const BevBox& own, double iou) {
-  const std::size_t before = boxes.size();
-  boxes.erase(std::remove_if(boxes.begin(), boxes.end(),
-                             [&](const BevBox& b) { return bev_iou(b, own) > iou; }),
-              boxes.end());
-  return before - boxes.size();
-}
-
 ModelEvalMethod::ModelEvalMethod(const ModelMethodConfig& config) : config_(config) {
   if (config.weights.empty()) throw UsageError("eval --weights", "model methods need --weights");
   if (!(config.ap_score_floor >= 0.0 &&
@@ -153,7 +145,8 @@ server::MethodOutput ModelEvalMethod::infer(const server::EvalFrame& f) {
   }
   if (config_.drop_own_boxes) {
     if (const auto own = own_footprint(f))
-      own_boxes_dropped_ += drop_own_boxes(p.boxes, *own, config_.model.detection.nms_iou);
+      own_boxes_dropped_ +=
+          core_model::drop_boxes_on_own_body(p.boxes, *own, config_.model.detection.nms_iou);
   }
   out.boxes = std::move(p.boxes);
   out.has_masks = true;

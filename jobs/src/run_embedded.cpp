@@ -26,9 +26,9 @@
 #include "coopsim/agent/run_world_glue.hpp"
 #include "coopsim/comm/participant.hpp"
 #include "coopsim/comm/validation.hpp"
-#include "coopsim/common/output_dir.hpp"
 #include "coopsim/common/cpu_isa.hpp"
 #include "coopsim/common/error.hpp"
+#include "coopsim/common/output_dir.hpp"
 #include "coopsim/common/progress.hpp"
 #include "coopsim/core_model/bev.hpp"
 #include "coopsim/jobs/run.hpp"
@@ -230,7 +230,8 @@ class EmbeddedRun {
     for (const auto& [agent_id, pm] : st.perceptions) seen[agent_id] = &pm.visible_ids;
     for (const auto& [agent_id, pm] : st.perceptions) {
       const size_t i = st.slot.at(pm.agent);
-      const std::set<std::string> visible = server::scene_visible_ids(pm.agent, pm.partners_used, seen);
+      const std::set<std::string> visible =
+          server::scene_visible_ids(pm.agent, pm.partners_used, seen);
       const AgentStepResult* r = i < st.host.results.size() ? &st.host.results[i] : nullptr;
       json line = scorer_.add(pm, st.sensor_poses[i], w, visible,
                               live_.on() ? &st.seg_counts[pm.agent] : nullptr);

@@ -1,7 +1,7 @@
 // Late fusion's geometry with hand-built poses and the real transforms: a car that only
 // the partner sees lands on that car in the ego frame, and the partner's box of the ego
-// itself lands on the ego's own footprint, which drop_own_boxes removes (the scene GT
-// excludes the ego, so that box is a false positive in every partnered frame).
+// itself lands on the ego's own footprint, which core_model::drop_boxes_on_own_body removes (the
+// scene GT excludes the ego, so that box is a false positive in every partnered frame).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -81,7 +81,7 @@ TEST(EvalLateFusion, PartnersBoxOfTheEgoIsDroppedAsTheEgosOwnBody) {
   ASSERT_TRUE(own.has_value());
   EXPECT_NEAR(own->x_m, 0.0, 1e-9);
   EXPECT_NEAR(own->y_m, 0.0, 1e-9);
-  EXPECT_EQ(jobs::drop_own_boxes(fused, *own, 0.15), 1u);
+  EXPECT_EQ(core_model::drop_boxes_on_own_body(fused, *own, 0.15), 1u);
   ASSERT_EQ(fused.size(), 1u);
   EXPECT_GT(bev_iou(fused[0], dataset::to_ego_box(car, kEgoLidar)), 0.999) << "the car stays";
   // Nobody lists the ego: no footprint, nothing dropped.

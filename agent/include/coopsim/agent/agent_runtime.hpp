@@ -42,6 +42,7 @@ struct AgentStepInput {
   double step_s = 0.1;
   Pose sensor_pose;  // world frame, this step
   double speed_mps = 0.0, target_speed_mps = 13.89, front_offset_m = 2.0;
+  VehicleBox own_box;  // world frame: the CAV's own body, never one of its detections
   const PointCloud* cloud = nullptr;
   std::set<std::string> cavs;  // live CAVs of this step (known senders)
   // Vehicles this CAV's own lidar hit: sent with the perception, so a server that only

@@ -83,6 +83,12 @@ class CoreModel {
   std::unique_ptr<Impl> impl_;
 };
 
+// Removes the boxes that overlap the ego's own body (`own`, sensor frame) by more than
+// `iou` (the NMS IoU): partners' lidars hit the ego, so an early or late fusion (and a
+// partner's features) put a confident box on it, which no scorer counts (the ego is
+// never its own target) and no planner should brake for. Returns how many it removed.
+std::size_t drop_boxes_on_own_body(std::vector<BevBox>& boxes, const BevBox& own, double iou);
+
 // late fusion: partners' boxes (each in its own sensor frame) projected to the ego
 // frame, merged with the ego's and rotated-NMS'd.
 std::vector<BevBox> late_fuse(const Pose& ego_pose, const std::vector<BevBox>& ego_boxes,

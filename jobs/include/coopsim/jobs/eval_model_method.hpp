@@ -35,7 +35,8 @@
 // perception), but partners' lidars hit it, so their boxes (late), points (early) or
 // features (intermediate) put a confident box on the ego itself, scored as a false
 // positive in every partnered frame. A deployed agent knows its own pose and size and
-// drops such a box; so does every model method here (drop_own_boxes, on the final
+// drops such a box (agent/ does, in runs); so does every model method here
+// (core_model::drop_boxes_on_own_body, on the final
 // boxes, the same rule for all methods), counted in settings_json's own_boxes_dropped.
 #include <memory>
 #include <optional>
@@ -65,10 +66,6 @@ struct ModelMethodConfig {
 // record of the frame lists for it; empty when no record lists the ego (then no
 // partner saw it either).
 std::optional<BevBox> own_footprint(const server::EvalFrame& frame);
-
-// Removes the boxes whose BEV IoU with `own` exceeds iou (the NMS overlap: "the same
-// object"); returns how many were removed.
-std::size_t drop_own_boxes(std::vector<BevBox>& boxes, const BevBox& own, double iou);
 
 class ModelEvalMethod : public server::EvalMethod {
  public:
