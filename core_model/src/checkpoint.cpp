@@ -73,6 +73,10 @@ std::string load_checkpoint(CoreModel::Impl& m, const std::string& path) {
   const auto network_of = [](const nlohmann::json& method) {
     return method == "late" ? nlohmann::json("none") : method;
   };
+  // Checkpoints written before anchor sizes were configurable had one size (2 anchors a
+  // cell) and no key for it; they load with a config of one size.
+  if (meta["shape"].is_object() && !meta["shape"].contains("anchors_per_cell"))
+    meta["shape"]["anchors_per_cell"] = 2;
   std::string diff;
   for (auto it = want.begin(); it != want.end(); ++it) {
     const auto have = meta["shape"].find(it.key());

@@ -116,8 +116,9 @@ TEST(Anchors, DecodeThresholdsAndSuppresses) {
   EXPECT_FLOAT_EQ(out[1].score, 0.3f);
 }
 
-TEST(Anchors, DefaultSizesGiveTrucksAndBusesTheirOwnPositiveAnchors) {
-  const DetectionConfig d;  // car (4.5 x 1.8) and truck/bus (12 x 2.5) sizes
+TEST(Anchors, VehicleClassSizesGiveTrucksAndBusesTheirOwnPositiveAnchors) {
+  DetectionConfig d;  // core_model/configs/vehicle_classes.yaml
+  d.anchor_sizes = {{4.5, 1.8, 1.5, -1.15}, {12.0, 2.5, 3.4, -0.2}};
   const AnchorGrid g = make_anchors(BevGrid::square(32.0, 80), 2, d);
   ASSERT_EQ(d.anchors_per_cell(), 4);
   ASSERT_EQ(g.size(), 4u * 40 * 40);

@@ -72,3 +72,17 @@ TEST(Config, SpatialRatioSweepSetsKEqualR) {
   EXPECT_EQ(method_from_name("core_norecon"), Method::kCoreNoRecon);
   EXPECT_EQ(method_name(Method::kLate), "late");
 }
+
+TEST(Config, VehicleClassAnchorsFileGivesFourAnchorsPerCell) {
+  EXPECT_EQ(CoreConfig{}.detection.anchors_per_cell(), 2);  // the shipped weights' one size
+  const CoreConfig c = load_core_config_file(std::string(COOPSIM_SOURCE_DIR) +
+                                             "/core_model/configs/vehicle_classes.yaml");
+  ASSERT_EQ(c.detection.anchor_sizes.size(), 2u);
+  EXPECT_EQ(c.detection.anchors_per_cell(), 4);
+  EXPECT_EQ(c.detection.anchor_sizes[1].length_m, 12.0);
+  EXPECT_NE(error_of("detection: {anchor_sizes: [[4.5, 1.8, 1.5]]}").find("detection.anchor_sizes"),
+            std::string::npos);
+  EXPECT_NE(error_of("detection: {anchor_sizes: [[45, 1.8, 1.5, 0]]}").find("[0.1, 30] m"),
+            std::string::npos);
+  EXPECT_NE(error_of("detection: {anchor_sizes: []}").find("1 to 8 sizes"), std::string::npos);
+}

@@ -65,16 +65,18 @@ struct CompressionConfig {
 // One anchor size per vehicle class: the centre z is in the lidar frame (ground at
 // -1.9 m, so z = h / 2 - 1.9).
 struct AnchorSize {
-  double length_m = 4.5, width_m = 1.8, height_m = 1.5, z_m = -1.15;
+  double length_m = 3.9, width_m = 1.6, height_m = 1.56, z_m = -1.12;
 };
 
 struct DetectionConfig {
-  // The scenarios' vTypes: passenger cars 4.5 x 1.8 x 1.5 m and vans 5.2 x 2.0 x 2.3
-  // (IoU 0.78 with the car anchor) share the first size; trucks and buses 12 x 2.5 x
-  // 3.2-3.6 m the second (their best IoU with a car anchor was about 0.21, below any
-  // positive threshold, so they were learnt only through the forced best match). Each
-  // size at yaw 0 and 90 deg: anchors_per_cell() = 2 x sizes.
-  std::vector<AnchorSize> anchor_sizes = {{4.5, 1.8, 1.5, -1.15}, {12.0, 2.5, 3.4, -0.2}};
+  // Each size at yaw 0 and 90 deg: anchors_per_cell() = 2 x sizes. The default is
+  // OPV2V's one car size, which the shipped weights were trained with. The scenarios'
+  // trucks and buses (12 x 2.5 x 3.2-3.6 m) reach IoU ~0.21 with it, so they only learn
+  // through the forced best match; core_model/configs/vehicle_classes.yaml adds a truck
+  // size (cars/vans 4.5 x 1.8 x 1.5, trucks/buses 12 x 2.5 x 3.4). Weights trained with
+  // it under the new trainer scored lower on the held-out seeds (weights/README.md), so
+  // it is not the default until a training beats the shipped set.
+  std::vector<AnchorSize> anchor_sizes = {{3.9, 1.6, 1.56, -1.12}};
   int anchors_per_cell() const { return 2 * static_cast<int>(anchor_sizes.size()); }
   double pos_iou = 0.6, neg_iou = 0.45;
   double focal_alpha = 0.25, focal_gamma = 2.0;
