@@ -39,8 +39,9 @@ TEST(RunConnectivity, DefaultRangeDeliversExactlyTheLinksWithin70m) {
     }
   EXPECT_GT(links, 0) << "the two CAVs never coexisted: the test proves nothing";
   expect_partners_match_links(c.out_dir);
-  // CORE sends K x R = 0.81 of the message cells.
-  EXPECT_NEAR(s["messages"]["sent_ratio_mean"].get<double>(), 0.81, 0.01);
+  // CORE sends K x R = 0.81 of the cells its lidar saw: a fraction of the grid below 0.81.
+  EXPECT_GT(s["messages"]["sent_ratio_mean"].get<double>(), 0.0);
+  EXPECT_LT(s["messages"]["sent_ratio_mean"].get<double>(), 0.81);
 }
 
 TEST(RunConnectivity, TheDefaultScenariosCavsCooperateMostOfTheTime) {
@@ -103,11 +104,13 @@ TEST(RunConnectivity, LatencyDeliversFeaturesCapturedTwoStepsEarlier) {
 }
 
 TEST(RunConnectivity, BudgetDropsOrThinsToFit) {
-  const std::uint64_t budget = 20000;  // a full CORE message is ~130 KB
+  // A CORE message is a 2,048 B cell bitmask + ~190 B of header + 16 B per cell sent
+  // (int8 x 16 channels): 3000 B holds ~47 cells, fewer than the CAVs' lidars fill.
+  const std::uint64_t budget = 3000;
   RunConfig d = small_run("budget_drop", 194);
   d.budget_bytes = budget;
   d.budget_policy = "drop";
-  run_embedded(d);
+  const auto sd = run_embedded(d);
   auto n = outcomes(d.out_dir);
   EXPECT_GT(n["over_budget"], 0);
   EXPECT_EQ(n["delivered"], 0);
@@ -122,7 +125,8 @@ TEST(RunConnectivity, BudgetDropsOrThinsToFit) {
   for (const auto& p : read_jsonl(r.out_dir + "/perception.jsonl"))
     EXPECT_LE(p["bytes_out"].get<std::uint64_t>(), budget);
   EXPECT_GT(s["messages"]["thinned_to_budget"].get<int>(), 0);
-  EXPECT_LT(s["messages"]["sent_ratio_mean"].get<double>(), 0.81 * budget / 100000.0);
+  EXPECT_LT(s["messages"]["sent_ratio_mean"].get<double>(),
+            sd["messages"]["sent_ratio_mean"].get<double>());  // thinned below the full ratio
 }
 
 TEST(RunConnectivity, ScheduledOutageSilencesItsWindow) {

@@ -128,15 +128,16 @@ TEST(DdsIngest, WireStepsBecomeScoredRunsAndMalformedSamplesAreDropped) {
   EXPECT_EQ(first.steps, 10);
   EXPECT_EQ(second.steps, 3);
 
-  // Run 1: 9 steps x 2 GT + step 3 with cav_a only (1 GT) = 19 GT, 10 TP.
+  // Run 1: veh_1 is a visible target of cav_a's scene only (its own lidar hit it; cav_b
+  // used no partner and saw nothing: the scene rule), 10 GT over 19 CAV-steps, 10 TP.
   const BucketMetrics r1 = all_row(db, first.id);
-  EXPECT_EQ(r1.num_gt, 19u);
+  EXPECT_EQ(r1.num_gt, 10u);
   EXPECT_EQ(r1.cav_steps, 19u);
-  EXPECT_NEAR(r1.ap70, 10.0 / 19.0, 1e-12);
-  EXPECT_NEAR(r1.ap50, 10.0 / 19.0, 1e-12);
+  EXPECT_NEAR(r1.ap70, 1.0, 1e-12);
+  EXPECT_NEAR(r1.ap50, 1.0, 1e-12);
   const BucketMetrics r2 = all_row(db, second.id);
-  EXPECT_EQ(r2.num_gt, 6u);
-  EXPECT_NEAR(r2.ap70, 0.5, 1e-12);
+  EXPECT_EQ(r2.num_gt, 3u);
+  EXPECT_NEAR(r2.ap70, 1.0, 1e-12);
 
   ingest.stop();
   const DdsIngestStats st = ingest.stats();
@@ -151,7 +152,9 @@ TEST(DdsIngest, WireStepsBecomeScoredRunsAndMalformedSamplesAreDropped) {
 
 TEST(DdsIngest, AssembleStepPutsGroundTruthInTheSensorFrame) {
   const comm::WorldMsg w = world(5, 1);
-  const StepRecord r = assemble_step(w, {perception("cav_b", 5), perception("cav_a", 5)});
+  comm::PerceptionMsg b = perception("cav_b", 5);
+  b.partners_used = {"cav_a"};  // cav_b fused cav_a: what cav_a saw is in cav_b's scene
+  const StepRecord r = assemble_step(w, {b, perception("cav_a", 5)});
   ASSERT_EQ(r.cavs.size(), 2u);
   EXPECT_EQ(r.cavs[0].cav_id, "cav_a");  // agent-id order, as the embedded scorer adds frames
   ASSERT_EQ(r.cavs[1].gt.size(), 2u);
@@ -159,8 +162,11 @@ TEST(DdsIngest, AssembleStepPutsGroundTruthInTheSensorFrame) {
   const GtBox& g = r.cavs[1].gt[1];
   EXPECT_NEAR(g.box.x_m, 20.0, 1e-4);
   EXPECT_NEAR(g.box.y_m, -3.0, 1e-4);
-  EXPECT_TRUE(g.visible);                 // cav_a's lidar hit it: the union rule
+  EXPECT_TRUE(g.visible);                 // cav_a's lidar hit it and cav_b used cav_a
   EXPECT_FALSE(r.cavs[1].gt[0].visible);  // cav_a itself: nobody reported it
+  // Without the partner, veh_1 is not a target of cav_b's scene (only cav_a saw it).
+  const StepRecord alone = assemble_step(w, {perception("cav_b", 5), perception("cav_a", 5)});
+  EXPECT_FALSE(alone.cavs[1].gt[1].visible);
   EXPECT_EQ(r.cavs[0].sent.size(), 1u);
   EXPECT_EQ(r.cavs[0].sent[0].bytes, 1000u);
 }
