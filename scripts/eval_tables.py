@@ -1,0 +1,69 @@
+#!/usr/bin/env python3
+"""Markdown tables from weights/eval.json and weights/eval_ratio_sweep.json (the README's
+and weights/README.md's results tables are this script's output, never typed in).
+
+Usage: scripts/eval_tables.py [weights/eval.json] [weights/eval_ratio_sweep.json]
+"""
+import json
+import sys
+
+METHODS = ["none", "late", "early", "fcooper", "core", "core_norecon"]
+
+
+def ci(row, key):
+    v = row.get(key)
+    lo, hi = row.get(key + "_ci", [None, None])
+    if v is None:
+        return "-"
+    return f"{v:.3f} [{lo:.3f}, {hi:.3f}]" if lo is not None else f"{v:.3f}"
+
+
+def bucket(row, name, key):
+    b = row.get("by_partners", {}).get(name)
+    return ci(b, key) if b else "-"
+
+
+def main_table(ev, suffix, title):
+    print(f"\n{title}\n")
+    print("| method | AP@0.5 | AP@0.7 | AP@0.7 with a partner | AP@0.7 alone "
+          "| IoU vehicle | IoU road | IoU lane | KB/msg | frames / time steps |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
+    for m in METHODS:
+        r = ev.get(m + suffix)
+        if not r:
+            continue
+        kb = r.get("kb_per_message")
+        print(f"| {m} | {ci(r, 'ap50')} | {ci(r, 'ap70')} | {bucket(r, '1+', 'ap70')} "
+              f"| {bucket(r, '0', 'ap70')} | {r['iou_vehicle']:.3f} | {r['iou_road']:.3f} "
+              f"| {r['iou_lane']:.3f} | {kb if kb is None else f'{kb:.1f}'} "
+              f"| {r['frames']} / {r.get('time_steps', '-')} |")
+
+
+def sweep_table(sw, main=None):
+    rows = []
+    for k, v in sw.items():
+        for prefix, quant in (("core_ratio_", "int8"), ("core_fp16_ratio_", "fp16")):
+            if k.startswith(prefix):
+                rows.append((float(k[len(prefix):]), quant, v))
+    if main and main.get("core"):
+        rows.append((main["core"]["settings"]["ratio"], "int8 (default)", main["core"]))
+    if not rows:
+        return
+    rows.sort(key=lambda r: (-r[2].get("kb_per_message", 0)))
+    print("\n`core` AP against bytes on the held-out seeds of the trained scenarios: spatial ratio and wire values (same weights, same 1000 frames)\n")
+    print("| ratio | values | KB/msg | AP@0.5 | AP@0.7 | AP@0.7 with a partner |")
+    print("|---|---|---|---|---|---|")
+    for ratio, quant, r in rows:
+        print(f"| {ratio:g} | {quant} | {r.get('kb_per_message', 0):.1f} | {ci(r, 'ap50')} | "
+              f"{ci(r, 'ap70')} | {bucket(r, '1+', 'ap70')} |")
+
+
+if __name__ == "__main__":
+    ev = json.load(open(sys.argv[1] if len(sys.argv) > 1 else "weights/eval.json"))
+    main_table(ev, "", "Held-out SUMO seeds 101-103 of the four trained scenarios")
+    main_table(ev, "@osm_town", "osm_town (never trained on), seeds 101-103")
+    try:
+        sweep_table(json.load(open(sys.argv[2] if len(sys.argv) > 2 else
+                                   "weights/eval_ratio_sweep.json")), ev)
+    except FileNotFoundError:
+        pass

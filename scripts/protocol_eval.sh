@@ -1,0 +1,43 @@
+#!/usr/bin/env bash
+# The held-out evaluation of the shipped weights (weights/README.md "Evaluation"):
+# every method on the test seeds (101, 102, 103) of the four trained scenarios, and on
+# the same seeds of osm_town, a scenario never trained on; every CAV as the ego in
+# turn, <= 4 partners within 70 m (the training cap), AP with a bootstrap 95% interval
+# over time steps. Rows go to weights/eval.json (keys <method>, <method>@osm_town);
+# the core ratio sweep to weights/eval_ratio_sweep.json.
+# Usage: scripts/protocol_eval.sh DATA [RUNS] [WEIGHTS]   (COOPSIM=binary, FRAMES=cap,
+#        METHODS="none late ...", NO_SWEEP=1, EXTRA="more coopsim eval options")
+set -euo pipefail
+data=${1:?usage: protocol_eval.sh DATA [RUNS] [WEIGHTS]}
+runs=${2:-runs/protocol_eval}
+weights=${3:-weights}
+coopsim=${COOPSIM:-build/release/bin/coopsim}
+frames=${FRAMES:-900}
+trained=() unseen=()
+for seed in 101 102 103; do
+  for s in urban_grid intersection highway_merge town; do trained+=(--data "$data/test_s$seed/$s"); done
+  unseen+=(--data "$data/test_s$seed/osm_town")
+done
+E=(--split test --egos all --threads 1 --bootstrap 1000 --png-frames 2 --max-frames "$frames")
+# shellcheck disable=SC2206
+E+=(${EXTRA:-})
+mkdir -p "$runs"
+eval_one() {  # method key out roots...
+  local m=$1 key=$2 out=$3
+  shift 3
+  local w=$m
+  [ "$m" = late ] && w=none
+  "$coopsim" eval "$@" "${E[@]}" --method "$m" --weights "$weights/$w.pt" --out "$out" \
+    --append-to "$weights/eval.json" --append-key "$key"
+}
+methods=${METHODS:-none late early fcooper core core_norecon}
+for m in $methods; do
+  eval_one "$m" "$m" "$runs/$m" "${trained[@]}"
+  eval_one "$m" "$m@osm_town" "$runs/${m}_osm_town" "${unseen[@]}"
+done
+if [ -z "${NO_SWEEP:-}" ]; then
+  for r in 1.0 0.8 0.6 0.4 0.2 0.1 0.05 0.02; do
+    "$coopsim" eval "${trained[@]}" "${E[@]}" --method core --weights "$weights/core.pt" --ratio "$r" \
+      --out "$runs/sweep_$r" --append-to "$weights/eval_ratio_sweep.json" --append-key "core_ratio_$r"
+  done
+fi
