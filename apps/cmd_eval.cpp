@@ -122,7 +122,7 @@ void add_eval_command(CLI::App& app) {
       ->capture_default_str();
   sub->add_option("--max-partners", opts->max_partners,
                   "Partners a model method fuses at most (0: each CAV alone; the GT and the "
-                  "by-partners buckets keep the scene's 7 nearest)")
+                  "by-partners buckets keep the scene's partner rule: --comm-range, 4 nearest)")
       ->check(CLI::Range(0, 64))
       ->capture_default_str();
   sub->add_option("--comm-range", opts->config.partner_range_m,
