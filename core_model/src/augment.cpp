@@ -5,18 +5,12 @@
 #include <string>
 
 #include "coopsim/common/error.hpp"
+#include "coopsim/common/stable_hash.hpp"
 #include "coopsim/core_model/bev.hpp"
 
 namespace coopsim::core_model {
 
 namespace {
-
-std::uint64_t splitmix64(std::uint64_t x) {
-  x += 0x9E3779B97F4A7C15ULL;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBULL;
-  return x ^ (x >> 31);
-}
 
 // A as a 2x2 matrix [[a, b], [c, d]] (scale included) and its inverse.
 struct Linear2 {

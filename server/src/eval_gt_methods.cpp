@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "coopsim/common/error.hpp"
+#include "coopsim/common/stable_hash.hpp"
 #include "coopsim/dataset/bev_masks.hpp"
 
 namespace coopsim::server {
@@ -43,18 +44,6 @@ std::string GtPerturbedMethod::settings_json() const {
     << ", \"false_positives_per_frame\": " << config_.false_positives_per_frame << "}";
   return s.str();
 }
-
-namespace {
-
-// FNV-1a: a stable hash of the scenario name for the per-frame seed (std::hash is not
-// specified across library versions).
-std::uint64_t fnv1a(const std::string& s) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (const unsigned char c : s) h = (h ^ c) * 1099511628211ull;
-  return h;
-}
-
-}  // namespace
 
 MethodOutput GtPerturbedMethod::infer(const EvalFrame& frame) {
   const std::uint64_t scen = fnv1a(frame.scenario);

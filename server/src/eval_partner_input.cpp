@@ -4,24 +4,10 @@
 
 #include "coopsim/common/error.hpp"
 #include "coopsim/common/geometry.hpp"
+#include "coopsim/common/stable_hash.hpp"
 #include "coopsim/dataset/layout.hpp"
 
 namespace coopsim::server {
-
-namespace {
-
-// FNV-1a: a hash with a fixed definition (std::hash is free to change between
-// library versions, and the draws must not).
-std::uint64_t fnv1a(std::uint64_t h, const void* data, std::size_t n) {
-  const auto* p = static_cast<const unsigned char*>(data);
-  for (std::size_t i = 0; i < n; ++i) {
-    h ^= p[i];
-    h *= 1099511628211ULL;
-  }
-  return h;
-}
-
-}  // namespace
 
 std::vector<int> apply_latency(EvalFrame& f, const dataset::DatasetReader& reader,
                                const std::set<int>& scenario_frames, int latency_steps, bool clouds,
@@ -57,7 +43,7 @@ std::vector<int> apply_latency(EvalFrame& f, const dataset::DatasetReader& reade
 void apply_pose_noise(EvalFrame& f, const PartnerPerturbation& p) {
   if (p.pose_noise_m == 0.0 && p.pose_noise_deg == 0.0) return;
   for (auto& r : f.others) {
-    std::uint64_t h = 1469598103934665603ULL;
+    std::uint64_t h = kFnv1aOffset;  // fixed-definition hash: the draws never change
     h = fnv1a(h, &p.noise_seed, sizeof p.noise_seed);
     h = fnv1a(h, f.scenario.data(), f.scenario.size());
     const std::int64_t frame = f.frame;  // the evaluated frame, also under latency

@@ -2,20 +2,14 @@
 
 #include <algorithm>
 
+#include "coopsim/common/stable_hash.hpp"
+
 namespace coopsim::sim_bridge {
 
 double cav_hash_unit(const std::string& id, std::uint64_t seed) {
-  std::uint64_t h = 1469598103934665603ull;  // FNV-1a offset basis
-  for (unsigned char c : id) {
-    h ^= c;
-    h *= 1099511628211ull;
-  }
-  // splitmix64 finaliser over the id hash mixed with the seed: FNV alone leaves
+  // splitmix64 finaliser over the id's FNV-1a mixed with the seed: FNV alone leaves
   // similar ids ("veh1", "veh2") too correlated in the high bits.
-  std::uint64_t z = h ^ (seed + 0x9e3779b97f4a7c15ull);
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-  z ^= z >> 31;
+  const std::uint64_t z = mix64(fnv1a(id) ^ (seed + 0x9e3779b97f4a7c15ull));
   return static_cast<double>(z >> 11) * (1.0 / 9007199254740992.0);  // 53 bits -> [0, 1)
 }
 
