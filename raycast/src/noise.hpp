@@ -4,14 +4,13 @@
 #include <cstdint>
 #include <vector>
 
+#include "coopsim/common/stable_hash.hpp"
+
 namespace coopsim::raycast {
 
-// SplitMix64 finaliser: a strong 64-bit mixer (passes BigCrush as a counter RNG).
-inline std::uint64_t mix64(std::uint64_t z) {
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-  return z ^ (z >> 31);
-}
+// SplitMix64 finaliser (common/stable_hash.hpp): a strong 64-bit mixer (passes
+// BigCrush as a counter RNG).
+using coopsim::mix64;
 
 inline std::uint64_t ray_hash(std::uint64_t sweep_seed, std::uint64_t ray_index) {
   return mix64(sweep_seed + (ray_index + 1) * 0x9E3779B97F4A7C15ULL);
