@@ -9,6 +9,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "coopsim/common/atomic_file.hpp"
 #include "coopsim/common/error.hpp"
 
 namespace coopsim::cli {
@@ -125,16 +126,7 @@ void append_eval_summary(const std::string& path, const server::EvalSummary& s,
   m["settings"] = settings;
   all[info.key] = m;
 
-  const std::string tmp = path + ".tmp" + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp, std::ios::trunc);
-    if (!out) throw Error(path, "--append-to: cannot open for writing");
-    out << all.dump(2) << "\n";
-    if (!out) throw Error(path, "--append-to: write failed");
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) throw Error(path, "--append-to: cannot rename into place: " + ec.message());
+  write_file_atomic(path, all.dump(2) + "\n");
 }
 
 }  // namespace coopsim::cli

@@ -4,6 +4,7 @@
 #include <cstring>
 #include <fstream>
 
+#include "coopsim/common/atomic_file.hpp"
 #include "coopsim/common/error.hpp"
 #include "coopsim/common/image.hpp"
 
@@ -68,15 +69,7 @@ void write_png(const std::string& path, const Image& image) {
   put_chunk(out, "IDAT", z);
   put_chunk(out, "IEND", {});
 
-  // Write to a temporary name and rename, so a reader never sees half a PNG.
-  const std::string tmp = path + ".part";
-  {
-    std::ofstream f(tmp, std::ios::binary);
-    if (!f) throw Error(path, "cannot open for writing");
-    f.write(reinterpret_cast<const char*>(out.data()), static_cast<std::streamsize>(out.size()));
-    if (!f) throw Error(path, "write failed");
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw Error(path, "rename failed");
+  write_file_atomic(path, std::string(out.begin(), out.end()));  // a reader never sees half a PNG
 }
 
 Image read_png(const std::string& path) {
@@ -108,14 +101,22 @@ Image read_png(const std::string& path) {
   }
   int in_ch = 0;
   switch (colour) {
-    case 0: in_ch = 1; break;
-    case 2: in_ch = 3; break;
-    case 4: in_ch = 2; break;
-    case 6: in_ch = 4; break;
-    default: throw Error(path, "unsupported PNG colour type");
+    case 0:
+      in_ch = 1;
+      break;
+    case 2:
+      in_ch = 3;
+      break;
+    case 4:
+      in_ch = 2;
+      break;
+    case 6:
+      in_ch = 4;
+      break;
+    default:
+      throw Error(path, "unsupported PNG colour type");
   }
-  if (depth != 8 || interlace != 0 || width <= 0 || height <= 0 || width > 65536 ||
-      height > 65536)
+  if (depth != 8 || interlace != 0 || width <= 0 || height <= 0 || width > 65536 || height > 65536)
     throw Error(path, "unsupported PNG (need 8-bit, non-interlaced)");
   const size_t row = static_cast<size_t>(width) * in_ch;
   std::vector<std::uint8_t> raw((row + 1) * height);
@@ -136,12 +137,22 @@ Image read_png(const std::string& path) {
       const int c = (up && i >= static_cast<size_t>(in_ch)) ? up[i - in_ch] : 0;
       int v = src[i];
       switch (filter) {
-        case 0: break;
-        case 1: v += a; break;
-        case 2: v += b; break;
-        case 3: v += (a + b) / 2; break;
-        case 4: v += paeth(a, b, c); break;
-        default: throw Error(path, "bad PNG filter type");
+        case 0:
+          break;
+        case 1:
+          v += a;
+          break;
+        case 2:
+          v += b;
+          break;
+        case 3:
+          v += (a + b) / 2;
+          break;
+        case 4:
+          v += paeth(a, b, c);
+          break;
+        default:
+          throw Error(path, "bad PNG filter type");
       }
       dst[i] = static_cast<std::uint8_t>(v);
     }

@@ -5,7 +5,7 @@
 #include <regex>
 #include <set>
 
-#include "atomic_file.hpp"
+#include "coopsim/common/atomic_file.hpp"
 #include "coopsim/common/error.hpp"
 #include "coopsim/dataset/layout.hpp"
 #include "coopsim/dataset/pcd_io.hpp"

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <filesystem>
 
-#include "atomic_file.hpp"
+#include "coopsim/common/atomic_file.hpp"
 #include "coopsim/common/error.hpp"
 #include "coopsim/dataset/layout.hpp"
 #include "coopsim/dataset/pcd_io.hpp"
@@ -76,9 +76,7 @@ void DatasetWriter::write_frame(const std::string& split, const std::string& sce
   for (const auto& [img, suffix] : pngs) {
     if (img->width == 0) continue;
     const std::string png = frame_file(root_, split, scenario, r.cav_id, r.frame, suffix);
-    // write_png picks the format from the data, not the name, so .tmp is fine.
-    write_png(png + ".tmp", *img);
-    rename_into_place(png + ".tmp", png);
+    write_png(png, *img);  // itself write-then-rename
   }
   write_file_atomic(yaml, yaml_text);  // the completion marker, last
 }

@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
-#include "atomic_file.hpp"
+#include "coopsim/common/atomic_file.hpp"
 #include "coopsim/common/error.hpp"
 #include "coopsim/common/yaml_config.hpp"
 #include "coopsim/dataset/dataset_reader.hpp"

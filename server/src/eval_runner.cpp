@@ -9,6 +9,7 @@
 #include <map>
 #include <set>
 
+#include "coopsim/common/atomic_file.hpp"
 #include "coopsim/common/error.hpp"
 #include "coopsim/common/output_dir.hpp"
 #include "coopsim/common/partners.hpp"
@@ -55,18 +56,6 @@ std::vector<GtBox> union_gt(const EvalFrame& f, const EvalArea& area,
     if (area.contains(t.box.x_m, t.box.y_m)) out.push_back(GtBox{t.box, t.visible});
   }
   return out;
-}
-
-void write_text_atomic(const std::string& path, const std::string& text) {
-  {
-    std::ofstream out(path + ".tmp", std::ios::trunc);
-    if (!out) throw Error(path, "cannot open for writing");
-    out << text;
-    if (!out) throw Error(path, "write failed");
-  }
-  std::error_code ec;
-  fs::rename(path + ".tmp", path, ec);
-  if (ec) throw Error(path, "cannot rename into place: " + ec.message());
 }
 
 // One dataset root as the runner reads it.
@@ -220,8 +209,8 @@ EvalSummary run_eval(const EvalConfig& cfg, EvalMethod& method) {
 
   summary.frames = work.size();
   summary.eval_json_path = (fs::path(cfg.out_dir) / "eval.json").string();
-  write_text_atomic((fs::path(cfg.out_dir) / "pr_curves.json").string(), curves.dump() + "\n");
-  write_text_atomic(summary.eval_json_path, j.dump(2) + "\n");
+  write_file_atomic((fs::path(cfg.out_dir) / "pr_curves.json").string(), curves.dump() + "\n");
+  write_file_atomic(summary.eval_json_path, j.dump(2) + "\n");
   spdlog::info("eval: {} frames of {} ({} roots) scored with {} -> {}", work.size(), cfg.split,
                roots.size(), method.name(), summary.eval_json_path);
   return summary;

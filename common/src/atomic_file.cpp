@@ -1,4 +1,6 @@
-#include "atomic_file.hpp"
+#include "coopsim/common/atomic_file.hpp"
+
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -6,15 +8,20 @@
 
 #include "coopsim/common/error.hpp"
 
-namespace coopsim::dataset {
+namespace coopsim {
 
 void write_file_atomic(const std::string& path, const std::string& bytes) {
-  const std::string tmp = path + ".tmp";
+  const std::string tmp = path + ".tmp" + std::to_string(::getpid());
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     if (!out) throw Error(tmp, "cannot open for writing");
     out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    if (!out) throw Error(tmp, "write failed (disk full?)");
+    if (!out) {
+      out.close();
+      std::error_code ec;
+      std::filesystem::remove(tmp, ec);
+      throw Error(tmp, "write failed (disk full?)");
+    }
   }
   rename_into_place(tmp, path);
 }
@@ -33,4 +40,4 @@ std::string read_text_file(const std::string& path) {
   return ss.str();
 }
 
-}  // namespace coopsim::dataset
+}  // namespace coopsim
