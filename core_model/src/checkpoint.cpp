@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "coopsim/common/atomic_file.hpp"
 #include "coopsim/common/error.hpp"
 
 namespace coopsim::core_model {
@@ -26,7 +27,7 @@ void save_checkpoint(const CoreModel::Impl& m, const std::string& path, const st
     // Write then rename, so a crash never leaves a half checkpoint under the real name.
     const std::string tmp = path + ".tmp";
     archive.save_to(tmp);
-    std::filesystem::rename(tmp, path);
+    rename_into_place(tmp, path);
   } catch (const c10::Error& e) {
     throw Error(path, std::string("cannot write checkpoint: ") + e.what_without_backtrace());
   } catch (const std::filesystem::filesystem_error& e) {
@@ -58,6 +59,9 @@ nlohmann::json read_meta(const std::string& path, torch::serialize::InputArchive
                           std::to_string(kCheckpointFormatVersion));
   if (!meta.contains("shape") || !meta["shape"].is_object())
     throw Error(path, "corrupt checkpoint metadata: no shape");
+  // Checkpoints written before anchor sizes were configurable had one size (2 anchors a
+  // cell) and no key for it; they load, and warm-start, a config of one size.
+  if (!meta["shape"].contains("anchors_per_cell")) meta["shape"]["anchors_per_cell"] = 2;
   return meta;
 }
 
@@ -73,10 +77,6 @@ std::string load_checkpoint(CoreModel::Impl& m, const std::string& path) {
   const auto network_of = [](const nlohmann::json& method) {
     return method == "late" ? nlohmann::json("none") : method;
   };
-  // Checkpoints written before anchor sizes were configurable had one size (2 anchors a
-  // cell) and no key for it; they load with a config of one size.
-  if (meta["shape"].is_object() && !meta["shape"].contains("anchors_per_cell"))
-    meta["shape"]["anchors_per_cell"] = 2;
   std::string diff;
   for (auto it = want.begin(); it != want.end(); ++it) {
     const auto have = meta["shape"].find(it.key());

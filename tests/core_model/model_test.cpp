@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "checkpoint.hpp"
 #include "coopsim/common/error.hpp"
 #include "model_impl.hpp"
 #include "synthetic.hpp"
@@ -239,6 +240,24 @@ TEST(Model, InitFromCopiesTheSharedTensorsOnly) {
   EXPECT_THROW(w.init_from(path), Error);
   EXPECT_THROW(w.init_from(dir + "/missing.pt"), Error);
   std::filesystem::remove_all(dir);
+}
+
+// The shipped checkpoints predate the anchors_per_cell key (one car size): they load into
+// the default config and warm-start it (a fine-tune of the shipped core.pt), every tensor.
+TEST(Model, ShippedCheckpointsWithoutTheAnchorKeyLoadAndWarmStart) {
+  const std::string path = std::string(COOPSIM_SOURCE_DIR) + "/weights/core.pt";
+  CoreConfig c;
+  c.method = Method::kCore;
+  CoreModel loaded(c);
+  loaded.load(path);
+  CoreModel warm(c);
+  std::vector<std::string> copied;
+  EXPECT_GT(init_from_checkpoint(warm.impl(), path, &copied), 0u);
+  EXPECT_EQ(copied.size(), warm.impl().net->parameters().size());
+  c.detection.anchor_sizes.push_back({12.0, 2.5, 3.2, -0.3});  // 4 anchors a cell: no fit
+  CoreModel four(c);
+  EXPECT_THROW(four.load(path), Error);
+  EXPECT_THROW(four.init_from(path), Error);
 }
 
 // The default int8 message carries what the fp16 one does within half a quantization
