@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <sstream>
@@ -127,14 +128,39 @@ std::uint8_t ascii_red(double value, const Field& f, const std::string& path) {
   return static_cast<std::uint8_t>(bits >> 16);
 }
 
+// The fewest bytes one ascii point can take: one character per value and one
+// separator after it.
+std::size_t min_ascii_point_bytes(const std::vector<Field>& fields) {
+  std::size_t values = 0;
+  for (const Field& f : fields) values += static_cast<std::size_t>(f.count);
+  return 2 * values;
+}
+
+// A forged or corrupt header must not size the allocations: `points` is checked against
+// what the bytes after the header can hold (point_bytes each; +1: the last ascii point
+// needs no separator) before anything is allocated.
+void check_points_fit(const std::string& path, std::ifstream& in, std::size_t points,
+                      std::size_t point_bytes) {
+  std::error_code ec;
+  const std::uintmax_t file_bytes = std::filesystem::file_size(path, ec);
+  const std::streamoff header_bytes = in.tellg();
+  if (ec || header_bytes < 0) throw Error(path, "cannot tell the size of the point cloud file");
+  const std::uintmax_t data_bytes = file_bytes - static_cast<std::uintmax_t>(header_bytes);
+  if (point_bytes == 0 || points > (data_bytes + 1) / point_bytes)
+    throw Error(path, "PCD header says " + std::to_string(points) + " points of at least " +
+                          std::to_string(point_bytes) + " bytes but the file holds only " +
+                          std::to_string(data_bytes) +
+                          " bytes of data (truncated, or a corrupt header)");
+}
+
 }  // namespace
 
 PointCloud read_pcd(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(path, "cannot open point cloud");
   std::vector<Field> fields;
-  std::size_t points = 0;
-  bool have_points = false;
+  std::size_t points = 0, width = 0, height = 1;
+  bool have_points = false, have_width = false;
   std::string data, line;
   while (std::getline(in, line)) {
     if (!line.empty() && line.back() == '\r') line.pop_back();
@@ -154,6 +180,11 @@ PointCloud read_pcd(const std::string& path) {
     } else if (key == "POINTS") {
       ls >> points;
       have_points = static_cast<bool>(ls);
+    } else if (key == "WIDTH") {
+      ls >> width;
+      have_width = static_cast<bool>(ls);
+    } else if (key == "HEIGHT") {
+      ls >> height;
     } else if (key == "DATA") {
       ls >> data;
       break;
@@ -189,6 +220,12 @@ PointCloud read_pcd(const std::string& path) {
   if (ii >= 0) irgb = -1;
   if (ix < 0 || iy < 0 || iz < 0) throw Error(path, "PCD without x, y, z fields");
   if (points == 0) throw Error(path, "empty point cloud (POINTS 0)");
+  // PCL's rule: the organised shape holds exactly the points (a product that wraps
+  // around is no shape at all).
+  if (have_width && (height == 0 || width > points / height || width * height != points))
+    throw Error(path, "PCD header says WIDTH " + std::to_string(width) + " x HEIGHT " +
+                          std::to_string(height) + " but POINTS " + std::to_string(points));
+  check_points_fit(path, in, points, data == "binary" ? step : min_ascii_point_bytes(fields));
 
   PointCloud c;
   c.x.resize(points);

@@ -6,6 +6,10 @@
 #include "coopsim/test_support/clouds.hpp"
 #include "coopsim/test_support/pcl_fields.hpp"
 
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <cstring>
 #include <fstream>
 
@@ -159,5 +163,83 @@ TEST(PcdIo, ForeignValuesOutOfRangeAreErrorsNotCasts) {
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("'label' value out of range"), std::string::npos)
         << e.what();
+  }
+}
+
+// A forged header ("POINTS 2000000000" in a 1 KB file) is an Error naming the file,
+// thrown before anything is allocated. Read in a child whose address space is capped a
+// little above what the process already maps: a reader that sizes its arrays from the
+// header dies of std::bad_alloc there instead of taking gigabytes from the machine.
+namespace {
+
+std::size_t mapped_bytes() {
+  std::ifstream statm("/proc/self/statm");
+  std::size_t pages = 0;
+  statm >> pages;
+  return pages * static_cast<std::size_t>(sysconf(_SC_PAGESIZE));
+}
+
+// 0: an Error naming the file and saying the header does not fit; 2: another Error,
+// 3: std::bad_alloc, 4: anything else, 5: no error.
+int read_in_capped_child(const std::string& path, const std::string& what) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const rlim_t cap = mapped_bytes() + (256u << 20);
+    const rlimit lim{cap, cap};
+    setrlimit(RLIMIT_AS, &lim);
+    try {
+      read_pcd(path);
+      _exit(5);
+    } catch (const Error& e) {
+      const std::string m = e.what();
+      _exit(m.find(path) != std::string::npos && m.find(what) != std::string::npos ? 0 : 2);
+    } catch (const std::bad_alloc&) {
+      _exit(3);
+    } catch (...) {
+      _exit(4);
+    }
+  }
+  int status = -1;
+  waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 100 + WTERMSIG(status);
+}
+
+void write_forged(const std::string& path, const std::string& header, std::size_t data_bytes) {
+  std::ofstream out(path, std::ios::binary);
+  out << header << std::string(data_bytes, '1');
+}
+
+}  // namespace
+
+TEST(PcdIo, ForgedPointCountIsAnErrorBeforeAllocating) {
+  test_support::TempDir dir;
+  const std::string head =
+      "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\n"
+      "WIDTH 2000000000\nHEIGHT 1\nPOINTS 2000000000\nDATA ";
+  write_forged(dir / "binary.pcd", head + "binary\n", 1024);
+  EXPECT_EQ(read_in_capped_child(dir / "binary.pcd", "header says 2000000000 points"), 0);
+  write_forged(dir / "ascii.pcd", head + "ascii\n", 1024);
+  EXPECT_EQ(read_in_capped_child(dir / "ascii.pcd", "header says 2000000000 points"), 0);
+  // One field of 2^31 - 1 values: a single point larger than the file.
+  write_forged(dir / "count.pcd",
+               "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 8\nTYPE F F F\nCOUNT 1 1 2147483647\n"
+               "WIDTH 1\nHEIGHT 1\nPOINTS 1\nDATA binary\n",
+               1024);
+  EXPECT_EQ(read_in_capped_child(dir / "count.pcd", "bytes of data"), 0);
+}
+
+TEST(PcdIo, ShapeMustHoldThePoints) {
+  test_support::TempDir dir;
+  // WIDTH x HEIGHT wraps around 2^64 to 2 (PCL rejects any shape that is not POINTS).
+  write_forged(dir / "wrap.pcd",
+               "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\n"
+               "WIDTH 9223372036854775809\nHEIGHT 2\nPOINTS 2\nDATA binary\n",
+               24);
+  try {
+    read_pcd(dir / "wrap.pcd");
+    ADD_FAILURE() << "a WIDTH x HEIGHT that is not POINTS was accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find(dir / "wrap.pcd"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("but POINTS 2"), std::string::npos) << e.what();
   }
 }

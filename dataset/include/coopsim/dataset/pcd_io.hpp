@@ -13,7 +13,10 @@
 // default to 0 / kNone / kNoInstance / 0. intensity comes from the intensity field
 // exactly; a file without one but with an rgb or rgba field of SIZE 4 (OPV2V's own
 // files, written by Open3D) gets intensity = red / 255, as OpenCOOD reads it.
-// binary_compressed is rejected with an Error.
+// binary_compressed is rejected with an Error. The header is checked against the file
+// before anything is allocated: POINTS must fit in the bytes after the header (binary:
+// a point's packed size each, ascii: two bytes per value at least) and WIDTH x HEIGHT
+// must equal POINTS, so a forged header is an Error, never a huge allocation.
 // Every error names the file.
 #include <string>
 
