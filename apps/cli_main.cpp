@@ -4,13 +4,39 @@
 
 #include <cstdio>
 #include <exception>
+#include <new>
+#include <string>
 
 #include "coopsim/common/cpu_isa.hpp"
 #include "coopsim/common/error.hpp"
 
 namespace coopsim::cli {
 
-int run_cli(int argc, char** argv, void (*add_commands)(CLI::App& app)) {
+namespace {
+
+// "coopsim world render": the subcommands the parse selected, for a failure that
+// names no file of its own (out of memory).
+std::string command_line_name(const CLI::App& app) {
+  std::string name = "coopsim";
+  for (const CLI::App* a = &app;;) {
+    const auto subs = a->get_subcommands();
+    if (subs.empty()) return name;
+    a = subs.front();
+    name += " " + a->get_name();
+  }
+}
+
+// A bare "std::bad_alloc" says neither what ran out nor where. By the time a handler
+// runs the stack is unwound, so the few bytes of this message are free again.
+int report_out_of_memory(const char* command, const char* sub, const std::bad_alloc& e) {
+  std::fprintf(stderr,
+               "coopsim: error: out of memory while running `%s%s%s` (%s): the input is larger "
+               "than this machine's memory or the process limit (ulimit -v)\n",
+               command, *sub ? " " : "", sub, e.what());
+  return 1;
+}
+
+int parse_and_run(int argc, char** argv, void (*add_commands)(CLI::App& app)) {
   // COOPSIM_MAX_ISA caps every CPU-dispatched path (raycast, Embree, libtorch); it is
   // checked before anything runs and handed to libtorch (through the environment,
   // which coopsim-torch inherits) before its first kernel.
@@ -41,11 +67,25 @@ int run_cli(int argc, char** argv, void (*add_commands)(CLI::App& app)) {
   } catch (const coopsim::Error& e) {
     std::fprintf(stderr, "coopsim: error: %s\n", e.what());
     return 1;
+  } catch (const std::bad_alloc& e) {
+    return report_out_of_memory(command_line_name(app).c_str(), "", e);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "coopsim: error: %s\n", e.what());
     return 1;
   }
   return 0;
+}
+
+}  // namespace
+
+int run_cli(int argc, char** argv, void (*add_commands)(CLI::App& app)) {
+  try {
+    return parse_and_run(argc, argv, add_commands);
+  } catch (const std::bad_alloc& e) {
+    // Out of memory before the parse chose a command (building the options), or while
+    // naming it: the first argument is the best name left.
+    return report_out_of_memory("coopsim", argc > 1 ? argv[1] : "", e);
+  }
 }
 
 }  // namespace coopsim::cli
