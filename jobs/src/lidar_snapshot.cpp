@@ -8,7 +8,6 @@
 
 #include <nlohmann/json.hpp>
 
-#include <cctype>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -16,6 +15,7 @@
 #include "coopsim/agent/lidar_frame.hpp"
 #include "coopsim/common/error.hpp"
 #include "coopsim/common/output_dir.hpp"
+#include "coopsim/common/safe_name.hpp"
 #include "coopsim/common/yaml_config.hpp"
 #include "coopsim/dataset/pcd_io.hpp"
 #include "coopsim/raycast/cloud_io.hpp"
@@ -29,17 +29,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
-}
-
-// SUMO ids may hold characters a file name should not.
-std::string file_stem(const std::string& id) {
-  std::string s = id;
-  for (char& ch : s) {
-    const bool ok =
-        std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-' || ch == '.';
-    if (!ok) ch = '_';
-  }
-  return s;
 }
 
 nlohmann::json pose_json(const Pose& p) {
@@ -116,7 +105,9 @@ nlohmann::json run_lidar_snapshot(const LidarSnapshotConfig& a) {
   nlohmann::json vehicles = nlohmann::json::array();
   for (std::size_t k = 0; k < sensors.size(); ++k) {
     const auto& v = world->vehicles[static_cast<std::size_t>(sensors[k])];
-    const std::string stem = (std::filesystem::path(a.out_dir) / file_stem(v.id)).string();
+    // SUMO ids may hold '/' or be "..": the file name is the id made safe.
+    const std::string name = safe_file_component(v.id);
+    const std::string stem = (std::filesystem::path(a.out_dir) / name).string();
     dataset::write_pcd(stem + ".pcd", frame.clouds[k]);
     raycast::save_bev_png(stem + "_bev.png", frame.clouds[k]);
     vehicles.push_back({{"vehicle", v.id},
@@ -126,8 +117,8 @@ nlohmann::json run_lidar_snapshot(const LidarSnapshotConfig& a) {
                         {"lidar_pose", pose_json(raycast::sensor_pose(v.box, lidar))},
                         {"points", frame.clouds[k].size()},
                         {"label_counts", label_counts(frame.clouds[k])},
-                        {"pcd", file_stem(v.id) + ".pcd"},
-                        {"bev_png", file_stem(v.id) + "_bev.png"}});
+                        {"pcd", name + ".pcd"},
+                        {"bev_png", name + "_bev.png"}});
   }
   nlohmann::json visible = nlohmann::json::object();
   for (const auto& v : world->vehicles) {

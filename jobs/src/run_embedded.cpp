@@ -30,6 +30,7 @@
 #include "coopsim/common/error.hpp"
 #include "coopsim/common/output_dir.hpp"
 #include "coopsim/common/progress.hpp"
+#include "coopsim/common/safe_name.hpp"
 #include "coopsim/core_model/bev.hpp"
 #include "coopsim/jobs/run.hpp"
 #include "coopsim/raycast/lidar_caster.hpp"
@@ -270,8 +271,10 @@ class EmbeddedRun {
         pm, BevFrameSource{&st.slot, &st.host.clouds, &st.sensor_poses, &setup_.world}, setup_.ctx,
         setup_.manifest.step_length_s,
         ground_truth(*st.world, pm.agent, st.sensor_poses[i], visible));
-    write_bev_png(
-        (out_ / ("bev_" + std::to_string(st.world->step) + "_" + pm.agent + ".png")).string(), pic);
+    // The agent id is a SUMO vehicle id (any string): made safe, it stays in out_.
+    const std::string name =
+        "bev_" + std::to_string(st.world->step) + "_" + safe_file_component(pm.agent) + ".png";
+    write_bev_png((out_ / name).string(), pic);
   }
 
   void log_links(const StepState& st) {
