@@ -11,6 +11,7 @@
 #include "coopsim/common/error.hpp"
 #include "coopsim/common/progress.hpp"
 #include "coopsim/dataset/dataset_writer.hpp"
+#include "coopsim/dataset/resume_check.hpp"
 #include "coopsim/raycast/lidar_config.hpp"
 #include "coopsim/sim_bridge/sim_bridge.hpp"
 #include "data_generation_records.hpp"
@@ -106,6 +107,12 @@ GenDataStats generate_dataset(const GenDataConfig& config) {
   protocol.lidar = lidar_protocol(lidar, manifest.step_length_s);
   protocol.mask_grid = BevGrid::square(seg.extent_m, seg.size_px);
 
+  // Resume keeps the frames on disk: refuse a root made with other settings before
+  // writing anything (--frames only says how many are made, and the scenario path may
+  // be spelt another way: its name is checked through the folders).
+  const std::string config_json = gen_config_json(config, seed, lidar_config_json(lidar));
+  dataset::check_same_generation(config.out_dir, protocol, config_json, {"max_frames", "scenario"});
+
   dataset::DatasetWriter writer(config.out_dir);
   LidarFrameCaster caster(static_world, lidar, seed,
                           parse_vehicle_shape(config.vehicle_shape, "--vehicle-shape"));
@@ -184,7 +191,7 @@ GenDataStats generate_dataset(const GenDataConfig& config) {
   info.generator = "coopsim gen-data";
   info.generator_version = config.generator_version;
   info.seeds = {seed};
-  info.config_json = gen_config_json(config, seed, lidar_config_json(lidar));
+  info.config_json = config_json;
   dataset::write_manifest(config.out_dir, info);
   st.wall_s = since(wall0);
   if (config.progress) progress.finish();

@@ -1,5 +1,6 @@
 // A gen-data run killed with SIGKILL mid-run, then re-run, ends byte for byte equal to
-// an uninterrupted run with the same seed (atomic frames + replay-and-skip resume).
+// an uninterrupted run with the same seed (atomic frames + replay-and-skip resume); a
+// re-run with another seed is refused and leaves the dataset as it was.
 #include <gtest/gtest.h>
 
 #include <signal.h>
@@ -77,6 +78,27 @@ TEST(GenDataResume, KilledRunResumedEqualsUninterruptedRun) {
       EXPECT_TRUE(reader.incomplete_frames(split, "urban_grid", cav).empty());
     }
   }
+}
+
+TEST(GenDataResume, OtherSeedIsRefusedAndLeavesTheDataset) {
+  const auto root = fresh_dir("resume_other_seed");
+  const std::string head = "gen-data " + urban_grid() + " --out " + root + " --every 5";
+  auto r = run_coopsim(head + " --frames 1 --seed 8");
+  ASSERT_EQ(r.rc, 0) << r.output;
+  const auto before = tree_bytes(root);
+  // Before: "1 already complete", the seed-8 clouds kept and manifest.json saying seed 7.
+  r = run_coopsim(head + " --frames 1 --seed 7");
+  EXPECT_EQ(r.rc, 1) << r.output;
+  EXPECT_NE(r.output.find("coopsim: error: " + root), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("seed: 8 in manifest.json, now 7"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("seed: 8 in train/urban_grid/data_protocol.yaml, now 7"),
+            std::string::npos)
+      << r.output;
+  EXPECT_TRUE(tree_bytes(root) == before) << "the refused run changed the dataset";
+  // The same settings with more frames resume as before.
+  r = run_coopsim(head + " --frames 2 --seed 8");
+  ASSERT_EQ(r.rc, 0) << r.output;
+  EXPECT_NE(r.output.find("already complete"), std::string::npos) << r.output;
 }
 
 }  // namespace
