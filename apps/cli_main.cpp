@@ -9,6 +9,7 @@
 
 #include "coopsim/common/cpu_isa.hpp"
 #include "coopsim/common/error.hpp"
+#include "stop_signals.hpp"
 
 namespace coopsim::cli {
 
@@ -58,6 +59,8 @@ int parse_and_run(int argc, char** argv, void (*add_commands)(CLI::App& app)) {
 
   try {
     app.parse(argc, argv);  // subcommand callbacks run inside parse
+  } catch (const Interrupted& i) {
+    return 128 + i.signal_number;  // stop_signals.hpp: the summary is already written
   } catch (const CLI::ParseError& e) {
     const int rc = app.exit(e);
     return rc == 0 ? 0 : 2;

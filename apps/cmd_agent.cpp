@@ -1,6 +1,7 @@
 // `coopsim agent`: CAV agents of a distributed run in this process (the bridge and
 // scorer is `coopsim bridge --domain` on the same domain). Parsing and wiring
-// only: agent/agent_process.hpp does it. SIGINT/SIGTERM stop after the current step.
+// only: agent/agent_process.hpp does it. SIGINT/SIGTERM stop after the current step
+// (exit 130 / 143 after the summary).
 #include <nlohmann/json.hpp>
 
 #include <cstdio>
@@ -34,6 +35,7 @@ void agent_command(AgentArgs& a) {
               static_cast<unsigned long long>(s["messages_sent"].get<std::uint64_t>()),
               s["interrupted"].get<bool>() ? " (interrupted)" : "");
   std::fflush(stdout);
+  signals.throw_if_interrupted(s["interrupted"].get<bool>());  // after the summary
 }
 
 }  // namespace

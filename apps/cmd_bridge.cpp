@@ -8,8 +8,8 @@
 //
 // Results are written as they come: the trace is flushed per step, SUMO's log goes to
 // <out>/sumo.log, and summary.json is written on every exit path that has a bridge,
-// including SIGINT/SIGTERM (the run stops cleanly) and SUMO failing mid-run (the
-// summary records the error, then the command exits 1).
+// including SIGINT/SIGTERM (the run stops cleanly, then exits 130 / 143) and SUMO failing mid-run
+// (the summary records the error, then the command exits 1).
 #include <nlohmann/json.hpp>
 
 #include <cstdio>
@@ -45,6 +45,7 @@ void run_plain_bridge(BridgeArgs& a) {
       s["traci_time_s"].get<double>(), s["wall_s"].get<double>(),
       s["interrupted"].get<bool>() ? " (interrupted)" : "");
   std::fflush(stdout);
+  signals.throw_if_interrupted(s["interrupted"].get<bool>());  // after the summary
 }
 
 CLI::App* add_plain_bridge_command(CLI::App& app, const std::shared_ptr<BridgeArgs>& a) {

@@ -48,6 +48,7 @@ void run_distributed_bridge(const BridgeArgs& a, DomainArgs& d) {
       static_cast<long long>(s["safety"]["collisions"].get<std::int64_t>()),
       s["interrupted"].get<bool>() ? " (interrupted)" : "");
   std::fflush(stdout);
+  signals.throw_if_interrupted(s["interrupted"].get<bool>());  // after the summary
 }
 
 void bridge_command(BridgeArgs& a, DomainArgs& d) {

@@ -1,7 +1,8 @@
 // `coopsim run`: the embedded closed loop (SUMO in-process or a child, all CAV agents,
 // the scorer in one process, DDS carrying every message). Parsing and wiring only:
 // jobs/run.hpp does it.
-// SIGINT/SIGTERM stop the run after the current step; summary.json is still written.
+// SIGINT/SIGTERM stop the run after the current step; summary.json is still written, then
+// the command exits 130 / 143 (stop_signals.hpp).
 #include <nlohmann/json.hpp>
 
 #include <cstdio>
@@ -39,6 +40,7 @@ void run_command(const agent::RunConfig& cfg) {
   std::printf("dds: domain %u tag %s\n", s["dds"]["domain"].get<unsigned>(),
               s["dds"]["tag"].get<std::string>().c_str());
   std::fflush(stdout);
+  signals.throw_if_interrupted(s["interrupted"].get<bool>());  // after the summary
 }
 
 }  // namespace

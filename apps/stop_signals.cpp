@@ -38,4 +38,8 @@ int StopSignals::signal_number() const {
   return g_signal;
 }
 
+void StopSignals::throw_if_interrupted(bool job_interrupted) const {
+  if (job_interrupted && g_signal != 0) throw Interrupted{g_signal};
+}
+
 }  // namespace coopsim::cli

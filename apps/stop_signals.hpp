@@ -3,10 +3,18 @@
 // signal sets a lock-free flag that the job polls between steps (it then finishes the
 // step, writes its summary and returns), and the previous handlers come back when it
 // goes. One instance at a time (the flag is process-wide, as signals are).
+// A command that stopped on a signal still writes its summary, then exits 128 + signal
+// (130 SIGINT, 143 SIGTERM), as a shell reports an interrupted command, so a script
+// never takes a cut-short run for a whole one: it throws Interrupted, which run_cli
+// turns into that exit code.
 #include <atomic>
 #include <csignal>
 
 namespace coopsim::cli {
+
+struct Interrupted {
+  int signal_number;
+};
 
 class StopSignals {
  public:
@@ -19,6 +27,8 @@ class StopSignals {
   const std::atomic<bool>* flag() const;
   bool stopped() const { return flag()->load(); }
   int signal_number() const;  // the last signal received, 0 when none
+  // Throws Interrupted when the job says it stopped early and a signal made it.
+  void throw_if_interrupted(bool job_interrupted) const;
 
  private:
   struct sigaction old_int_ {};

@@ -1,7 +1,7 @@
 // The closed loop and the run's robustness: the planner's speeds reach SUMO (closed vs
 // open loop differ), a rogue DDS writer's malformed features are dropped and counted
 // while the run goes on, and SIGINT to a `coopsim run` child leaves a valid summary.json
-// and the jsonl files.
+// and the jsonl files, then exits 130.
 #include <gtest/gtest.h>
 
 #include <signal.h>
@@ -144,7 +144,7 @@ TEST(RunLoop, SigintLeavesAValidSummaryAndJsonl) {
   int status = 0;
   ::waitpid(pid, &status, 0);
   ASSERT_TRUE(WIFEXITED(status));
-  EXPECT_EQ(WEXITSTATUS(status), 0);
+  EXPECT_EQ(WEXITSTATUS(status), 130);  // interrupted, after writing everything below
   const auto s = read_json(dir + "/summary.json");
   EXPECT_EQ(s["interrupted"], true);
   const int steps = s["steps"].get<int>();

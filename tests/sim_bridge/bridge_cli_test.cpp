@@ -186,8 +186,9 @@ TEST_F(BridgeCli, ExitCodes) {
   EXPECT_NE(slurp(c.output_path).find(".csv or .jsonl"), std::string::npos);
 }
 
-// SIGINT and SIGTERM both stop the run cleanly: exit 0, summary written, SUMO gone
-// (the socket transport's child, or libsumo's simulation inside the process).
+// SIGINT and SIGTERM both stop the run cleanly: summary written, SUMO gone (the socket
+// transport's child, or libsumo's simulation inside the process), then exit 128 +
+// signal (130 / 143; before, 0, as if the run had been whole).
 void stops_cleanly_on(int sig, const std::function<std::string(const std::string&)>& out,
                       const std::string& transport = "socket") {
   const Child c =
@@ -200,7 +201,7 @@ void stops_cleanly_on(int sig, const std::function<std::string(const std::string
   }
   ASSERT_TRUE(grows_past(out("t.csv"), 1000, 30.0)) << "the run never started stepping";
   ::kill(c.pid, sig);
-  EXPECT_EQ(wait_exit_code(c.pid), 0) << slurp(c.output_path);
+  EXPECT_EQ(wait_exit_code(c.pid), 128 + sig) << slurp(c.output_path);
   const auto s = nlohmann::json::parse(slurp(out("run/summary.json")));
   EXPECT_EQ(s["interrupted"], true);
   EXPECT_GT(s["steps"].get<int>(), 0);
