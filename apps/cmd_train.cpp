@@ -12,6 +12,7 @@
 
 #include "commands.hpp"
 #include "coopsim/common/error.hpp"
+#include "coopsim/common/output_dir.hpp"
 #include "coopsim/core_model/dataset_source.hpp"
 #include "coopsim/core_model/model.hpp"
 #include "coopsim/core_model/trainer.hpp"
@@ -47,7 +48,14 @@ void run_train(const TrainOptions& o, const CLI::App& sub) {
   const fs::path out(o.out);
   if (out.filename().empty())
     throw UsageError("train --out", "needs a file name, got '" + o.out + "'");
+  // Checked before hours of training, not when the checkpoint is copied at the end.
+  const fs::path stem = out.parent_path() / out.stem();
+  check_output_file(o.out, "train --out");
+  check_output_file(stem.string() + ".loss.csv", "train --out");
+  check_output_file(stem.string() + ".loss.png", "train --out");
   const fs::path work = fs::path(o.out + ".train");
+  if (fs::exists(work) && !fs::is_directory(work))
+    throw Error(work.string(), "is a file; the trainer keeps its checkpoints in this folder");
   cfg.train.epochs = o.epochs;
   cfg.train.patience = o.patience;
   cfg.train.out_dir = work.string();
@@ -101,7 +109,6 @@ void run_train(const TrainOptions& o, const CLI::App& sub) {
 
   if (!out.parent_path().empty()) fs::create_directories(out.parent_path());
   copy_into_place(r.best_checkpoint, out);
-  const fs::path stem = out.parent_path() / out.stem();
   copy_into_place(work / "loss.csv", stem.string() + ".loss.csv");
   copy_into_place(work / "loss.png", stem.string() + ".loss.png");
   const auto& last = r.history.back();

@@ -120,6 +120,24 @@ TEST_F(TrainEvalCli, ResumeWithoutCheckpointFails) {
   EXPECT_NE(log().find("no checkpoint to continue from"), std::string::npos) << log();
 }
 
+// Before: a folder as --out trained to the end, then failed copying the checkpoint.
+TEST_F(TrainEvalCli, UnwritableOutFailsBeforeTraining) {
+  fs::create_directories(root_ / "a_folder");
+  EXPECT_EQ(run("out_folder", "train " + data() + " --method none --out " +
+                                  (root_ / "a_folder").string() + " --epochs 1" + small()),
+            2);
+  EXPECT_NE(log().find("train --out: '" + (root_ / "a_folder").string() + "' is a folder"),
+            std::string::npos)
+      << log();
+  EXPECT_EQ(log().find("training samples"), std::string::npos) << "it trained first: " << log();
+  EXPECT_FALSE(fs::exists(root_ / "a_folder.train"));
+  EXPECT_EQ(run("out_proc", "train " + data() +
+                                " --method none --out /proc/self/model.pt --epochs 1" + small()),
+            1);
+  EXPECT_NE(log().find("/proc/self/model.pt: cannot be written"), std::string::npos) << log();
+  EXPECT_EQ(log().find("training samples"), std::string::npos) << log();
+}
+
 TEST_F(TrainEvalCli, EvalLoadsTheCheckpointAndAppends) {
   train_once("core");
   const fs::path out = root_ / "eval_core", all = root_ / "all.json";
