@@ -28,6 +28,9 @@ struct ServerArgs {
   std::string http = "127.0.0.1:8080";
   std::string db = "coopsim_runs.db";
   bool allow_writes = false;
+  int read_timeout_s = server::HttpOptions{}.read_timeout_s;
+  int http_workers = server::HttpOptions{}.workers;
+  std::size_t max_body_bytes = server::HttpOptions{}.max_body_bytes;
   // bench_server_live: with the incremental AP an ingest + refresh after 3000 steps of
   // 7 CAVs costs ~44 ms CPU (was ~2 s), so every step by default.
   int ap_every_steps = 1;
@@ -40,6 +43,9 @@ struct ServerArgs {
 void run_server(const ServerArgs& a) {
   server::HttpOptions options = server::parse_http_address(a.http, "--http");
   options.allow_writes = a.allow_writes;
+  options.read_timeout_s = a.read_timeout_s;
+  options.workers = a.http_workers;
+  options.max_body_bytes = a.max_body_bytes;
   // Stop signals only set a flag: a signal handler may not call into the HTTP server,
   // and sigwait() is not enough because libraries linked into this binary (torch's
   // thread pools) start threads before main() that would take the signal instead.
@@ -100,6 +106,19 @@ void add_server_command(CLI::App& app) {
       ->capture_default_str();
   sub->add_flag("--allow-writes", args->allow_writes,
                 "Enable the POST endpoints (create runs, ingest steps, finish, resume)");
+  sub->add_option("--read-timeout-s", args->read_timeout_s,
+                  "Close a connection that sends nothing for this long (idle or half-sent "
+                  "requests hold a worker at most this long)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 3600));
+  sub->add_option("--http-workers", args->http_workers,
+                  "Connections served at once (more wait to be accepted)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1024));
+  sub->add_option("--max-body-bytes", args->max_body_bytes,
+                  "Largest POST body; a larger one is refused with 413 before it is read")
+      ->capture_default_str()
+      ->check(CLI::Range(std::size_t(1024), std::size_t(1) << 30));
   sub->add_option("--ap-every", args->ap_every_steps,
                   "Refresh the live AP/bucket rows every N steps (a refresh merges the new "
                   "predictions and walks each touched bucket once; finish and resume are "

@@ -1,9 +1,14 @@
 #include "coopsim/server/http_server.hpp"
 
 #include <httplib.h>
+#include <sys/socket.h>
+
+#include <cerrno>
+#include <cstring>
 #include <nlohmann/json.hpp>
 
 #include "coopsim/common/error.hpp"
+#include "http_limits.hpp"
 #include "http_routes.hpp"
 
 namespace coopsim::server {
@@ -51,6 +56,27 @@ struct HttpServer::Impl {
 HttpServer::HttpServer(LiveRuns& runs, HttpOptions options)
     : impl_(std::make_unique<Impl>(runs, std::move(options))) {
   httplib::Server& http = impl_->http;
+  const HttpOptions& o = impl_->options;
+  if (o.workers < 1 || o.read_timeout_s < 1 || o.max_body_bytes == 0)
+    throw Error("HttpOptions", "workers, read_timeout_s and max_body_bytes must be positive");
+  // httplib's default also sets SO_REUSEPORT, which lets a second server bind the same
+  // port and the kernel split connections between two stores. SO_REUSEADDR alone still
+  // allows a restart while old connections linger in TIME_WAIT, but never two listeners.
+  http.set_socket_options([](socket_t sock) {
+    const int yes = 1;
+    setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
+  });
+  // The wait for a request's first byte (keep-alive timeout) and for each later read.
+  http.set_keep_alive_timeout(o.read_timeout_s);
+  http.set_read_timeout(o.read_timeout_s, 0);
+  http.set_write_timeout(o.read_timeout_s, 0);
+  // One request per connection: each connection holds a worker thread while it is open,
+  // so idle keep-alive connections (browsers keep several) would starve the pool, and a
+  // refused body (413) must not be read as the next request.
+  http.set_keep_alive_max_count(1);
+  const auto workers = static_cast<std::size_t>(o.workers);
+  http.new_task_queue = [workers] { return new httplib::ThreadPool(workers); };
+  install_body_limits(http, o.max_body_bytes);
   install_read_routes(http, runs);
   install_write_routes(http, runs, impl_->options.allow_writes);
   // Unknown paths and any other error without a body still answer JSON.
@@ -78,14 +104,16 @@ HttpServer::~HttpServer() {
 
 int HttpServer::bind() {
   const auto& o = impl_->options;
+  errno = 0;
   if (o.port == 0) {
     port_ = impl_->http.bind_to_any_port(o.host);
   } else {
     port_ = impl_->http.bind_to_port(o.host, o.port) ? o.port : -1;
   }
-  if (port_ < 0)
-    throw Error("--http " + o.host + ":" + std::to_string(o.port),
-                "cannot bind (in use or bad host)");
+  if (port_ < 0) {
+    const std::string why = errno != 0 ? std::strerror(errno) : "in use or bad host";
+    throw Error("--http " + o.host + ":" + std::to_string(o.port), "cannot bind: " + why);
+  }
   return port_;
 }
 

@@ -10,12 +10,17 @@
 //   GET  /api/runs/<id>/frame.png       the latest BEV frame (GT vs predicted, first CAV)
 // only with allow_writes (otherwise 403):
 //   POST /api/runs                      {scenario, method, config, git_commit} -> 201 {"id"}
-//   POST /api/runs/<id>/resume          -> {"id", "last_step"}
+//                                       (http_run_fields.hpp: known methods, bounded names)
+//   POST /api/runs/<id>/resume          -> {"id", "last_step"} (empty body)
 //   POST /api/runs/<id>/steps           a StepRecord (step_record.hpp JSON) -> step row
-//   POST /api/runs/<id>/finish          {"status": "done"} (optional body)
+//   POST /api/runs/<id>/finish          {"status": "done"|"failed"|"interrupted"} (optional)
+// Every POST must carry Content-Length (else 400 at once, instead of reading until the
+// read timeout); a body over max_body_bytes is 413 before it is read.
 // Errors are {"error": "..."} with 400 (malformed id, query or body), 403 (writes off),
-// 404 (unknown run or path), 409 (run not live / step not increasing), 500 (store).
-// Reads open their own store connection per request (WAL: they never block a write).
+// 404 (unknown run or path), 409 (run not live / step not increasing), 413 (body too
+// large), 500 (store). Reads open their own store connection per request (WAL: they
+// never block a write).
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -29,6 +34,14 @@ struct HttpOptions {
   std::string host = "127.0.0.1";  // loopback unless asked otherwise
   int port = 8080;                 // 0 picks a free port (tests)
   bool allow_writes = false;
+  // A connection that sends nothing for this long (idle, half-open, a partial request)
+  // is closed, so it holds a worker for at most this long (whole seconds: httplib's
+  // wait for a request's first byte counts in seconds).
+  int read_timeout_s = 5;
+  // Connections served at once; more wait in the accept queue. Above the dashboard's
+  // and a few clients' needs, so some idle sockets do not starve the API.
+  int workers = 16;
+  std::size_t max_body_bytes = std::size_t(1) << 20;  // POST bodies above: 413
 };
 
 // "HOST:PORT" (PORT 0..65535) -> options; UsageError naming `where` otherwise.
@@ -41,7 +54,8 @@ class HttpServer {
   HttpServer(const HttpServer&) = delete;
   HttpServer& operator=(const HttpServer&) = delete;
 
-  // Binds the socket (Error naming host:port when it cannot) and returns the port.
+  // Binds the socket exclusively (a port another process listens on is an Error naming
+  // host:port, never a shared port) and returns the port.
   int bind();
   void serve();             // blocks until stop()
   void start_background();  // serve() on a thread
