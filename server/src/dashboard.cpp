@@ -54,16 +54,20 @@ function chart(canvas, series) {
     g.stroke();
   }
 }
+// Stored strings (scenario, method, bucket labels) come from clients: they only ever
+// reach the page as text nodes (el() sets textContent), never as markup.
+function el(tag, text) { const e = document.createElement(tag); if (text !== undefined) e.textContent = String(text); return e; }
+function row(tag, cells) { const tr = el('tr'); for (const c of cells) tr.appendChild(el(tag, c)); return tr; }
 function table(tables) {
-  let html = '<tr><th>condition</th><th>CAV-steps</th><th>AP@0.5</th><th>AP@0.7</th><th>IoU veh</th><th>KB/msg</th><th>partners</th><th>drops</th></tr>';
+  const rows = [row('th', ['condition', 'CAV-steps', 'AP@0.5', 'AP@0.7', 'IoU veh', 'KB/msg', 'partners', 'drops'])];
   for (const dim of Object.keys(tables).sort()) for (const b of tables[dim])
-    html += `<tr><td>${dim} ${b.label}</td><td>${b.cav_steps}</td><td>${fmt(b.ap50, 3)}</td><td>${fmt(b.ap70, 3)}</td><td>${fmt(b.iou_vehicle, 3)}</td><td>${fmt(b.bytes_per_message / 1000, 2)}</td><td>${fmt(b.partners_mean, 2)}</td><td>${b.drops}</td></tr>`;
-  $('buckets').innerHTML = html;
+    rows.push(row('td', [`${dim} ${b.label}`, b.cav_steps, fmt(b.ap50, 3), fmt(b.ap70, 3), fmt(b.iou_vehicle, 3), fmt(b.bytes_per_message / 1000, 2), fmt(b.partners_mean, 2), b.drops]));
+  $('buckets').replaceChildren(...rows);
 }
 async function refresh() {
   try {
     const list = (await get('/api/runs')).runs;
-    $('run-select').innerHTML = list.map(r => `<option value="${r.id}">run ${r.id} ${r.method}</option>`).join('');
+    $('run-select').replaceChildren(...list.map(r => { const o = el('option', `run ${r.id} ${r.method}`); o.value = r.id; return o; }));
     if (!list.length) return;
     if (runId === null) runId = String(list[0].id);
     $('run-select').value = runId;

@@ -5,6 +5,7 @@
 #include "coopsim/server/run_store.hpp"
 #include "http_json.hpp"
 #include "http_routes.hpp"
+#include "http_run_fields.hpp"
 
 namespace coopsim::server {
 
@@ -49,6 +50,13 @@ void install_write_routes(httplib::Server& http, LiveRuns& runs, bool allow) {
     }
     if (info.scenario.empty() || info.method.empty())
       return send_error(res, 400, "POST /api/runs: 'scenario' and 'method' are required");
+    if (!is_known_method(info.method))
+      return send_error(res, 400,
+                        "POST /api/runs: unknown method (one of " + known_methods_list() + ")");
+    if (const std::string why = scenario_problem(info.scenario); !why.empty())
+      return send_error(res, 400, "POST /api/runs: 'scenario' " + why);
+    if (const std::string why = git_commit_problem(info.git_commit); !why.empty())
+      return send_error(res, 400, "POST /api/runs: 'git_commit' " + why);
     send_json(res, 201, json{{"id", runs.start(info)}}.dump());
   });
   http.Post(R"(/api/runs/([^/]+)/resume)",
@@ -87,6 +95,8 @@ void install_write_routes(httplib::Server& http, LiveRuns& runs, bool allow) {
       if (j.is_discarded() || !j.is_object() || (j.contains("status") && !j["status"].is_string()))
         return send_error(res, 400, "finish: body must be {\"status\": \"...\"}");
       status = j.value("status", status);
+      if (!is_finish_status(status))
+        return send_error(res, 400, "finish: 'status' must be done, failed or interrupted");
     }
     runs.finish(id, status);
     send_json(res, 200, json{{"id", id}, {"status", status}}.dump());

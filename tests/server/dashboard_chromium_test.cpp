@@ -88,5 +88,35 @@ TEST(DashboardChromium, ShowsTheRunAndUpdatesAfterMoreSteps) {
   http.stop();
 }
 
+// A run stored with markup in its names (the DDS path and old stores are not validated
+// like POST /api/runs): the page must show it as text and run none of it. Before, the
+// run list and the bucket table were built with innerHTML and the onerror ran.
+TEST(DashboardChromium, ShowsHostileNamesAsText) {
+  if (!have_chromium()) GTEST_SKIP() << "chromium is not installed (apt-get install chromium)";
+  test_support::TempDir dir;
+  LiveRuns runs(dir / "runs.db");
+  const std::string payload = "<img src=x onerror=\"document.title='pwned'\">";
+  RunInfo info;
+  info.scenario = payload;
+  info.method = payload;
+  const auto id = runs.start(info);
+  runs.ingest(id, test::synthetic_step(0));
+  HttpOptions o;
+  o.port = 0;
+  HttpServer http(runs, o);
+  http.start_background();
+  const std::string dom = chromium(dir / "profile", "--dump-dom", http.port());
+  ASSERT_NE(dom.find("</html>"), std::string::npos) << "no DOM from chromium:\n" << dom;
+  EXPECT_NE(dom.find("<title>coopsim server</title>"), std::string::npos) << "a handler ran";
+  EXPECT_EQ(dom.find("<img src=\"x\""), std::string::npos) << "markup became an element";
+  // The title and the run list show the names as text (escaped in the dumped DOM).
+  EXPECT_NE(dom.find("&lt;img src=x onerror=\"document.title='pwned'\"&gt;"), std::string::npos);
+  EXPECT_NE(dom.find("<option value=\"" + std::to_string(id) + "\">run " + std::to_string(id) +
+                     " &lt;img"),
+            std::string::npos)
+      << dom;
+  http.stop();
+}
+
 }  // namespace
 }  // namespace coopsim::server
