@@ -7,6 +7,9 @@ namespace coopsim::server {
 LiveRuns::LiveRuns(const std::string& db_path, int ap_every_steps)
     : db_path_(db_path), ap_every_steps_(ap_every_steps), store_(db_path) {
   LiveScorer check(ap_every_steps);  // rejects a bad value here, not at the first run
+  // A writer starting is the moment to settle runs whose writer was killed: they would
+  // otherwise stay "running" forever (and look live to every reader).
+  store_.interrupt_orphaned_runs();
 }
 
 std::int64_t LiveRuns::start(const RunInfo& info) {
@@ -28,7 +31,7 @@ std::int64_t LiveRuns::resume(std::int64_t run_id) {
   scorer.refresh();  // one AP computation for the whole replayed run
   const std::int64_t last = scorer.last_step();
   scorers_[run_id] = std::move(scorer);
-  store_.set_status(run_id, "running", false);
+  store_.claim_run(run_id);  // this process is its writer now
   return last;
 }
 

@@ -7,6 +7,7 @@
 
 #include "coopsim/common/error.hpp"
 #include "run_store_stmt.hpp"
+#include "writer_identity.hpp"
 
 namespace coopsim::server {
 
@@ -73,6 +74,7 @@ RunStore::RunStore(const std::string& path) : path_(path) {
     exec("PRAGMA synchronous=NORMAL;");
     exec("PRAGMA foreign_keys=ON;");
     exec(kSchema);
+    add_writer_columns();
   } catch (...) {
     sqlite3_close(db_);
     throw;
@@ -81,6 +83,28 @@ RunStore::RunStore(const std::string& path) : path_(path) {
 
 RunStore::~RunStore() {
   sqlite3_close(db_);
+}
+
+// The writer columns came after the first stores: one migration path for old and new
+// files. IMMEDIATE, so two processes opening an old store at once add them once.
+void RunStore::add_writer_columns() {
+  exec("BEGIN IMMEDIATE;");
+  try {
+    bool has = false;
+    {
+      Stmt s(db_, path_, "SELECT 1 FROM pragma_table_info('runs') WHERE name = 'writer_pid'");
+      has = s.step();
+    }
+    if (!has) {
+      exec("ALTER TABLE runs ADD COLUMN writer_pid INTEGER NOT NULL DEFAULT 0;");
+      exec("ALTER TABLE runs ADD COLUMN writer_host TEXT NOT NULL DEFAULT '';");
+      exec("ALTER TABLE runs ADD COLUMN writer_start TEXT NOT NULL DEFAULT '';");
+    }
+    exec("COMMIT;");
+  } catch (...) {
+    sqlite3_exec(db_, "ROLLBACK;", nullptr, nullptr, nullptr);
+    throw;
+  }
 }
 
 void RunStore::exec(const char* sql) const {
@@ -93,11 +117,13 @@ void RunStore::exec(const char* sql) const {
 }
 
 std::int64_t RunStore::create_run(const RunInfo& info) {
+  const WriterIdentity w = this_process_writer();
   Stmt s(db_, path_,
-         "INSERT INTO runs (scenario, method, config_json, git_commit, started_at, status) "
-         "VALUES (?, ?, ?, ?, ?, 'running')");
+         "INSERT INTO runs (scenario, method, config_json, git_commit, started_at, status, "
+         "writer_pid, writer_host, writer_start) VALUES (?, ?, ?, ?, ?, 'running', ?, ?, ?)");
   s.bind(1, info.scenario).bind(2, info.method).bind(3, info.config_json);
   s.bind(4, info.git_commit).bind(5, utc_now());
+  s.bind(6, w.pid).bind(7, w.host).bind(8, w.start);
   s.run();
   return sqlite3_last_insert_rowid(db_);
 }
@@ -159,6 +185,37 @@ void RunStore::set_status(std::int64_t run_id, const std::string& status, bool e
   Stmt s(db_, path_, "UPDATE runs SET status = ?, ended_at = ? WHERE id = ?");
   s.bind(1, status).bind(2, ended ? utc_now() : std::string()).bind(3, run_id);
   s.run();
+}
+
+void RunStore::claim_run(std::int64_t run_id) {
+  const WriterIdentity w = this_process_writer();
+  Stmt s(db_, path_,
+         "UPDATE runs SET status = 'running', ended_at = '', writer_pid = ?, writer_host = ?, "
+         "writer_start = ? WHERE id = ?");
+  s.bind(1, w.pid).bind(2, w.host).bind(3, w.start).bind(4, run_id);
+  s.run();
+}
+
+std::vector<std::int64_t> RunStore::interrupt_orphaned_runs() {
+  std::vector<std::pair<std::int64_t, WriterIdentity>> running;
+  {
+    Stmt s(db_, path_,
+           "SELECT id, writer_pid, writer_host, writer_start FROM runs WHERE status = 'running'");
+    while (s.step()) running.push_back({s.i64(0), {s.i64(1), s.text(2), s.text(3)}});
+  }
+  std::vector<std::int64_t> interrupted;
+  for (const auto& [id, writer] : running) {
+    if (!writer_is_gone(writer)) continue;
+    // Only if nobody resumed it meanwhile (the writer columns would differ).
+    Stmt u(db_, path_,
+           "UPDATE runs SET status = 'interrupted', ended_at = ? WHERE id = ? AND "
+           "status = 'running' AND writer_pid = ? AND writer_host = ? AND writer_start = ?");
+    u.bind(1, utc_now()).bind(2, id).bind(3, writer.pid).bind(4, writer.host);
+    u.bind(5, writer.start);
+    u.run();
+    if (sqlite3_changes(db_) > 0) interrupted.push_back(id);
+  }
+  return interrupted;
 }
 
 std::vector<RunInfo> RunStore::runs() const {

@@ -9,12 +9,14 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <chrono>
 #include <cstdio>
 #include <nlohmann/json.hpp>
 #include <thread>
 
 #include "coopsim/server/live_scorer.hpp"
 #include "coopsim/server/run_store.hpp"
+#include "coopsim/test_support/process.hpp"
 #include "coopsim/test_support/temp_dir.hpp"
 #include "synthetic_run.hpp"
 
@@ -126,6 +128,52 @@ TEST(ServerProcess, SigkillDuringPostsThenResumeByRunId) {
   kill(second.pid, SIGTERM);
   waitpid(second.pid, &status, 0);
   EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "SIGTERM is a clean stop";
+}
+
+// Before: the second server started too (SO_REUSEPORT) and the kernel spread the POSTs
+// over the two stores. Now it fails at once naming the address, exit code 1.
+TEST(ServerProcess, SecondServerOnABusyPortFails) {
+  test_support::TempDir dir;
+  ServerProcess first = start_server(dir / "first.db");
+  ASSERT_GT(first.port, 0) << "the server did not print its port";
+  const std::string address = "127.0.0.1:" + std::to_string(first.port);
+  const auto t0 = std::chrono::steady_clock::now();
+  // `timeout`: before the fix the second server ran on (rc 124 here), never failing.
+  const test_support::CliResult second = test_support::run_coopsim(
+      "server --http " + address + " --db " + (dir / "second.db"), "timeout 10");
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_EQ(second.rc, 1) << second.output;
+  EXPECT_NE(second.output.find("--http " + address + ": cannot bind"), std::string::npos)
+      << second.output;
+  EXPECT_LT(s, 5.0);
+  kill(first.pid, SIGTERM);
+  int status = 0;
+  waitpid(first.pid, &status, 0);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+}
+
+// A server SIGKILLed with a live run: the next server start marks it interrupted.
+TEST(ServerProcess, RunOfAKilledServerIsInterruptedAtTheNextStart) {
+  test_support::TempDir dir;
+  const std::string db = dir / "runs.db";
+  ServerProcess first = start_server(db);
+  ASSERT_GT(first.port, 0);
+  httplib::Client c1("127.0.0.1", first.port);
+  auto created =
+      c1.Post("/api/runs", R"({"scenario": "synthetic", "method": "core"})", "application/json");
+  ASSERT_TRUE(created);
+  const auto id = json::parse(created->body)["id"].get<std::int64_t>();
+  kill(first.pid, SIGKILL);
+  waitpid(first.pid, nullptr, 0);
+  EXPECT_EQ(RunStore(db).run(id)->status, "running");
+  ServerProcess second = start_server(db);
+  ASSERT_GT(second.port, 0);
+  httplib::Client c2("127.0.0.1", second.port);
+  auto run = c2.Get(("/api/runs/" + std::to_string(id)).c_str());
+  ASSERT_TRUE(run);
+  EXPECT_EQ(json::parse(run->body)["status"], "interrupted");
+  kill(second.pid, SIGTERM);
+  waitpid(second.pid, nullptr, 0);
 }
 
 }  // namespace

@@ -3,7 +3,9 @@
 // queryable across runs and nights.
 //
 //   runs     scenario, method, config JSON, git commit, start/end (UTC ISO 8601),
-//            status (running, done, failed, ...), last step, run totals JSON
+//            status (running, done, failed, interrupted), last step, run totals JSON,
+//            and the writer process (pid, host, start time; added to older stores on
+//            open) so a run whose writer died is not `running` forever
 //   steps    one row per scored step (StepMetrics) plus the step's StepRecord JSON,
 //            the replay log a restarted server resumes from
 //   buckets  the per-condition table of each run, upserted as steps arrive
@@ -47,6 +49,12 @@ class RunStore {
   void write_buckets(std::int64_t run_id, const std::vector<BucketMetrics>& rows,
                      const std::string& totals_json);
   void set_status(std::int64_t run_id, const std::string& status, bool ended);
+  // Status back to "running" with this process as the writer (resume).
+  void claim_run(std::int64_t run_id);
+  // Runs still "running" whose writer process is gone (killed, crashed: same host, pid
+  // not alive with its start time) become "interrupted"; returns their ids. Writers on
+  // other hosts and runs stored before writers were recorded are left as they are.
+  std::vector<std::int64_t> interrupt_orphaned_runs();
 
   std::vector<RunInfo> runs() const;  // newest first
   std::optional<RunInfo> run(std::int64_t run_id) const;
@@ -62,6 +70,7 @@ class RunStore {
 
  private:
   void exec(const char* sql) const;
+  void add_writer_columns();
   void upsert_buckets(std::int64_t run_id, const std::vector<BucketMetrics>& rows);
   std::string path_;
   sqlite3* db_ = nullptr;
