@@ -2,6 +2,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include <csignal>
 #include <cstdio>
 #include <exception>
 #include <new>
@@ -9,6 +10,7 @@
 
 #include "coopsim/common/cpu_isa.hpp"
 #include "coopsim/common/error.hpp"
+#include "coopsim/sim_bridge/traci_error.hpp"
 #include "stop_signals.hpp"
 
 namespace coopsim::cli {
@@ -61,6 +63,12 @@ int parse_and_run(int argc, char** argv, void (*add_commands)(CLI::App& app)) {
     app.parse(argc, argv);  // subcommand callbacks run inside parse
   } catch (const Interrupted& i) {
     return 128 + i.signal_number;  // stop_signals.hpp: the summary is already written
+  } catch (const coopsim::sim_bridge::SumoWaitInterrupted& e) {
+    // Stopped while still connecting to SUMO: nothing to summarise yet, but a stop all
+    // the same (the jobs turn one during the run into an interrupted summary).
+    std::fprintf(stderr, "coopsim: %s\n", e.what());
+    const int sig = last_stop_signal();
+    return 128 + (sig != 0 ? sig : SIGTERM);
   } catch (const CLI::ParseError& e) {
     const int rc = app.exit(e);
     return rc == 0 ? 0 : 2;

@@ -34,6 +34,10 @@ const std::atomic<bool>* StopSignals::flag() const {
   return &g_stop;
 }
 
+int last_stop_signal() {
+  return g_signal;
+}
+
 int StopSignals::signal_number() const {
   return g_signal;
 }

@@ -16,6 +16,10 @@ struct Interrupted {
   int signal_number;
 };
 
+// The last SIGINT/SIGTERM a StopSignals caught, 0 when none: for a stop that ended a
+// wait before the job had anything to summarise (SumoWaitInterrupted while connecting).
+int last_stop_signal();
+
 class StopSignals {
  public:
   StopSignals();

@@ -2,6 +2,8 @@
 
 #include <string>
 
+#include "coopsim/common/error.hpp"
+
 namespace coopsim::cli {
 
 void add_sumo_options(CLI::App* sub, sim_bridge::SumoConnection& c) {
@@ -24,6 +26,19 @@ void add_sumo_options(CLI::App* sub, sim_bridge::SumoConnection& c) {
                   "attach to a running SUMO at HOST:PORT (sumo-gui, co-simulation; socket)");
   sub->add_option("--sumo", c.sumo_binary,
                   "sumo binary to launch (socket transport; default: $COOPSIM_SUMO or sumo)");
+  sub->add_option_function<double>(
+         "--sumo-timeout-s",
+         [&c](double s) {
+           try {
+             sim_bridge::check_sumo_timeout(s);
+           } catch (const UsageError& e) {
+             throw CLI::ValidationError(e.what());  // names the option already
+           }
+           c.timeout_s = s;
+         },
+         "socket: the longest wait on SUMO, connecting and for each reply (default 30); a SUMO "
+         "that does not answer in time ends the run with an error and is killed")
+      ->type_name("S");
 }
 
 }  // namespace coopsim::cli

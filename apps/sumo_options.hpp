@@ -1,5 +1,5 @@
 #pragma once
-// --sumo-transport, --traci, --sumo: where a command's SUMO comes from
+// --sumo-transport, --traci, --sumo, --sumo-timeout-s: where a command's SUMO comes from
 // (sim_bridge/sumo_connection.hpp), declared alike for every command that steps SUMO.
 #include <CLI/CLI.hpp>
 

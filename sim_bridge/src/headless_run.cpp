@@ -15,6 +15,7 @@
 #include "coopsim/sim_bridge/scenario_manifest.hpp"
 #include "coopsim/sim_bridge/sim_bridge.hpp"
 #include "coopsim/sim_bridge/trace_writer.hpp"
+#include "coopsim/sim_bridge/traci_error.hpp"
 
 namespace coopsim::sim_bridge {
 
@@ -36,9 +37,10 @@ void write_summary(const std::string& out_dir, const nlohmann::json& summary) {
   if (!f) throw Error(path, "cannot write the summary");
 }
 
-SimBridgeOptions bridge_options(const BridgeOnlyConfig& c) {
+SimBridgeOptions bridge_options(const BridgeOnlyConfig& c, const std::atomic<bool>* stop) {
   SimBridgeOptions o;
   o.set_connection(c.sumo);
+  o.stop = stop;  // a stop also ends a wait on a SUMO that does not answer
   o.seed = c.seed;
   o.step_length_s = c.step_length_s;
   o.cav_count = c.cavs;
@@ -57,7 +59,7 @@ nlohmann::json run_bridge_only(const BridgeOnlyConfig& c, const std::atomic<bool
   const int steps = c.steps.value_or(manifest.duration_steps);
   if (steps <= 0) throw UsageError("--steps", "must be > 0");
   if (!c.out_dir.empty()) create_output_dir(c.out_dir);
-  SimBridge bridge(manifest, bridge_options(c));
+  SimBridge bridge(manifest, bridge_options(c, stop));
   std::unique_ptr<TraceWriter> trace;
   if (!c.trace.empty()) trace = std::make_unique<TraceWriter>(c.trace);
 
@@ -74,6 +76,8 @@ nlohmann::json run_bridge_only(const BridgeOnlyConfig& c, const std::atomic<bool
       std::snprintf(extra, sizeof extra, "t=%.1fs vehicles=%zu", w.sim_time_s, w.vehicles.size());
       if (c.progress) progress.update(static_cast<std::uint64_t>(done), extra);
     }
+  } catch (const SumoWaitInterrupted&) {
+    // A stop signal while SUMO had not answered: interrupted (below), not failed.
   } catch (const Error& e) {
     error = e.what();
   }

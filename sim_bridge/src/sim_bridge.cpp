@@ -32,6 +32,15 @@ SumoTransport transport_for(const SimBridgeOptions& o) {
   return o.transport;
 }
 
+TraciConnectOptions connect_options(const SimBridgeOptions& o) {
+  TraciConnectOptions c;
+  c.timeout_s = o.sumo_timeout_s;
+  c.reply_timeout_s = o.sumo_timeout_s;
+  c.stop = o.stop;
+  c.order = o.client_order;
+  return c;
+}
+
 VehicleState to_vehicle_state(SumoVehicleRecord& r) {
   VehicleState v;
   v.id = std::move(r.id);
@@ -58,6 +67,11 @@ std::optional<SumoTransport> parse_sumo_transport(std::string_view name) {
   return std::nullopt;
 }
 
+void check_sumo_timeout(double timeout_s) {
+  if (!(timeout_s > 0.0 && timeout_s <= kMaxSumoTimeoutS))
+    throw UsageError("--sumo-timeout-s", "must be in (0, 86400] seconds");
+}
+
 SimBridge::SimBridge(const ScenarioManifest& manifest, const SimBridgeOptions& options)
     : manifest_(manifest),
       options_(options),
@@ -81,6 +95,7 @@ SimBridge::SimBridge(const ScenarioManifest& manifest, const SimBridgeOptions& o
     sel.count = *options.cav_count;
     selector_ = CavSelector(sel);
   }
+  check_sumo_timeout(options.sumo_timeout_s);
   connect(options);
 }
 
@@ -93,8 +108,7 @@ void SimBridge::connect(const SimBridgeOptions& o) {
   if (!o.traci_address.empty()) {
     SocketLinkOptions s;
     s.traci_address = o.traci_address;
-    s.connect.timeout_s = o.connect_timeout_s;
-    s.connect.order = o.client_order;
+    s.connect = connect_options(o);
     s.static_attributes_once = o.static_attributes_once;
     where_ = "--traci " + o.traci_address;
     link_ = std::make_unique<SocketLink>(s);
@@ -123,8 +137,7 @@ void SimBridge::connect(const SimBridgeOptions& o) {
   s.launch.step_length_s = step_length_s;
   s.launch.num_clients = o.num_clients;
   s.launch.log_path = log_path_;
-  s.connect.timeout_s = o.connect_timeout_s;
-  s.connect.order = o.client_order;
+  s.connect = connect_options(o);
   s.static_attributes_once = o.static_attributes_once;
   link_ = std::make_unique<SocketLink>(s);
 }

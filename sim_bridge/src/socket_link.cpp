@@ -26,9 +26,15 @@ SocketLink::SocketLink(const SocketLinkOptions& o) : options_(o) {
       client_ = std::make_unique<TraciClient>("127.0.0.1", process_->port(), o.connect, [this] {
         process_->check_alive("before accepting TraCI");
       });
+    } catch (const SumoWaitInterrupted&) {
+      process_->kill_now();  // a SIGTERM'd SUMO still loading may take seconds to notice
+      throw;
     } catch (const TraciError& e) {
-      process_->wait_exit(0.5);
-      process_->check_alive("while connecting (" + std::string(e.what()) + ")");
+      if (!e.timed_out()) {  // SUMO may have died: say so, with its exit status
+        process_->wait_exit(0.5);
+        process_->check_alive("while connecting (" + std::string(e.what()) + ")");
+      }
+      process_->kill_now();  // alive but not serving TraCI in time: nothing to wait for
       throw Error(where_, std::string(e.what()) + "; SUMO log " + process_->log_path() + ": " +
                               process_->log_tail());
     }
@@ -51,14 +57,24 @@ SocketLink::~SocketLink() {
   close();
 }
 
-void SocketLink::fail(const TraciError& cause) {
+void SocketLink::fail(const TraciError& cause, bool stepping) {
+  // A step that failed is the next one; any other command acts on the step just made.
+  const std::string at = "at step " + std::to_string(steps_done_ + (stepping ? 1 : 0));
+  if (process_ && cause.timed_out()) {
+    // A SUMO that stopped answering cannot be asked to exit: kill it now, so the run
+    // ends with no process left behind and SUMO's log complete.
+    const std::string state = process_->state_word();
+    process_->kill_now();
+    throw Error(where_, "TraCI failed " + at + ": " + cause.what() + "; sumo (pid " +
+                            std::to_string(process_->pid()) + ", " + state +
+                            ") killed; last lines of " + process_->log_path() + ": " +
+                            process_->log_tail());
+  }
   if (process_) {
     process_->wait_exit(1.0);
-    process_->check_alive("mid-run at step " + std::to_string(steps_done_ + 1) + " (" +
-                          cause.what() + ")");
+    process_->check_alive("mid-run " + at + " (" + cause.what() + ")");
   }
-  throw Error(where_,
-              "TraCI failed at step " + std::to_string(steps_done_ + 1) + ": " + cause.what());
+  throw Error(where_, "TraCI failed " + at + ": " + cause.what());
 }
 
 bool SocketLink::step(SumoStepRecord& out) {
@@ -69,7 +85,7 @@ bool SocketLink::step(SumoStepRecord& out) {
       process_->wait_exit(1.0);
       if (process_->exited_cleanly()) return false;  // SUMO reached its end time
     }
-    fail(e);
+    fail(e, true);
   }
   ++steps_done_;
   for (const auto& id : out.arrived) statics_.erase(id);
@@ -92,8 +108,8 @@ void SocketLink::set_speed(const std::string& id, double speed_mps) {
   try {
     client_->set_speed(id, speed_mps);
   } catch (const TraciError& e) {
-    if (e.connection_lost()) fail(e);
-    throw;
+    if (e.connection_lost() || e.timed_out()) fail(e);
+    throw;  // SUMO's error status (an unknown vehicle): the connection is still usable
   }
 }
 
@@ -114,16 +130,22 @@ void SocketLink::collisions(std::vector<SumoCollisionRecord>& out) {
 }
 
 void SocketLink::close() noexcept {
-  if (client_) {
+  bool said_goodbye = false;
+  if (client_ && client_->is_open()) {
     try {
       client_->close();
+      said_goodbye = true;
     } catch (const std::exception&) {
-      // SUMO already gone: nothing to tell it.
+      // SUMO gone, not answering, or a stop signal cut the wait short.
     }
   }
   if (process_) {
-    process_->wait_exit(2.0);  // SUMO exits by itself after close
-    process_->stop();
+    if (said_goodbye) {
+      process_->wait_exit(2.0);  // SUMO exits by itself after close
+      process_->stop();
+    } else {
+      process_->kill_now();  // it never heard close (or is gone): no grace to wait out
+    }
   }
 }
 

@@ -46,8 +46,9 @@ class SocketLink final : public SumoLink {
   int sumo_pid() const { return process_ ? static_cast<int>(process_->pid()) : -1; }
 
  private:
-  // A TraCI failure: SUMO's exit status and log tail when we launched it.
-  [[noreturn]] void fail(const TraciError& cause);
+  // A TraCI failure: SUMO's exit status and log tail when we launched it (a SUMO that
+  // timed out is killed first). `stepping`: it failed advancing to the next step.
+  [[noreturn]] void fail(const TraciError& cause, bool stepping = false);
 
   SocketLinkOptions options_;
   std::string where_;

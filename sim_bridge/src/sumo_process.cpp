@@ -9,6 +9,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <chrono>
 #include <cstdlib>
 #include <cstring>
@@ -183,6 +184,39 @@ void SumoProcess::check_alive(const std::string& when) {
 
 std::string SumoProcess::log_tail(int lines) const {
   return detail::log_tail(log_path_, lines);
+}
+
+std::string SumoProcess::state_word() {
+  if (!running()) return "exited";
+  std::ifstream stat("/proc/" + std::to_string(pid_) + "/stat");
+  std::string line;
+  std::getline(stat, line);
+  const auto paren = line.rfind(')');  // "pid (comm) S ...": comm may hold spaces
+  const char state = paren != std::string::npos && paren + 2 < line.size() ? line[paren + 2] : '?';
+  switch (state) {
+    case 'R':
+      return "running";
+    case 'S':
+      return "sleeping";
+    case 'T':
+    case 't':
+      return "stopped";
+    case 'D':
+      return "in disk wait";
+    case 'Z':
+      return "exited";
+    default:
+      return std::string("state ") + state;
+  }
+}
+
+void SumoProcess::kill_now() {
+  if (!running()) return;
+  ::kill(pid_, SIGKILL);
+  int status = 0;
+  while (::waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
+  }
+  reap(status);
 }
 
 void SumoProcess::stop(double grace_s) {

@@ -1,24 +1,23 @@
 #include "coopsim/sim_bridge/traci_client.hpp"
 
-#include <arpa/inet.h>
-#include <netdb.h>
 #include <netinet/in.h>
 #include <netinet/tcp.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
-#include <cerrno>
 #include <chrono>
-#include <cstring>
+#include <cstdio>
 #include <thread>
 
 #include "coopsim/sim_bridge/traci_constants.hpp"
 #include "coopsim/sim_bridge/traci_error.hpp"
+#include "traci_socket.hpp"
 
 namespace coopsim::sim_bridge {
 
 using namespace traci;
 using Clock = std::chrono::steady_clock;
+using detail::WaitOutcome;
 
 namespace {
 
@@ -33,48 +32,67 @@ class ScopedTimer {
   Clock::time_point start_;
 };
 
-int try_connect(const std::string& host, int port) {
-  addrinfo hints{};
-  hints.ai_family = AF_INET;
-  hints.ai_socktype = SOCK_STREAM;
-  addrinfo* res = nullptr;
-  const std::string service = std::to_string(port);
-  if (getaddrinfo(host.c_str(), service.c_str(), &hints, &res) != 0 || res == nullptr) {
-    throw TraciError("connect", "cannot resolve host '" + host + "'");
-  }
-  int fd = socket(res->ai_family, res->ai_socktype | SOCK_CLOEXEC, res->ai_protocol);
-  if (fd >= 0 && ::connect(fd, res->ai_addr, res->ai_addrlen) != 0) {
-    ::close(fd);
-    fd = -1;
-  }
-  freeaddrinfo(res);
-  return fd;
+std::string seconds(double s) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g s", s);
+  return buf;
+}
+
+// "0x02 (simulationStep)": the id SUMO's own messages and TraCIConstants.h use.
+std::string command_label(std::uint8_t id, const char* command) {
+  char buf[8];
+  std::snprintf(buf, sizeof buf, "0x%02x", static_cast<unsigned>(id));
+  return std::string(buf) + " (" + command + ")";
 }
 
 }  // namespace
 
 TraciClient::TraciClient(const std::string& host, int port, const TraciConnectOptions& options,
-                         const std::function<void()>& while_waiting) {
-  const auto deadline = Clock::now() + std::chrono::duration<double>(options.timeout_s);
-  while ((fd_ = try_connect(host, port)) < 0) {
-    if (Clock::now() > deadline) {
-      throw TraciError("connect", "no TraCI server at " + host + ":" + std::to_string(port) +
-                                      " after " + std::to_string(options.timeout_s) + " s");
-    }
-    if (while_waiting) while_waiting();
-    std::this_thread::sleep_for(std::chrono::duration<double>(options.retry_interval_s));
-  }
+                         const std::function<void()>& while_waiting)
+    : address_(host + ":" + std::to_string(port)),
+      reply_timeout_s_(options.reply_timeout_s),
+      stop_grace_s_(options.stop_grace_s),
+      stop_(options.stop) {
+  connect(host, port, options, while_waiting);
   // Each step is a small request/reply pair: Nagle would add up to 40 ms per step.
   const int one = 1;
   setsockopt(fd_, IPPROTO_TCP, TCP_NODELAY, &one, sizeof one);
-  if (options.order > 0) set_order(options.order);
-  version_ = get_version();
+  try {
+    if (options.order > 0) set_order(options.order);
+    version_ = get_version();
+  } catch (...) {
+    drop();  // no destructor runs for a constructor that throws
+    throw;
+  }
   if (version_.api_version != kApiVersion) {
     const VersionInfo got = version_;
     close();
     throw TraciError("getVersion", "SUMO speaks TraCI API " + std::to_string(got.api_version) +
                                        " ('" + got.identifier + "'), coopsim needs API " +
                                        std::to_string(kApiVersion) + " (SUMO 1.15)");
+  }
+}
+
+void TraciClient::connect(const std::string& host, int port, const TraciConnectOptions& options,
+                          const std::function<void()>& while_waiting) {
+  // One deadline for all attempts; no grace after a stop: nothing is under way yet.
+  detail::WaitLimits limits = detail::limits_from_now(options.timeout_s, options.stop, 0.0);
+  while (true) {
+    WaitOutcome outcome = WaitOutcome::kDone;
+    fd_ = detail::connect_once(host, port, limits, outcome);
+    if (fd_ >= 0) return;
+    if (outcome == WaitOutcome::kDone) {  // refused: SUMO has not opened its port yet
+      if (while_waiting) while_waiting();
+      std::this_thread::sleep_for(std::chrono::duration<double>(options.retry_interval_s));
+      if (options.stop != nullptr && options.stop->load()) outcome = WaitOutcome::kStopped;
+      if (Clock::now() >= limits.deadline) outcome = WaitOutcome::kTimedOut;
+    }
+    if (outcome == WaitOutcome::kStopped)
+      throw SumoWaitInterrupted("TraCI connect",
+                                "stopped by a signal while connecting to SUMO at " + address_);
+    if (outcome == WaitOutcome::kTimedOut)
+      throw TraciError("connect",
+                       "no TraCI server at " + address_ + " after " + seconds(options.timeout_s));
   }
 }
 
@@ -86,47 +104,38 @@ TraciClient::~TraciClient() {
   }
 }
 
-void TraciClient::send_all(const std::uint8_t* data, std::size_t size, const char* command) {
-  while (size > 0) {
-    const ssize_t n = ::send(fd_, data, size, MSG_NOSIGNAL);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) {
-      throw TraciError(
-          command, std::string("connection to SUMO lost while sending: ") + std::strerror(errno),
-          true);
-    }
-    data += n;
-    size -= static_cast<std::size_t>(n);
-  }
+void TraciClient::drop() {
+  if (fd_ >= 0) ::close(fd_);
+  fd_ = -1;
 }
 
-void TraciClient::recv_all(std::uint8_t* data, std::size_t size, const char* command) {
-  while (size > 0) {
-    const ssize_t n = ::recv(fd_, data, size, MSG_WAITALL);
-    if (n < 0 && errno == EINTR) continue;
-    if (n == 0) throw TraciError(command, "connection closed by SUMO", true);
-    if (n < 0) {
-      throw TraciError(command, std::string("connection to SUMO lost: ") + std::strerror(errno),
-                       true);
-    }
-    data += n;
-    size -= static_cast<std::size_t>(n);
-  }
-}
-
-TraciReader TraciClient::exchange(const char* command) {
+TraciReader TraciClient::exchange(const char* command, std::uint8_t id) {
   if (fd_ < 0) throw TraciError(command, "connection is closed");
+  detail::WaitLimits limits = detail::limits_from_now(reply_timeout_s_, stop_, stop_grace_s_);
   const auto& msg = writer_.finish();
-  send_all(msg.data(), msg.size(), command);
+  const auto check = [&](WaitOutcome w, const char* verb) {
+    if (w == WaitOutcome::kDone) return;
+    drop();
+    const std::string what = command_label(id, command);
+    if (w == WaitOutcome::kStopped)
+      throw SumoWaitInterrupted("TraCI " + std::string(command),
+                                "stopped by a signal while waiting for SUMO at " + address_ +
+                                    " to " + verb + " command " + what);
+    throw TraciError(command,
+                     "SUMO at " + address_ + " did not " + verb + " command " + what + " within " +
+                         seconds(reply_timeout_s_) + " (--sumo-timeout-s)",
+                     TraciFailure::kTimedOut);
+  };
+  check(detail::send_all(fd_, msg.data(), msg.size(), limits, command), "take");
   std::uint8_t header[4];
-  recv_all(header, 4, command);
+  check(detail::recv_all(fd_, header, 4, limits, command), "answer");
   const std::uint32_t total = (std::uint32_t{header[0]} << 24) | (std::uint32_t{header[1]} << 16) |
                               (std::uint32_t{header[2]} << 8) | std::uint32_t{header[3]};
   if (total < 4 || total > (1u << 30)) {
     throw TraciError(command, "reply length " + std::to_string(total) + " out of range");
   }
   reply_.resize(total - 4);
-  recv_all(reply_.data(), reply_.size(), command);
+  check(detail::recv_all(fd_, reply_.data(), reply_.size(), limits, command), "answer");
   return TraciReader(reply_.data(), reply_.size(), command);
 }
 
@@ -135,7 +144,7 @@ VersionInfo TraciClient::get_version() {
   writer_.begin_message();
   writer_.begin_command(kCmdGetVersion);
   writer_.end_command();
-  TraciReader r = exchange("getVersion");
+  TraciReader r = exchange("getVersion", kCmdGetVersion);
   VersionInfo v = parse_version_reply(r);
   if (!r.at_end()) r.fail("bytes after the version response");
   return v;
@@ -147,7 +156,7 @@ void TraciClient::set_order(int order) {
   writer_.begin_command(kCmdSetOrder);
   writer_.i32(order);
   writer_.end_command();
-  TraciReader r = exchange("setOrder");
+  TraciReader r = exchange("setOrder", kCmdSetOrder);
   read_status(r, kCmdSetOrder);
 }
 
@@ -157,7 +166,7 @@ const SubscriptionResults& TraciClient::simulation_step(double target_time_s) {
   writer_.begin_command(kCmdSimStep);
   writer_.f64(target_time_s);
   writer_.end_command();
-  exchange("simulationStep");
+  exchange("simulationStep", kCmdSimStep);
   results_.clear();
   parse_step_reply(reply_.data(), reply_.size(), results_);
   return results_;
@@ -185,7 +194,7 @@ const SubscriptionResults& TraciClient::subscribe_vehicles(
     for (std::uint8_t v : vars) writer_.u8(v);
     writer_.end_command();
   }
-  TraciReader r = exchange("vehicle.subscribe");
+  TraciReader r = exchange("vehicle.subscribe", kCmdSubscribeVehicleVariable);
   for (std::size_t i = 0; i < ids.size(); ++i) {
     for (std::uint8_t v : get_vars) {
       SubscriptionResult obj;
@@ -214,7 +223,7 @@ const SubscriptionResults& TraciClient::subscribe_simulation(
   writer_.u8(static_cast<std::uint8_t>(vars.size()));
   for (std::uint8_t v : vars) writer_.u8(v);
   writer_.end_command();
-  TraciReader r = exchange("simulation.subscribe");
+  TraciReader r = exchange("simulation.subscribe", kCmdSubscribeSimVariable);
   results_.clear();
   read_status(r, kCmdSubscribeSimVariable);
   read_subscription_response(r, results_);
@@ -231,7 +240,7 @@ void TraciClient::set_speed(const std::string& id, double speed_mps) {
   writer_.u8(kTypeDouble);
   writer_.f64(speed_mps);
   writer_.end_command();
-  TraciReader r = exchange("vehicle.setSpeed");
+  TraciReader r = exchange("vehicle.setSpeed", kCmdSetVehicleVariable);
   read_status(r, kCmdSetVehicleVariable);
 }
 
@@ -244,7 +253,7 @@ void TraciClient::set_speed_mode(const std::string& id, int mode_bits) {
   writer_.u8(kTypeInteger);
   writer_.i32(mode_bits);
   writer_.end_command();
-  TraciReader r = exchange("vehicle.setSpeedMode");
+  TraciReader r = exchange("vehicle.setSpeedMode", kCmdSetVehicleVariable);
   read_status(r, kCmdSetVehicleVariable);
 }
 
@@ -261,7 +270,7 @@ void TraciClient::slow_down(const std::string& id, double speed_mps, double dura
   writer_.u8(kTypeDouble);
   writer_.f64(duration_s);
   writer_.end_command();
-  TraciReader r = exchange("vehicle.slowDown");
+  TraciReader r = exchange("vehicle.slowDown", kCmdSetVehicleVariable);
   read_status(r, kCmdSetVehicleVariable);
 }
 
@@ -272,7 +281,7 @@ VarValue TraciClient::get_vehicle(const std::string& id, std::uint8_t var) {
   writer_.u8(var);
   writer_.string(id);
   writer_.end_command();
-  TraciReader r = exchange("vehicle.get");
+  TraciReader r = exchange("vehicle.get", kCmdGetVehicleVariable);
   return parse_get_reply(r, kCmdGetVehicleVariable, kResponseGetVehicleVariable, var);
 }
 
@@ -283,26 +292,23 @@ VarValue TraciClient::get_simulation(std::uint8_t var) {
   writer_.u8(var);
   writer_.string("");
   writer_.end_command();
-  TraciReader r = exchange("simulation.get");
+  TraciReader r = exchange("simulation.get", kCmdGetSimVariable);
   return parse_get_reply(r, kCmdGetSimVariable, kResponseGetSimVariable, var);
 }
 
 void TraciClient::close() {
   if (fd_ < 0) return;
-  const int fd = fd_;
   try {
     writer_.begin_message();
     writer_.begin_command(kCmdClose);
     writer_.end_command();
-    TraciReader r = exchange("close");
+    TraciReader r = exchange("close", kCmdClose);
     read_status(r, kCmdClose);
   } catch (...) {
-    ::close(fd);
-    fd_ = -1;
+    drop();  // exchange may have dropped it already: drop() closes the fd once
     throw;
   }
-  ::close(fd);
-  fd_ = -1;
+  drop();
 }
 
 }  // namespace coopsim::sim_bridge

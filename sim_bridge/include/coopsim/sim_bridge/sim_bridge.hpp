@@ -13,6 +13,9 @@
 // the config or failing mid-run is reported with the tail of its log. A SUMO that
 // exits cleanly under the socket client is not an error: ended(). (SUMO's end time
 // does not end a simulation a client drives: callers decide how many steps to run.)
+// Socket only: a SUMO that does not answer within sumo_timeout_s is an Error too (the
+// child is killed), and a set `stop` flag ends a wait with SumoWaitInterrupted.
+#include <atomic>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -38,8 +41,8 @@ struct SimBridgeOptions {
   // libsumo unless one of the socket-only settings below asks for a SUMO process.
   SumoTransport transport = SumoTransport::kLibsumo;
   // Socket only (setting one selects the socket transport):
-  std::string sumo_binary;            // the sumo child to launch; empty: default_sumo_binary()
-  std::string traci_address;          // "host:port" attaches to a running SUMO instead
+  std::string sumo_binary;    // the sumo child to launch; empty: default_sumo_binary()
+  std::string traci_address;  // "host:port" attaches to a running SUMO instead
   // Both transports:
   std::optional<std::uint64_t> seed;  // SUMO --seed
   std::optional<double> step_length_s;
@@ -53,7 +56,11 @@ struct SimBridgeOptions {
   // limits, the safe-speed and right-of-way checks (bits 0, 3, 4) are off, so only
   // coopsim's planner keeps the gap (and perception errors can cause collisions).
   int cav_speed_mode = 6;
-  double connect_timeout_s = 30.0;
+  // Socket: the longest wait on SUMO (connecting, each reply; sumo_connection.hpp), and
+  // a flag that gives up any wait when set (SIGINT/SIGTERM), throwing
+  // SumoWaitInterrupted (traci_error.hpp) within ~0.3 s.
+  double sumo_timeout_s = kDefaultSumoTimeoutS;
+  const std::atomic<bool>* stop = nullptr;
   // Type, length, width and height are the vehicle's vType's and fixed for its trip
   // (unless some client calls setType, which coopsim never does): read them once at
   // departure (gets in the departure message) instead of subscribing them every
@@ -65,6 +72,7 @@ struct SimBridgeOptions {
     transport = c.transport;
     sumo_binary = c.sumo_binary;
     traci_address = c.traci_address;
+    sumo_timeout_s = c.timeout_s;
   }
 };
 

@@ -8,6 +8,13 @@
 //     reported, the run's files kept) or, with traci_address, to a SUMO someone else
 //     runs (sumo-gui, multi-client co-simulation, another machine).
 // Naming a sumo binary or an address selects the socket transport.
+//
+// timeout_s (socket only, `--sumo-timeout-s`): the longest wait on SUMO, for connecting
+// and for each command's reply. A SUMO that does not answer in time (stopped, hung, a
+// host gone) ends the run with an error naming the address and the command; a SUMO
+// child is then killed. A step of a big city takes well under a second, so the default
+// leaves room for a loaded machine. The libsumo transport has no such wait: SUMO runs
+// in this thread (sim_bridge/README.md, "Stuck SUMO").
 #include <optional>
 #include <string>
 #include <string_view>
@@ -21,10 +28,19 @@ const char* to_string(SumoTransport t);
 std::optional<SumoTransport> parse_sumo_transport(std::string_view name);
 inline constexpr const char* kSumoTransportChoices = "libsumo, socket";
 
+inline constexpr double kDefaultSumoTimeoutS = 30.0;
+inline constexpr double kMaxSumoTimeoutS = 86400.0;
+
 struct SumoConnection {
   SumoTransport transport = SumoTransport::kLibsumo;
   std::string sumo_binary;    // socket: the sumo to launch; empty: default_sumo_binary()
   std::string traci_address;  // socket: "host:port" of a running SUMO to attach to
+  double timeout_s = kDefaultSumoTimeoutS;  // socket: longest wait on SUMO, see above
 };
+
+// Throws coopsim::UsageError naming --sumo-timeout-s unless 0 < timeout_s <= 1 day
+// (NaN included): a zero or negative wait would fail every run, an endless one is the
+// hang this option exists to end.
+void check_sumo_timeout(double timeout_s);
 
 }  // namespace coopsim::sim_bridge

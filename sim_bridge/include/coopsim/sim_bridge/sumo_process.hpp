@@ -67,8 +67,16 @@ class SumoProcess {
   // The last `lines` lines of SUMO's log, joined with " | ".
   std::string log_tail(int lines = 5) const;
 
+  // The kernel's word for the child's state now: "running", "sleeping", "stopped"
+  // (SIGSTOP, or a debugger), "in disk wait", "exited"; for messages.
+  std::string state_word();
+
   // Kill (SIGTERM, grace, SIGKILL) and reap; safe to call twice.
   void stop(double grace_s = 2.0);
+  // SIGKILL and reap, for a SUMO that stopped answering: SUMO's SIGTERM handler only
+  // sets a flag its TraCI loop never reads while it waits (measured, SUMO 1.15), and a
+  // stopped process cannot act on SIGTERM at all, so a grace would only be waited out.
+  void kill_now();
 
  private:
   void reap(int status);

@@ -4,7 +4,15 @@
 // One instance owns one connection. Every call sends one message and reads one
 // reply message; replies are parsed in place (see traci_reply.hpp), so views
 // returned by a call are valid until the next call. Every failure is a TraciError
-// (fatal for the run): SUMO's error status, broken framing, or the connection lost.
+// (fatal for the run): SUMO's error status, broken framing, the connection lost, or
+// SUMO not answering within reply_timeout_s.
+//
+// No wait is unbounded (traci_socket.hpp): connecting, each send and each reply have a
+// deadline, and a set `stop` flag (SIGINT/SIGTERM) ends any wait within stop_grace_s
+// plus a poll slice, throwing SumoWaitInterrupted. After a timeout or an interruption
+// the connection is dropped without the close command (a half-read reply leaves the
+// stream unusable), so close() and the destructor never wait on such a SUMO again.
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -19,6 +27,12 @@ namespace coopsim::sim_bridge {
 struct TraciConnectOptions {
   double timeout_s = 30.0;         // give up connecting after this long
   double retry_interval_s = 0.05;  // SUMO opens its port a moment after it starts
+  double reply_timeout_s = 30.0;   // each command: sending it and SUMO's whole reply
+  // Set (by a signal handler) to give up any wait; null: only the deadlines.
+  const std::atomic<bool>* stop = nullptr;
+  // After `stop`, a reply already under way may still come: a healthy SUMO answers a step in
+  // milliseconds, and what is left of the 2 s a stop may take goes to writing the summary.
+  double stop_grace_s = 0.25;
   // > 0: setOrder(order) as the first command, as SUMO wants in multi-client runs
   // (--num-clients > 1: clients are served in ascending order each step).
   int order = 0;
@@ -28,7 +42,8 @@ class TraciClient {
  public:
   // Connects with retry and TCP_NODELAY, sends setOrder when asked, then checks the API version (a
   // different version is refused with a TraciError naming both). `while_waiting` runs between
-  // attempts and may throw (the launcher checks that SUMO is still alive there).
+  // attempts and may throw (the launcher checks that SUMO is still alive there). A set stop
+  // flag throws SumoWaitInterrupted.
   TraciClient(const std::string& host, int port, const TraciConnectOptions& options = {},
               const std::function<void()>& while_waiting = {});
   ~TraciClient();
@@ -64,17 +79,24 @@ class TraciClient {
   // without waiting for a reply when the connection is already lost.
   void close();
   bool is_open() const { return fd_ >= 0; }
+  const std::string& address() const { return address_; }  // "host:port"
 
   // Wall time spent inside TraCI calls (send + wait + parse), for the summary.
   double traci_time_s() const { return traci_time_s_; }
 
  private:
-  // Sends writer_'s message and reads the reply message into reply_.
-  traci::TraciReader exchange(const char* command);
-  void send_all(const std::uint8_t* data, std::size_t size, const char* command);
-  void recv_all(std::uint8_t* data, std::size_t size, const char* command);
+  // Sends writer_'s message (its first command `id`, named `command`) and reads the
+  // reply message into reply_, within the reply timeout.
+  traci::TraciReader exchange(const char* command, std::uint8_t id);
+  void connect(const std::string& host, int port, const TraciConnectOptions& options,
+               const std::function<void()>& while_waiting);
+  // The connection is unusable (timed out, interrupted): close it without the close command.
+  void drop();
 
   int fd_ = -1;
+  std::string address_;
+  double reply_timeout_s_ = 30.0, stop_grace_s_ = 0.25;
+  const std::atomic<bool>* stop_ = nullptr;
   traci::TraciWriter writer_;
   std::vector<std::uint8_t> reply_;
   traci::SubscriptionResults results_;
