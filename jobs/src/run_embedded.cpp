@@ -39,6 +39,7 @@
 #include "coopsim/server/ground_truth.hpp"
 #include "coopsim/sim_bridge/scenario_manifest.hpp"
 #include "coopsim/sim_bridge/sim_bridge.hpp"
+#include "coopsim/sim_bridge/traci_error.hpp"
 #include "run_bev_frame.hpp"
 #include "run_live.hpp"
 #include "run_scoring.hpp"
@@ -90,9 +91,10 @@ class EmbeddedRun {
   // Members open in declaration order; two initializers run a step first with the comma
   // operator: the output folder exists before DDS opens, and a distributed bridge waits
   // for its agent processes before SUMO starts.
-  EmbeddedRun(const RunConfig& cfg, const RunSetup& setup)
+  EmbeddedRun(const RunConfig& cfg, const RunSetup& setup, const std::atomic<bool>* stop)
       : cfg_(cfg),
         setup_(setup),
+        stop_(stop),
         out_(cfg.out_dir),
         steps_(cfg.steps.value_or(setup.manifest.duration_steps)),
         participant_((create_output_dir(cfg.out_dir), participant_config(cfg))),
@@ -148,6 +150,7 @@ class EmbeddedRun {
     o.cav_count = cfg_.cavs;
     o.cav_rate = cfg_.cav_rate;
     o.set_connection(cfg_.sumo);
+    o.stop = stop_;  // a stop signal also ends a wait on a SUMO that does not answer
     o.closed_loop = !cfg_.open_loop;
     o.log_path = (out_ / "sumo.log").string();
     return o;
@@ -321,6 +324,7 @@ class EmbeddedRun {
 
   const RunConfig& cfg_;
   const RunSetup& setup_;
+  const std::atomic<bool>* stop_;
   const fs::path out_;
   const int steps_;
   comm::Participant participant_;
@@ -400,11 +404,13 @@ json run_embedded(const RunConfig& config, const std::atomic<bool>* stop) {
   RunConfig cfg = config;
   if (cfg.domain_tag.empty() && !cfg.external_agents) cfg.domain_tag = unique_run_tag();
   const RunSetup setup = make_run_setup(cfg);
-  EmbeddedRun run(cfg, setup);
+  EmbeddedRun run(cfg, setup, stop);
   std::string error;
   int done = 0;
   try {
     while (done < run.steps() && !(stop && stop->load()) && run.step()) ++done;
+  } catch (const sim_bridge::SumoWaitInterrupted&) {
+    // A stop signal while SUMO had not answered: the run ends interrupted, not failed.
   } catch (const Error& e) {
     error = e.what();  // kept in the summary; everything written so far stays
   }
