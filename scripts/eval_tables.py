@@ -3,6 +3,10 @@
 and weights/README.md's results tables are this script's output, never typed in).
 
 Usage: scripts/eval_tables.py [weights/eval.json] [weights/eval_ratio_sweep.json]
+       scripts/eval_tables.py --selection weights/val_selection.json
+         (model selection on the validation seed: keys before_<method> / after_<method>)
+       scripts/eval_tables.py --robustness weights/robustness.json
+         (AP@0.7 under partner pose noise and latency: scripts/robustness_sweep.sh's rows)
 """
 import json
 import sys
@@ -58,7 +62,44 @@ def sweep_table(sw, main=None):
               f"{ci(r, 'ap70')} | {bucket(r, '1+', 'ap70')} |")
 
 
+def selection_table(val):
+    print("\n| method | AP@0.5 before | AP@0.7 before | AP@0.5 after | AP@0.7 after "
+          "| AP@0.7 after, with a partner | IoU road after | frames |")
+    print("|---|---|---|---|---|---|---|---|")
+    for m in METHODS + sorted(k[len("after_"):] for k in val
+                              if k.startswith("after_") and k[len("after_"):] not in METHODS):
+        b, a = val.get("before_" + m), val.get("after_" + m)
+        if not a:
+            continue
+        print(f"| {m} | {ci(b, 'ap50') if b else '-'} | {ci(b, 'ap70') if b else '-'} "
+              f"| {ci(a, 'ap50')} | {ci(a, 'ap70')} | {bucket(a, '1+', 'ap70')} "
+              f"| {a['iou_road']:.3f} | {a['frames']} |")
+
+
+def robustness_tables(rows):
+    noise = sorted({k.split("_noise")[1] for k in rows if "_noise" in k}, key=float)
+    latency = sorted({k.split("_latency")[1] for k in rows if "_latency" in k}, key=int)
+    for title, keys, label in (
+            ("Gaussian noise on the partners' x, y (sigma, m) and heading (sigma, deg)", [
+                f"_noise{n}" for n in noise], [f"{n} m / {n} deg" for n in noise]),
+            ("Latency of the partners' data (steps of 100 ms)", [f"_latency{k}" for k in latency],
+             [f"{int(k) * 100} ms" for k in latency])):
+        print(f"\n{title}, AP@0.7 [95% interval]\n")
+        print("| method | " + " | ".join(label) + " |")
+        print("|---" * (1 + len(label)) + "|")
+        for m in METHODS:
+            if any(m + k in rows for k in keys):
+                print(f"| {m} | " + " | ".join(ci(rows[m + k], "ap70") if m + k in rows else "-"
+                                               for k in keys) + " |")
+
+
 if __name__ == "__main__":
+    if len(sys.argv) > 2 and sys.argv[1] == "--robustness":
+        robustness_tables(json.load(open(sys.argv[2])))
+        sys.exit(0)
+    if len(sys.argv) > 2 and sys.argv[1] == "--selection":
+        selection_table(json.load(open(sys.argv[2])))
+        sys.exit(0)
     ev = json.load(open(sys.argv[1] if len(sys.argv) > 1 else "weights/eval.json"))
     main_table(ev, "", "Held-out SUMO seeds 101-103 of the four trained scenarios")
     main_table(ev, "@osm_town", "osm_town (never trained on), seeds 101-103")

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# The shipped weights' training protocol (weights/README.md), on the datasets of
+# A from-scratch training of every method with this tree's trainer (weights/README.md, "The
+# retraining that did not beat them"; the shipped weights are scripts/finetune_protocol.sh), on the datasets of
 # scripts/make_protocol_data.sh DIR. Two stages, the same budget for every method:
 #   stage 1  none from scratch, 3000 training samples x 1 epoch
 #   stage 2  every method (none included) from stage-1 none.pt (--init-from: encoder
