@@ -4,11 +4,19 @@
 #include <nlohmann/json.hpp>
 
 #include "coopsim/common/error.hpp"
+#include "coopsim/common/method_names.hpp"
 
 namespace coopsim::core_model {
 
 namespace {
-const char* const kMethodNames[] = {"none", "early", "late", "fcooper", "core", "core_norecon"};
+static_assert(kModelMethodNames.size() == static_cast<std::size_t>(Method::kCoreNoRecon) + 1,
+              "common/method_names.hpp lists one name per core_model::Method");
+
+std::string known_model_methods() {
+  std::string s;
+  for (const std::string_view m : kModelMethodNames) s += (s.empty() ? "" : ", ") + std::string(m);
+  return s;
+}
 
 void need(bool ok, const std::string& where, const std::string& what) {
   if (!ok) throw Error(where, what);
@@ -25,19 +33,18 @@ void load_grid(YamlReader r, BevGrid& g) {
 }  // namespace
 
 Method method_from_name(const std::string& name) {
-  for (int i = 0; i < 6; ++i)
-    if (name == kMethodNames[i]) return static_cast<Method>(i);
-  throw Error("method '" + name + "'",
-              "unknown fusion method (none, early, late, fcooper, core, core_norecon)");
+  for (std::size_t i = 0; i < kModelMethodNames.size(); ++i)
+    if (name == kModelMethodNames[i]) return static_cast<Method>(i);
+  throw Error("method '" + name + "'", "unknown fusion method (" + known_model_methods() + ")");
 }
 
 const std::vector<std::string>& method_names() {
-  static const std::vector<std::string> names(std::begin(kMethodNames), std::end(kMethodNames));
+  static const std::vector<std::string> names(kModelMethodNames.begin(), kModelMethodNames.end());
   return names;
 }
 
 std::string method_name(Method m) {
-  return kMethodNames[static_cast<int>(m)];
+  return std::string(kModelMethodNames.at(static_cast<std::size_t>(m)));
 }
 
 void CoreConfig::set_spatial_ratio(double ratio) {

@@ -3,12 +3,12 @@
 #include <algorithm>
 #include <array>
 
+#include "coopsim/common/method_names.hpp"
+
 namespace coopsim::server {
 
 namespace {
 
-constexpr std::array<const char*, 8> kMethods = {"none", "early",        "late", "fcooper",
-                                                 "core", "core_norecon", "gt",   "gt-perturbed"};
 constexpr std::array<const char*, 3> kFinishStatuses = {"done", "failed", "interrupted"};
 
 // "" when `text` has min..max characters, all alphanumeric or in `extra`.
@@ -28,12 +28,14 @@ std::string charset_problem(const std::string& text, std::size_t min, std::size_
 }  // namespace
 
 bool is_known_method(const std::string& name) {
-  return std::find(kMethods.begin(), kMethods.end(), name) != kMethods.end();
+  return is_method_name(name);
 }
 
 std::string known_methods_list() {
   std::string out;
-  for (const char* m : kMethods) out += (out.empty() ? "" : ", ") + std::string(m);
+  for (const std::string_view m : kModelMethodNames)
+    out += (out.empty() ? "" : ", ") + std::string(m);
+  for (const std::string_view m : kGtMethodNames) out += ", " + std::string(m);
   return out;
 }
 

@@ -6,8 +6,8 @@
 
 namespace coopsim::server {
 
-// The method names a run may carry: the model methods (core_model's kMethodNames,
-// which this library must not link) and the eval-only ground-truth methods.
+// The method names a run may carry: both tables of common/method_names.hpp (the model
+// methods, which core_model maps onto its enum, and the eval-only ground-truth ones).
 bool is_known_method(const std::string& name);
 std::string known_methods_list();  // "none, early, ..." for error messages
 

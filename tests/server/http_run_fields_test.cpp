@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "coopsim/common/method_names.hpp"
 #include "coopsim/server/http_server.hpp"
 #include "coopsim/server/run_store.hpp"
 #include "coopsim/test_support/temp_dir.hpp"
@@ -54,8 +55,11 @@ TEST_F(HttpRunFields, RejectsUnknownMethodsAndMarkupInNames) {
     EXPECT_EQ(body.find("<img"), std::string::npos) << "the error echoes markup: " << body;
   }
   EXPECT_TRUE(RunStore(runs_.db_path()).runs().empty());
-  for (const char* method :
-       {"none", "early", "late", "fcooper", "core", "core_norecon", "gt", "gt-perturbed"}) {
+  // Every name of the one table (common/method_names.hpp) and nothing else.
+  std::vector<std::string> methods(kModelMethodNames.begin(), kModelMethodNames.end());
+  methods.insert(methods.end(), kGtMethodNames.begin(), kGtMethodNames.end());
+  ASSERT_EQ(methods.size(), 8u);
+  for (const std::string& method : methods) {
     const auto [status, body] = post("/api/runs", {{"scenario", "scenarios/town_05.v2"},
                                                    {"method", method},
                                                    {"git_commit", "1e33eb7-dirty"}});
