@@ -111,3 +111,12 @@ TEST(ConnectivityConfig, CommandLineOverrides) {
     EXPECT_NE(std::string(e.what()).find("--loss: loss"), std::string::npos) << e.what();
   }
 }
+
+TEST(ConnectivityConfig, NanInTheManifestNamesTheManifestKeyNotTheCommandLine) {
+  // Before: a NaN range passed the loader's limits and was reported later by the
+  // command-line override check as "command line: range_m: must be in [0, 10000]".
+  EXPECT_EQ(error_of("range_m: .nan\n"),
+            "scenario.yaml: range_m: value '.nan' is not a finite number");
+  EXPECT_EQ(error_of("loss: {model: bernoulli, p: .nan}\n"),
+            "scenario.yaml: loss.p: value '.nan' is not a finite number");
+}

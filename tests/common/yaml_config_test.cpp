@@ -32,3 +32,30 @@ TEST(YamlReader, UnknownKeyAndBadTypeAreErrors) {
   EXPECT_THROW(YamlReader::load_file("/nonexistent.yaml"), Error);
   EXPECT_THROW(YamlReader::load_string("a: [1,\n", "t.yaml"), Error);
 }
+
+TEST(YamlReader, NanAndInfAreErrorsNamingFileAndKey) {
+  auto message_of = [](const std::string& text, bool limited) {
+    auto r = YamlReader::load_string(text, "scenario.yaml");
+    auto c = r.child("connectivity");
+    double v = 70.0;
+    try {
+      limited ? c.get("range_m", v, 0.0, 500.0) : c.get("range_m", v);
+    } catch (const Error& e) {
+      EXPECT_EQ(v, 70.0) << "the default stays";
+      return std::string(e.what());
+    }
+    return std::string("no error, got ") + std::to_string(v);
+  };
+  for (const char* bad : {".nan", ".NaN", ".inf", "-.inf"}) {
+    for (const bool limited : {true, false}) {
+      const std::string msg =
+          message_of(std::string("connectivity: {range_m: ") + bad + "}", limited);
+      EXPECT_EQ(msg, std::string("scenario.yaml: connectivity.range_m: value '") + bad +
+                         "' is not a finite number")
+          << bad << (limited ? " (limited)" : "");
+    }
+  }
+  float f = 1.0f;
+  auto r = YamlReader::load_string("f: .nan\n", "t.yaml");
+  EXPECT_THROW(r.get("f", f), Error);
+}

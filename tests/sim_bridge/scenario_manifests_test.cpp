@@ -4,12 +4,15 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
 
 #include "coopsim/common/bev_box.hpp"
+#include "coopsim/common/error.hpp"
 #include "coopsim/common/partners.hpp"
 #include "coopsim/sim_bridge/scenario_gen.hpp"
 #include "coopsim/sim_bridge/scenario_manifest.hpp"
 #include "coopsim/sim_bridge/static_world.hpp"
+#include "coopsim/test_support/temp_dir.hpp"
 
 namespace fs = std::filesystem;
 using namespace coopsim;
@@ -158,4 +161,26 @@ TEST(ScenarioManifests, RoadOutlinesAreSimplePolygons) {
     }
     EXPECT_EQ(bad, 0) << name;
   }
+}
+
+TEST(ScenarioManifests, NonFiniteNumbersNameTheManifestAndTheKey) {
+  const test_support::TempDir dir;
+  const std::string sumocfg = kScenarios + "urban_grid/urban_grid.sumocfg";
+  auto error_of = [&](const std::string& line) {
+    const std::string path = dir / "scenario.yaml";
+    std::ofstream(path) << "sumocfg: " << sumocfg << "\n" << line << "\n";
+    try {
+      load_scenario(path);
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string("loaded");
+  };
+  const std::string manifest = dir / "scenario.yaml";
+  EXPECT_EQ(error_of("step_length_s: .nan"),
+            manifest + ": step_length_s: value '.nan' is not a finite number");
+  EXPECT_EQ(error_of("cavs: {mode: rate, rate: .nan}"),
+            manifest + ": cavs.rate: value '.nan' is not a finite number");
+  EXPECT_EQ(error_of("step_length_s: .inf"),
+            manifest + ": step_length_s: value '.inf' is not a finite number");
 }

@@ -8,9 +8,11 @@
 // silently ignored setting.
 #include <yaml-cpp/yaml.h>
 
+#include <cmath>
 #include <set>
 #include <sstream>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "coopsim/common/error.hpp"
@@ -34,16 +36,24 @@ class YamlReader {
     return prefix_.empty() ? key : prefix_ + "." + key;
   }
 
-  // Optional scalar: `out` keeps its default when the key is absent.
+  // Optional scalar: `out` keeps its default when the key is absent. A floating-point
+  // value must be finite: YAML's .nan / .inf are errors, here, naming file and key
+  // (a NaN passes every later `<` / `>` check and would be blamed on whoever checks).
   template <class T>
   void get(const std::string& key, T& out) {
     if (!has(key)) return;
     seen_.insert(key);
+    T value = out;
     try {
-      out = node_[key].as<T>();
+      value = node_[key].as<T>();
     } catch (const YAML::Exception&) {
       fail(key, "cannot read value '" + scalar_text(key) + "'");
     }
+    if constexpr (std::is_floating_point_v<T>) {
+      if (!std::isfinite(value))
+        fail(key, "value '" + scalar_text(key) + "' is not a finite number");
+    }
+    out = std::move(value);
   }
 
   // Optional numeric scalar with inclusive limits.
@@ -51,12 +61,12 @@ class YamlReader {
   void get(const std::string& key, T& out, T min_value, T max_value) {
     T value = out;
     get(key, value);
-    if (value < min_value || value > max_value) {
+    if (!(value >= min_value && value <= max_value)) {
       std::ostringstream msg;
       msg << "value " << value << " outside [" << min_value << ", " << max_value << "]";
       fail(key, msg.str());
     }
-    out = value;
+    out = std::move(value);
   }
 
   // Required scalar.
