@@ -12,6 +12,7 @@
 #include "coopsim/server/eval_gt_methods.hpp"
 #include "coopsim/server/eval_robustness_plot.hpp"
 #include "coopsim/server/eval_runner.hpp"
+#include "coopsim/server/eval_sweep_plot.hpp"
 #include "eval_append.hpp"
 #include "model_options.hpp"
 
@@ -32,6 +33,7 @@ struct EvalOptions {
   double ap_score_floor = 0.01;
   bool keep_own_boxes = false;
   std::string plot_robustness;
+  std::string plot_sweep;
 };
 
 // "AP@0.7 0.493 [0.451, 0.532]": the point estimate with its bootstrap interval.
@@ -95,6 +97,9 @@ void add_eval_command(CLI::App& app) {
   sub->add_option("--plot-robustness", opts->plot_robustness,
                   "Instead of scoring: plot AP@0.7 vs pose noise and vs latency per method from "
                   "a sweep's --append-to file (scripts/robustness_sweep.sh) into --out");
+  sub->add_option("--plot-sweep", opts->plot_sweep,
+                  "Instead of scoring: plot AP against KB per message from a message sweep's "
+                  "--append-to file (scripts/protocol_eval.sh) into --out/ap_vs_kb.png");
   sub->add_option("--weights", opts->weights, "Model weights (model methods only)");
   add_model_options(*sub, opts->model, false);
   sub->add_option(
@@ -180,6 +185,10 @@ void add_eval_command(CLI::App& app) {
       ->check(CLI::Range(0, 1000));
   sub->callback([opts, sub] {
     EvalOptions& o = *opts;
+    if (!o.plot_sweep.empty()) {
+      std::printf("-> %s\n", server::write_sweep_plot(o.plot_sweep, o.config.out_dir).c_str());
+      return;
+    }
     if (!o.plot_robustness.empty()) {
       for (const auto& png : server::write_robustness_plots(o.plot_robustness, o.config.out_dir))
         std::printf("-> %s\n", png.c_str());

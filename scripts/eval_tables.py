@@ -49,8 +49,10 @@ def sweep_table(sw, main=None):
         for prefix, quant in (("core_ratio_", "int8"), ("core_fp16_ratio_", "fp16")):
             if k.startswith(prefix):
                 rows.append((float(k[len(prefix):]), quant, v))
-    if main and main.get("core"):
-        rows.append((main["core"]["settings"]["ratio"], "int8 (default)", main["core"]))
+    if main and main.get("core"):  # the default row, unless the sweep holds it already
+        default = main["core"]["settings"]["ratio"]
+        rows = [r for r in rows if not (abs(r[0] - default) < 1e-6 and r[1] == "int8")]
+        rows.append((default, "int8 (default)", main["core"]))
     if not rows:
         return
     rows.sort(key=lambda r: (-r[2].get("kb_per_message", 0)))

@@ -36,8 +36,13 @@ for m in $methods; do
   eval_one "$m" "$m@osm_town" "$runs/${m}_osm_town" "${unseen[@]}"
 done
 if [ -z "${NO_SWEEP:-}" ]; then
-  for r in 1.0 0.8 0.6 0.4 0.2 0.1 0.05 0.02; do
-    "$coopsim" eval "${trained[@]}" "${E[@]}" --method core --weights "$weights/core.pt" --ratio "$r" \
-      --out "$runs/sweep_$r" --append-to "$weights/eval_ratio_sweep.json" --append-key "core_ratio_$r"
-  done
+  sweep() {  # key out extra-options...
+    local key=$1 out=$2
+    shift 2
+    "$coopsim" eval "${trained[@]}" "${E[@]}" --method core --weights "$weights/core.pt" "$@" \
+      --out "$runs/$out" --append-to "$weights/eval_ratio_sweep.json" --append-key "$key"
+  }
+  sweep core_fp16_ratio_1.0 sweep_fp16_1.0 --ratio 1.0 --config core_model/configs/fp16_message.yaml
+  for r in 1.0 0.81 0.5 0.3 0.15; do sweep "core_ratio_$r" "sweep_$r" --ratio "$r"; done
+  "$coopsim" eval --plot-sweep "$weights/eval_ratio_sweep.json" --out "$runs"  # ap_vs_kb.png
 fi

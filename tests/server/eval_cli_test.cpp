@@ -209,3 +209,30 @@ TEST_F(EvalCli, RobustnessRowsArePlotted) {
   EXPECT_GT(fs::file_size(root_ / "plots" / "robustness_noise.png"), 1000u);
   EXPECT_GT(fs::file_size(root_ / "plots" / "robustness_latency.png"), 1000u);
 }
+
+// A message sweep's rows become one AP-vs-KB picture; a row without its numbers is an
+// error naming the file.
+TEST_F(EvalCli, SweepRowsArePlottedAgainstBytes) {
+  const fs::path rows = root_ / "msg_sweep.json";
+  {
+    std::ofstream out(rows);
+    out << R"({"core_ratio_1.0": {"kb_per_message": 34.1, "ap50": 0.69, "ap70": 0.47},
+               "core_ratio_0.3": {"kb_per_message": 11.8, "ap50": 0.61, "ap70": 0.42},
+               "core_fp16_ratio_1.0": {"kb_per_message": 66.0, "ap50": 0.69, "ap70": 0.47,
+                                       "settings": {"wire_values": "fp16"}}})";
+  }
+  const std::string bin = std::string(COOPSIM_BINARY_DIR) + "/bin/coopsim eval --plot-sweep ";
+  const std::string out = " --out " + (root_ / "sweep_plot").string() + " > " +
+                          (root_ / "sweep_plot.log").string() + " 2>&1";
+  ASSERT_EQ(std::system((bin + rows.string() + out).c_str()), 0);
+  EXPECT_GT(fs::file_size(root_ / "sweep_plot" / "ap_vs_kb.png"), 1000u);
+
+  const fs::path bad = root_ / "bad_sweep.json";
+  std::ofstream(bad) << R"({"core_ratio_1.0": {"ap70": 0.47}})";
+  const int rc = std::system((bin + bad.string() + out).c_str());
+  EXPECT_EQ(WEXITSTATUS(rc), 1);
+  std::ifstream log_in(root_ / "sweep_plot.log");
+  const std::string text((std::istreambuf_iterator<char>(log_in)), {});
+  EXPECT_NE(text.find(bad.string()), std::string::npos) << text;
+  EXPECT_NE(text.find("lacks kb_per_message"), std::string::npos) << text;
+}
