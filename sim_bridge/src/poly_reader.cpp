@@ -78,28 +78,31 @@ PolyData parse_doc(const XmlFile& f, const PolyConfig& cfg) {
       continue;
     }
     const Where w(f, n);
+    const std::string id = n.attribute("id").value();
+    auto skip = [&](const std::string& why) {
+      out.warnings.push_back(w.str() + ": " + why);
+      out.skipped_buildings.push_back(id.empty() ? w.str() : id);
+    };
     const std::string geo = n.attribute("geo").value();
     if (geo == "1" || geo == "true") {
-      out.warnings.push_back(
-          w.str() + ": geo (lon/lat) shape skipped; convert it with polyconvert --net-file");
+      skip("geo (lon/lat) shape skipped; convert it with polyconvert --net-file");
       continue;
     }
     if (!n.attribute("shape")) throw Error(w.str(), "poly without shape");
     Building b;
-    b.id = n.attribute("id").value();
+    b.id = id;
     b.type = type;
     b.outline = clean_outline(detail::parse_shape(n.attribute("shape").value(), w));
     if (b.outline.size() < 3) {
-      out.warnings.push_back(w.str() +
-                             ": building outline has fewer than 3 distinct points, skipped");
+      skip("building outline has fewer than 3 distinct points, skipped");
       continue;
     }
     if (polygon_self_intersects(b.outline)) {
-      out.warnings.push_back(w.str() + ": building outline intersects itself, skipped");
+      skip("building outline intersects itself, skipped");
       continue;
     }
     if (std::fabs(polygon_area(b.outline)) < 1e-6) {
-      out.warnings.push_back(w.str() + ": building outline has zero area, skipped");
+      skip("building outline has zero area, skipped");
       continue;
     }
     b.height_m = height_of(w, n, type, cfg);

@@ -2,6 +2,8 @@
 // polygon files, one spatial index per item kind.
 #include "coopsim/sim_bridge/static_world.hpp"
 
+#include <spdlog/spdlog.h>
+
 #include <filesystem>
 
 #include "coopsim/common/error.hpp"
@@ -65,6 +67,25 @@ void StaticWorldConfig::validate() const {
   }
 }
 
+namespace {
+
+// One line for every consumer of the world (run, gen-data, lidar, world render): the
+// lidar and the masks lack these buildings. `coopsim world render` also lists each.
+void log_skipped_buildings(const std::vector<std::string>& ids) {
+  if (ids.empty()) return;
+  constexpr std::size_t kShown = 5;
+  std::string shown;
+  for (std::size_t i = 0; i < ids.size() && i < kShown; ++i) shown += (i ? ", " : "") + ids[i];
+  if (ids.size() > kShown) shown += ", ...";
+  spdlog::warn(
+      "static world: {} building polygon(s) skipped (fewer than 3 distinct points, "
+      "self-intersecting, zero area or geo coordinates), not in the lidar scene or the "
+      "masks: {}",
+      ids.size(), shown);
+}
+
+}  // namespace
+
 StaticWorld build_static_world(RoadNet net, PolyData polys, const StaticWorldConfig& config) {
   config.validate();
   StaticWorld w;
@@ -73,6 +94,8 @@ StaticWorld build_static_world(RoadNet net, PolyData polys, const StaticWorldCon
   w.buildings = std::move(polys.buildings);
   w.ignored_polygons = polys.ignored_polygons;
   w.warnings = std::move(polys.warnings);
+  w.skipped_buildings = std::move(polys.skipped_buildings);
+  log_skipped_buildings(w.skipped_buildings);
   w.road_index = SpatialIndex(config.index_cell_m);
   w.marking_index = SpatialIndex(config.index_cell_m);
   w.building_index = SpatialIndex(config.index_cell_m);
@@ -159,6 +182,8 @@ StaticWorld load_static_world(const std::string& net_path,
     all.buildings.insert(all.buildings.end(), d.buildings.begin(), d.buildings.end());
     all.ignored_polygons += d.ignored_polygons;
     all.warnings.insert(all.warnings.end(), d.warnings.begin(), d.warnings.end());
+    all.skipped_buildings.insert(all.skipped_buildings.end(), d.skipped_buildings.begin(),
+                                 d.skipped_buildings.end());
   }
   return build_static_world(std::move(net), std::move(all), config);
 }

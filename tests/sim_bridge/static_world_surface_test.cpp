@@ -1,6 +1,8 @@
 // Road surface, markings and the spatial index on the hand-made tiny net, where every
 // boundary is known: road y in [-6.4, 3.2] for x in [0, 100], J1's box to x = 104.
 #include <gtest/gtest.h>
+#include <spdlog/sinks/ostream_sink.h>
+#include <spdlog/spdlog.h>
 
 #include <cmath>
 #include <fstream>
@@ -9,6 +11,7 @@
 #include "coopsim/common/bev_box.hpp"
 #include "coopsim/common/error.hpp"
 #include "coopsim/sim_bridge/static_world.hpp"
+#include "coopsim/test_support/temp_dir.hpp"
 
 using namespace coopsim;
 using namespace coopsim::sim_bridge;
@@ -191,4 +194,36 @@ TEST(StaticWorldSurface, TightTurnsBecomeSimplePieces) {
   for (const Vec2 p : {Vec2{3.0, 0.5}, Vec2{0.5, -1.7}, Vec2{-1.7, 0.5}, Vec2{1.0, 1.7}}) {
     EXPECT_FALSE(covered(p)) << p.x << "," << p.y;
   }
+}
+
+TEST(StaticWorldSurface, SkippedBuildingsAreCountedAndLoggedOnce) {
+  // Before: run, gen-data and lidar dropped these without a word (only `coopsim world
+  // render` printed the reader's warnings).
+  const test_support::TempDir dir;
+  std::ofstream(dir / "bad.poly.xml")
+      << "<additional>\n"
+      << "<poly id=\"bow_a\" type=\"building\" shape=\"0,20 10,30 10,20 0,30\"/>\n"
+      << "<poly id=\"two_pts\" type=\"building\" shape=\"40,20 50,20\"/>\n"
+      << "<poly id=\"ok\" type=\"building\" shape=\"60,20 70,20 70,30 60,30\"/>\n";
+  for (int i = 0; i < 5; ++i)
+    std::ofstream(dir / "bad.poly.xml", std::ios::app)
+        << "<poly id=\"bow_" << i << "\" type=\"building\" shape=\"" << 80 + 20 * i << ",20 "
+        << 90 + 20 * i << ",30 " << 90 + 20 * i << ",20 " << 80 + 20 * i << ",30\"/>\n";
+  std::ofstream(dir / "bad.poly.xml", std::ios::app) << "</additional>\n";
+
+  std::ostringstream log;
+  const auto previous = spdlog::default_logger();
+  spdlog::set_default_logger(std::make_shared<spdlog::logger>(
+      "test", std::make_shared<spdlog::sinks::ostream_sink_st>(log)));
+  const StaticWorld w = load_static_world(kData + "tiny.net.xml", {dir / "bad.poly.xml"});
+  spdlog::set_default_logger(previous);
+
+  EXPECT_EQ(w.buildings.size(), 1u);
+  EXPECT_EQ(w.skipped_buildings, (std::vector<std::string>{"bow_a", "two_pts", "bow_0", "bow_1",
+                                                           "bow_2", "bow_3", "bow_4"}));
+  const std::string text = log.str();
+  EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 1) << text;
+  EXPECT_NE(text.find("[warning] static world: 7 building polygon(s) skipped"), std::string::npos)
+      << text;
+  EXPECT_NE(text.find(": bow_a, two_pts, bow_0, bow_1, bow_2, ...\n"), std::string::npos) << text;
 }

@@ -23,8 +23,9 @@ struct PolyConfig {
 
 struct PolyData {
   std::vector<Building> buildings;
-  int ignored_polygons = 0;           // polygons that are not buildings
-  std::vector<std::string> warnings;  // "<file>:<line>: ..." per skipped building
+  int ignored_polygons = 0;                    // polygons that are not buildings
+  std::vector<std::string> warnings;           // "<file>:<line>: ..." per skipped building
+  std::vector<std::string> skipped_buildings;  // their ids ("<file>:<line>" if none), in order
 };
 
 // Reads every <poly> of a SUMO additional/poly file (plain or .gz). A building with

@@ -49,6 +49,7 @@ struct StaticWorld {
   std::vector<Building> buildings;
   int ignored_polygons = 0;
   std::vector<std::string> warnings;
+  std::vector<std::string> skipped_buildings;  // ids of the building polygons left out
   std::vector<SurfacePolygon> road;
   std::vector<LaneMarking> markings;
   StaticWorldConfig config;
@@ -68,7 +69,8 @@ struct StaticWorld {
   SpatialIndex road_index{20.0}, marking_index{20.0}, building_index{20.0};
 };
 
-// Derives surfaces and markings from a net and buildings and indexes them.
+// Derives surfaces and markings from a net and buildings and indexes them. Building
+// polygons the reader skipped are logged once (spdlog warning: count, first ids).
 StaticWorld build_static_world(RoadNet net, PolyData polys, const StaticWorldConfig& config = {});
 // Net plus any number of polygon files.
 StaticWorld load_static_world(const std::string& net_path,
