@@ -2,13 +2,13 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
 
 #include "coopsim/common/error.hpp"
 #include "coopsim/common/image.hpp"
 #include "coopsim/server/plot.hpp"
+#include "eval_rows_file.hpp"
 
 namespace coopsim::server {
 
@@ -58,15 +58,7 @@ LinePlot curves(const std::map<std::string, std::vector<Point>>& rows, bool late
 
 std::vector<std::string> write_robustness_plots(const std::string& sweep_json,
                                                 const std::string& out_dir) {
-  std::ifstream in(sweep_json);
-  if (!in) throw Error(sweep_json, "cannot open");
-  nlohmann::json all;
-  try {
-    all = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception& e) {
-    throw Error(sweep_json, std::string("not valid JSON: ") + e.what());
-  }
-  if (!all.is_object()) throw Error(sweep_json, "not a JSON object of eval rows");
+  const nlohmann::json all = read_eval_rows(sweep_json);
   std::map<std::string, std::vector<Point>> rows;  // by method
   for (const auto& [key, r] : all.items()) {
     if (!r.contains("method") || !r.contains("ap70") || !r.contains("perturbation"))

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <utility>
@@ -11,19 +10,12 @@
 #include "coopsim/common/error.hpp"
 #include "coopsim/common/image.hpp"
 #include "coopsim/server/plot.hpp"
+#include "eval_rows_file.hpp"
 
 namespace coopsim::server {
 
 std::string write_sweep_plot(const std::string& sweep_json, const std::string& out_dir) {
-  std::ifstream in(sweep_json);
-  if (!in) throw Error(sweep_json, "cannot open");
-  nlohmann::json all;
-  try {
-    all = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception& e) {
-    throw Error(sweep_json, std::string("not valid JSON: ") + e.what());
-  }
-  if (!all.is_object()) throw Error(sweep_json, "not a JSON object of eval rows");
+  const nlohmann::json all = read_eval_rows(sweep_json);
   // series name -> (KB, AP) points
   std::map<std::string, std::vector<std::pair<double, double>>> points;
   for (const auto& [key, r] : all.items()) {
