@@ -1,6 +1,7 @@
 #include "coopsim/agent/run_config.hpp"
 
 #include "coopsim/comm/connectivity_config.hpp"
+#include "coopsim/comm/participant.hpp"
 #include "coopsim/common/error.hpp"
 #include "coopsim/core_model/config.hpp"
 
@@ -26,6 +27,8 @@ void RunConfig::check() const {
       throw UsageError("--dds-peers", "invalid peer address '" + p + "'");
   if (dds_interface.find_first_of("<>\"&' ") != std::string::npos)
     throw UsageError("--dds-interface", "invalid interface name '" + dds_interface + "'");
+  if (const std::string why = comm::network_interface_problem(dds_interface); !why.empty())
+    throw UsageError("--dds-interface " + dds_interface, why);
   if (budget_policy && !comm::parse_budget_policy(*budget_policy))
     throw UsageError("--budget-policy", "must be " + comm::choices(comm::budget_policy_names()) +
                                             ", not '" + *budget_policy + "'");

@@ -1,5 +1,9 @@
 #include "coopsim/comm/participant.hpp"
 
+#include <ifaddrs.h>
+#include <net/if.h>
+
+#include <algorithm>
 #include <map>
 #include <mutex>
 #include <sstream>
@@ -68,6 +72,21 @@ void check_participant_config(const ParticipantConfig& c, const std::string& whe
   }
 }
 
+std::string network_interface_problem(const std::string& name) {
+  if (name.empty() || ::if_nametoindex(name.c_str()) != 0) return "";
+  std::vector<std::string> have;
+  ifaddrs* list = nullptr;
+  if (::getifaddrs(&list) == 0) {
+    for (const ifaddrs* a = list; a; a = a->ifa_next)
+      if (a->ifa_name && std::find(have.begin(), have.end(), a->ifa_name) == have.end())
+        have.emplace_back(a->ifa_name);
+    ::freeifaddrs(list);
+  }
+  std::string names;
+  for (const std::string& h : have) names += (names.empty() ? "" : ", ") + h;
+  return "no such network interface (have: " + (names.empty() ? "none found" : names) + ")";
+}
+
 std::string cyclone_config_xml(const ParticipantConfig& c) {
   std::ostringstream x;
   x << "<CycloneDDS><Domain id=\"any\"><General>";
@@ -104,6 +123,8 @@ std::string cyclone_config_xml(const ParticipantConfig& c) {
 Participant::Participant(const ParticipantConfig& config)
     : domain_id_(config.domain_id), ignore_own_samples_(config.ignore_own_samples) {
   check_participant_config(config, "comm participant");
+  if (const std::string why = network_interface_problem(config.interface_name); !why.empty())
+    throw Error("comm participant: interface " + config.interface_name, why);
   acquire_domain(config.domain_id, cyclone_config_xml(config));
   const dds_entity_t p = dds_create_participant(config.domain_id, nullptr, nullptr);
   if (p < 0) {

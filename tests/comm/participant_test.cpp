@@ -27,6 +27,24 @@ TEST(CommParticipant, BadConfigIsAnError) {
   EXPECT_THROW({ Participant p(other); }, coopsim::Error);
 }
 
+TEST(CommParticipant, UnknownInterfaceIsNamedWithTheHostsInterfaces) {
+  // Before: Cyclone logged "does not match an available interface" and the error was
+  // only "dds create_domain (domain 115): Error".
+  EXPECT_EQ(network_interface_problem(""), "");
+  EXPECT_EQ(network_interface_problem("lo"), "");
+  const std::string why = network_interface_problem("nosuchif0");
+  EXPECT_EQ(why.rfind("no such network interface (have: ", 0), 0u) << why;
+  EXPECT_NE(why.find("lo"), std::string::npos) << why;
+  ParticipantConfig c = domain(115);
+  c.interface_name = "nosuchif0";
+  try {
+    Participant p(c);
+    ADD_FAILURE() << "a participant on a missing interface";
+  } catch (const coopsim::Error& e) {
+    EXPECT_EQ(std::string(e.what()), "comm participant: interface nosuchif0: " + why);
+  }
+}
+
 TEST(CommParticipant, ConfigXmlDeclaresLoopbackMulticastAndPeers) {
   ParticipantConfig c;
   const std::string xml = cyclone_config_xml(c);

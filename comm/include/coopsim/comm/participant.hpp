@@ -46,6 +46,12 @@ std::string cyclone_config_xml(const ParticipantConfig& config);
 // Validates ranges; throws coopsim::Error naming `where` and the field.
 void check_participant_config(const ParticipantConfig& config, const std::string& where);
 
+// "" when `name` is empty (Cyclone's choice) or a network interface of this host, else
+// why not: "no such network interface (have: lo, eth0)". Participant checks it before
+// creating the domain (Cyclone itself only says "create_domain: Error"); the CLI checks
+// its --dds-interface with it too.
+std::string network_interface_problem(const std::string& name);
+
 class Participant {
  public:
   explicit Participant(const ParticipantConfig& config = {});
