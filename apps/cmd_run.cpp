@@ -7,6 +7,7 @@
 
 #include <cstdio>
 #include <memory>
+#include <string>
 
 #include "commands.hpp"
 #include "coopsim/jobs/run.hpp"
@@ -19,18 +20,28 @@ namespace coopsim::cli {
 
 namespace {
 
-void run_command(const agent::RunConfig& cfg) {
-  const StopSignals signals;
-  const nlohmann::json s = jobs::run_embedded(cfg, signals.flag());
+// "0.412", or "undefined (no CAV-step scored)" as summary.json says.
+std::string ap_text(const nlohmann::json& s, const char* key) {
+  if (!s.contains(key)) return "undefined";
+  const nlohmann::json& ap = s[key];
+  if (ap.value("defined", false)) {
+    char v[32];
+    std::snprintf(v, sizeof v, "%.3f", ap.value("value", 0.0));
+    return v;
+  }
+  return "undefined (" + ap.value("reason", std::string("no reason given")) + ")";
+}
+
+void print_summary(const nlohmann::json& s) {
   auto num = [&](const char* a, const char* b) {
     return s.contains(a) && s[a].contains(b) && s[a][b].is_number() ? s[a][b].get<double>() : 0.0;
   };
   std::printf(
-      "run summary: method %s, steps %d, sim %.1f s, rtf %.3f, AP@0.5 %.3f, AP@0.7 %.3f, "
+      "run summary: method %s, steps %d, sim %.1f s, rtf %.3f, AP@0.5 %s, AP@0.7 %s, "
       "IoU vehicle %.3f road %.3f lane %.3f, %.0f B/msg, partners used %.2f per CAV-step, links "
       "delivered %.2f, collisions %lld, hard brakes %lld%s\n",
       s["method"].get<std::string>().c_str(), s["steps"].get<int>(), s["sim_time_s"].get<double>(),
-      s["real_time_factor"].get<double>(), num("ap50", "value"), num("ap70", "value"),
+      s["real_time_factor"].get<double>(), ap_text(s, "ap50").c_str(), ap_text(s, "ap70").c_str(),
       s["seg_iou"]["vehicle"]["iou"].get<double>(), s["seg_iou"]["road"]["iou"].get<double>(),
       s["seg_iou"]["lane"]["iou"].get<double>(), num("messages", "bytes_per_message_mean"),
       num("messages", "partners_used_mean"), num("messages", "links_delivered_fraction"),
@@ -40,6 +51,18 @@ void run_command(const agent::RunConfig& cfg) {
   std::printf("dds: domain %u tag %s\n", s["dds"]["domain"].get<unsigned>(),
               s["dds"]["tag"].get<std::string>().c_str());
   std::fflush(stdout);
+}
+
+void run_command(const agent::RunConfig& cfg) {
+  const StopSignals signals;
+  nlohmann::json s;
+  try {
+    s = jobs::run_embedded(cfg, signals.flag());
+  } catch (const jobs::RunFailed& e) {
+    print_summary(e.summary());  // then the one-line error, exit 1
+    throw;
+  }
+  print_summary(s);
   signals.throw_if_interrupted(s["interrupted"].get<bool>());  // after the summary
 }
 

@@ -44,6 +44,7 @@
 #include "run_live.hpp"
 #include "run_scoring.hpp"
 #include "run_totals.hpp"
+#include "run_unscored.hpp"
 
 namespace coopsim::jobs {
 
@@ -113,6 +114,11 @@ class EmbeddedRun {
   }
 
   int steps() const { return steps_; }
+  // "" when a CAV-step was scored, else why none was (run_unscored.hpp).
+  std::string unscored_cause() const {
+    return unscored_run_cause(cfg_, setup_.manifest, host_.agents_created(),
+                              scorer_.cav_steps_scored(), done_);
+  }
 
   // One simulation step through every stage; false when SUMO ended the simulation.
   bool step() {
@@ -414,10 +420,18 @@ json run_embedded(const RunConfig& config, const std::atomic<bool>* stop) {
   } catch (const Error& e) {
     error = e.what();  // kept in the summary; everything written so far stays
   }
-  json summary = run.finish(error, stop && stop->load());
-  if (!error.empty()) throw Error(cfg.external_agents ? "coopsim bridge" : "coopsim run", error);
+  const bool interrupted = stop && stop->load();
+  // The bridge of a distributed run scores what its agent processes send; that no CAV
+  // appeared is the embedded run's to judge.
+  if (error.empty() && !interrupted && !cfg.external_agents) error = run.unscored_cause();
+  json summary = run.finish(error, interrupted);
+  if (!error.empty())
+    throw RunFailed(cfg.external_agents ? "coopsim bridge" : "coopsim run", error, summary);
   return summary;
 }
+
+RunFailed::RunFailed(std::string where, const std::string& what, const json& summary)
+    : Error(std::move(where), what), summary_(std::make_shared<const json>(summary)) {}
 
 json run_bridge(const RunConfig& config, const std::atomic<bool>* stop) {
   RunConfig c = config;

@@ -130,8 +130,14 @@ nlohmann::json RunScorer::summary() const {
     const server::SegIouResult r = seg_acc_.result(c);
     seg[seg_class_name(c)] = {{"defined", r.defined}, {"iou", r.iou}, {"frames", r.frames}};
   }
-  return {{"ap50", ap_json(det_.ap(0.5))},
-          {"ap70", ap_json(det_.ap(0.7))},
+  // With no CAV-step scored there is no ground truth either: say the first cause.
+  auto ap_of = [&](double iou) {
+    nlohmann::json j = ap_json(det_.ap(iou));
+    if (!j["defined"].get<bool>() && det_.frames() == 0) j["reason"] = "no CAV-step scored";
+    return j;
+  };
+  return {{"ap50", ap_of(0.5)},
+          {"ap70", ap_of(0.7)},
           {"frames_scored", det_.frames()},
           {"seg_iou", seg},
           {"safety",

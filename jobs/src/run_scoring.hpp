@@ -45,6 +45,7 @@ class RunScorer {
   void add_safety(const sim_bridge::WorldState& world, double step_s, double corridor_half_width_m);
 
   server::ApResult ap(double iou) const { return det_.ap(iou); }
+  std::size_t cav_steps_scored() const { return det_.frames(); }
   nlohmann::json summary() const;
 
  private:

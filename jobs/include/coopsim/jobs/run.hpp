@@ -5,14 +5,29 @@
 // Writes as it goes into config.out_dir: perception.jsonl, connectivity.jsonl and
 // timings.jsonl (one line per agent and step, flushed per step), bev_<step>_<cav>.png,
 // and summary.json at the end - also when `stop` becomes true (SIGINT) or a part fails
-// (the summary then carries "error" and the function rethrows).
+// (the summary then carries "error" and the function throws RunFailed). A run that
+// scored no CAV-step (no CAVs, or the manifest's CAV ids never appeared) fails too:
+// its AP is undefined, and the error names the cause.
 #include <atomic>
+#include <memory>
 
 #include <nlohmann/json_fwd.hpp>
 
 #include "coopsim/agent/run_config.hpp"
+#include "coopsim/common/error.hpp"
 
 namespace coopsim::jobs {
+
+// A run that failed once started: summary.json is written and carries "error"; the
+// exception carries that summary too (the CLI prints its summary line, then the error).
+class RunFailed : public Error {
+ public:
+  RunFailed(std::string where, const std::string& what, const nlohmann::json& summary);
+  const nlohmann::json& summary() const { return *summary_; }
+
+ private:
+  std::shared_ptr<const nlohmann::json> summary_;
+};
 
 // Returns the summary (also written to summary.json).
 nlohmann::json run_embedded(const agent::RunConfig& config,
