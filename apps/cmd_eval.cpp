@@ -8,6 +8,7 @@
 #include "commands.hpp"
 #include "coopsim/common/error.hpp"
 #include "coopsim/common/geometry.hpp"
+#include "coopsim/common/method_names.hpp"
 #include "coopsim/jobs/eval_model_method.hpp"
 #include "coopsim/server/eval_gt_methods.hpp"
 #include "coopsim/server/eval_robustness_plot.hpp"
@@ -67,8 +68,7 @@ std::unique_ptr<server::EvalMethod> make_method(const EvalOptions& o, const CLI:
   }
   if (!is_model_method(o.method))
     throw UsageError("eval --method",
-                     "unknown method '" + o.method +
-                         "' (gt, gt-perturbed, none, early, late, fcooper, core, core_norecon)");
+                     "unknown method '" + o.method + "' (" + method_name_list(true) + ")");
   if (perturb_given) throw UsageError("eval", "perturbation options need --method gt-perturbed");
   if (o.weights.empty())
     throw UsageError("eval --weights", "method " + o.method + " needs --weights FILE");
@@ -91,9 +91,7 @@ void add_eval_command(CLI::App& app) {
   auto* sub = app.add_subcommand("eval", torch_command_description("eval"));
   sub->add_option("--data", opts->config.data_dirs,
                   "Dataset folder (OPV2V layout); repeat to pool several (e.g. one per SUMO seed)");
-  sub->add_option(
-      "--method", opts->method,
-      "Method to score: gt, gt-perturbed, none, early, late, fcooper, core, core_norecon");
+  sub->add_option("--method", opts->method, "Method to score: " + method_name_list(true));
   sub->add_option("--plot-robustness", opts->plot_robustness,
                   "Instead of scoring: plot AP@0.7 vs pose noise and vs latency per method from "
                   "a sweep's --append-to file (scripts/robustness_sweep.sh) into --out");

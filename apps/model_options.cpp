@@ -1,6 +1,7 @@
 #include "model_options.hpp"
 
 #include "coopsim/common/error.hpp"
+#include "coopsim/common/method_names.hpp"
 
 namespace coopsim::cli {
 
@@ -25,9 +26,8 @@ bool is_model_method(const std::string& name) {
 core_model::CoreConfig resolve_model_config(const ModelOptions& o, const CLI::App& sub,
                                             const std::string& command) {
   if (!is_model_method(o.method))
-    throw UsageError(
-        command + " --method",
-        "unknown method '" + o.method + "' (none, early, late, fcooper, core, core_norecon)");
+    throw UsageError(command + " --method",
+                     "unknown method '" + o.method + "' (" + method_name_list(false) + ")");
   core_model::CoreConfig c = o.config_path.empty()
                                  ? core_model::CoreConfig{}
                                  : core_model::load_core_config_file(o.config_path);

@@ -28,5 +28,12 @@ TEST(MethodNames, EveryNameIsKnownOnceAndNothingElse) {
     EXPECT_FALSE(is_method_name(bad)) << bad;
 }
 
+// The list the CLI prints in help texts and errors is the table, in its order.
+TEST(MethodNames, ListForHelpAndErrorsIsTheTable) {
+  EXPECT_EQ(method_name_list(false), "none, early, late, fcooper, core, core_norecon");
+  EXPECT_EQ(method_name_list(true),
+            "gt, gt-perturbed, none, early, late, fcooper, core, core_norecon");
+}
+
 }  // namespace
 }  // namespace coopsim

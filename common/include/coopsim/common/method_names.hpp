@@ -4,6 +4,7 @@
 // (server/eval_gt_methods.hpp). core_model maps its enum onto the first table; the
 // server's run fields accept exactly the names of both, so the two cannot drift.
 #include <array>
+#include <string>
 #include <string_view>
 
 namespace coopsim {
@@ -19,6 +20,19 @@ constexpr bool is_method_name(std::string_view name) {
   for (const std::string_view m : kGtMethodNames)
     if (m == name) return true;
   return false;
+}
+
+// "gt, gt-perturbed, none, early, ..." for help texts and errors (gt ones first when asked).
+inline std::string method_name_list(bool with_gt) {
+  std::string out;
+  const auto add = [&out](std::string_view m) {
+    if (!out.empty()) out += ", ";
+    out += m;
+  };
+  if (with_gt)
+    for (const std::string_view m : kGtMethodNames) add(m);
+  for (const std::string_view m : kModelMethodNames) add(m);
+  return out;
 }
 
 }  // namespace coopsim
