@@ -10,12 +10,12 @@
 
 namespace coopsim {
 
-void write_file_atomic(const std::string& path, const std::string& bytes) {
+void write_file_atomic(const std::string& path, const void* data, std::size_t size) {
   const std::string tmp = path + ".tmp" + std::to_string(::getpid());
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     if (!out) throw Error(tmp, "cannot open for writing");
-    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    out.write(static_cast<const char*>(data), static_cast<std::streamsize>(size));
     if (!out) {
       out.close();
       std::error_code ec;

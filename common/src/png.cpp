@@ -69,7 +69,7 @@ void write_png(const std::string& path, const Image& image) {
   put_chunk(out, "IDAT", z);
   put_chunk(out, "IEND", {});
 
-  write_file_atomic(path, std::string(out.begin(), out.end()));  // a reader never sees half a PNG
+  write_file_atomic(path, out.data(), out.size());  // a reader never sees half a PNG
 }
 
 Image read_png(const std::string& path) {
