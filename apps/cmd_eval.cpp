@@ -35,6 +35,9 @@ struct EvalOptions {
   bool keep_own_boxes = false;
   std::string plot_robustness;
   std::string plot_sweep;
+  std::string plot_methods;
+  std::vector<std::string> plot_methods_sweeps;
+  std::string plot_methods_set;
 };
 
 // "AP@0.7 0.493 [0.451, 0.532]": the point estimate with its bootstrap interval.
@@ -53,8 +56,9 @@ std::unique_ptr<server::EvalMethod> make_method(const EvalOptions& o, const CLI:
                                  sub.count("--fp-per-frame") >
                              0;
   if (o.method == "gt" || o.method == "gt-perturbed") {
-    if (sub.count("--ratio") + sub.count("--config") > 0)
-      throw UsageError("eval", "--ratio and --config are for model methods");
+    if (sub.count("--ratio") + sub.count("--config") + sub.count("--confidence-threshold") > 0)
+      throw UsageError("eval",
+                       "--ratio, --confidence-threshold and --config are for model methods");
     if (!o.weights.empty())
       throw UsageError("eval --weights", "method " + o.method + " takes no weights");
     if (o.method == "gt") {
@@ -98,6 +102,16 @@ void add_eval_command(CLI::App& app) {
   sub->add_option("--plot-sweep", opts->plot_sweep,
                   "Instead of scoring: plot AP against KB per message from a message sweep's "
                   "--append-to file (scripts/protocol_eval.sh) into --out/ap_vs_kb.png");
+  sub->add_option("--plot-methods", opts->plot_methods,
+                  "Instead of scoring: plot every method's AP@0.7 against KB per message from "
+                  "an --append-to file (weights/eval.json) into --out/ap70_vs_kb_methods.svg");
+  sub->add_option(
+      "--with-sweep", opts->plot_methods_sweeps,
+      "--plot-methods: a sweep's --append-to file drawn as that method's curve "
+      "(repeatable: weights/eval_ratio_sweep.json, weights/eval_where2comm_sweep.json)");
+  sub->add_option("--rows", opts->plot_methods_set,
+                  "--plot-methods: the rows whose key ends in this (default: the trained "
+                  "scenarios' rows, without '@'; e.g. @osm_town)");
   sub->add_option("--weights", opts->weights, "Model weights (model methods only)");
   add_model_options(*sub, opts->model, false);
   sub->add_option(
@@ -183,6 +197,12 @@ void add_eval_command(CLI::App& app) {
       ->check(CLI::Range(0, 1000));
   sub->callback([opts, sub] {
     EvalOptions& o = *opts;
+    if (!o.plot_methods.empty()) {
+      std::printf("-> %s\n", server::write_methods_bytes_plot(o.plot_methods, o.plot_methods_sweeps,
+                                                              o.config.out_dir, o.plot_methods_set)
+                                 .c_str());
+      return;
+    }
     if (!o.plot_sweep.empty()) {
       std::printf("-> %s\n", server::write_sweep_plot(o.plot_sweep, o.config.out_dir).c_str());
       return;

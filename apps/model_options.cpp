@@ -15,6 +15,10 @@ void add_model_options(CLI::App& sub, ModelOptions& o, bool with_seed) {
         ->capture_default_str();
   sub.add_option("--ratio", o.ratio, "Spatial ratio of message cells sent, K x R in (0, 1]")
       ->check(CLI::Range(1e-6, 1.0));
+  sub.add_option("--confidence-threshold", o.confidence_threshold,
+                 "where2comm: send the valid cells whose detection confidence is at least this "
+                 "(default: the config's compression.confidence_threshold, 0.01)")
+      ->check(CLI::Range(0.0, 1.0));
 }
 
 bool is_model_method(const std::string& name) {
@@ -36,6 +40,13 @@ core_model::CoreConfig resolve_model_config(const ModelOptions& o, const CLI::Ap
   c.seed = o.seed;
   c.train.seed = o.seed;
   if (sub.count("--ratio")) c.set_spatial_ratio(o.ratio);
+  if (sub.count("--confidence-threshold")) {
+    if (c.method != core_model::Method::kWhere2comm)
+      throw UsageError(
+          command + " --confidence-threshold",
+          "applies to where2comm only (method '" + o.method + "' selects cells by --ratio)");
+    c.compression.confidence_threshold = o.confidence_threshold;
+  }
   core_model::validate(c, command);
   return c;
 }

@@ -3,6 +3,7 @@
 and weights/README.md's results tables are this script's output, never typed in).
 
 Usage: scripts/eval_tables.py [weights/eval.json] [weights/eval_ratio_sweep.json]
+                               [weights/eval_where2comm_sweep.json]
        scripts/eval_tables.py --selection weights/val_selection.json
          (model selection on the validation seed: keys before_<method> / after_<method>)
        scripts/eval_tables.py --robustness weights/robustness.json
@@ -11,7 +12,8 @@ Usage: scripts/eval_tables.py [weights/eval.json] [weights/eval_ratio_sweep.json
 import json
 import sys
 
-METHODS = ["none", "late", "early", "fcooper", "core", "core_norecon"]
+METHODS = ["none", "late", "early", "fcooper", "core", "core_norecon", "attfuse", "v2vnet",
+           "disconet", "where2comm"]
 
 
 def ci(row, key):
@@ -64,6 +66,24 @@ def sweep_table(sw, main=None):
               f"{ci(r, 'ap70')} | {bucket(r, '1+', 'ap70')} |")
 
 
+def threshold_table(sw, main=None):
+    rows = [(float(k[len("where2comm_threshold_"):]), v) for k, v in sw.items()
+            if k.startswith("where2comm_threshold_")]
+    if not rows:
+        return
+    default = main.get("where2comm", {}).get("settings", {}).get("confidence_threshold") \
+        if main else None
+    rows.sort(key=lambda r: -r[1].get("kb_per_message", 0))
+    print("\n`where2comm` AP against bytes on the held-out seeds of the trained scenarios: "
+          "confidence threshold of the cells sent (same weights, same frames)\n")
+    print("| threshold | KB/msg | AP@0.5 | AP@0.7 | AP@0.7 with a partner |")
+    print("|---|---|---|---|---|")
+    for t, r in rows:
+        mark = " (default)" if default is not None and abs(t - default) < 1e-12 else ""
+        print(f"| {t:g}{mark} | {r.get('kb_per_message', 0):.1f} | {ci(r, 'ap50')} | "
+              f"{ci(r, 'ap70')} | {bucket(r, '1+', 'ap70')} |")
+
+
 def selection_table(val):
     print("\n| method | AP@0.5 before | AP@0.7 before | AP@0.5 after | AP@0.7 after "
           "| AP@0.7 after, with a partner | IoU road after | frames |")
@@ -108,5 +128,10 @@ if __name__ == "__main__":
     try:
         sweep_table(json.load(open(sys.argv[2] if len(sys.argv) > 2 else
                                    "weights/eval_ratio_sweep.json")), ev)
+    except FileNotFoundError:
+        pass
+    try:
+        threshold_table(json.load(open(sys.argv[3] if len(sys.argv) > 3 else
+                                       "weights/eval_where2comm_sweep.json")), ev)
     except FileNotFoundError:
         pass

@@ -4,7 +4,9 @@
 # the same seeds of osm_town, a scenario never trained on; every CAV as the ego in
 # turn, <= 4 partners within 70 m (the training cap), AP with a bootstrap 95% interval
 # over time steps. Rows go to weights/eval.json (keys <method>, <method>@osm_town);
-# the core ratio sweep to weights/eval_ratio_sweep.json.
+# the core ratio sweep to weights/eval_ratio_sweep.json, the where2comm threshold sweep to
+# weights/eval_where2comm_sweep.json, and the AP@0.7-vs-KB figure of every method to
+# RUNS/ap70_vs_kb_methods.svg (docs/images/ in the README).
 # Usage: scripts/protocol_eval.sh DATA [RUNS] [WEIGHTS]   (COOPSIM=binary, FRAMES=cap,
 #        METHODS="none late ...", NO_SWEEP=1, EXTRA="more coopsim eval options")
 set -euo pipefail
@@ -30,7 +32,7 @@ eval_one() {  # method key out roots...
   "$coopsim" eval "$@" "${E[@]}" --method "$m" --weights "$weights/$w.pt" --out "$out" \
     --append-to "$weights/eval.json" --append-key "$key"
 }
-methods=${METHODS:-none late early fcooper core core_norecon}
+methods=${METHODS:-none late early fcooper core core_norecon attfuse v2vnet disconet where2comm}
 for m in $methods; do
   eval_one "$m" "$m" "$runs/$m" "${trained[@]}"
   eval_one "$m" "$m@osm_town" "$runs/${m}_osm_town" "${unseen[@]}"
@@ -46,3 +48,15 @@ if [ -z "${NO_SWEEP:-}" ]; then
   for r in 1.0 0.81 0.5 0.3 0.15; do sweep "core_ratio_$r" "sweep_$r" --ratio "$r"; done
   "$coopsim" eval --plot-sweep "$weights/eval_ratio_sweep.json" --out "$runs"  # ap_vs_kb.png
 fi
+if [ -z "${NO_W2C_SWEEP:-}" ]; then
+  for t in 0 0.003 0.01 0.03 0.1 0.3; do
+    "$coopsim" eval "${trained[@]}" "${E[@]}" --method where2comm --weights "$weights/where2comm.pt" \
+      --confidence-threshold "$t" --out "$runs/w2c_sweep_$t" \
+      --append-to "$weights/eval_where2comm_sweep.json" --append-key "where2comm_threshold_$t"
+  done
+fi
+sweeps=()
+for f in "$weights/eval_ratio_sweep.json" "$weights/eval_where2comm_sweep.json"; do
+  [ -f "$f" ] && sweeps+=(--with-sweep "$f")
+done
+"$coopsim" eval --plot-methods "$weights/eval.json" "${sweeps[@]}" --out "$runs"

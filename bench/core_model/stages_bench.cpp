@@ -1,6 +1,9 @@
 // ms per agent per frame for each CORE stage with the default (lite) config, at 1 and
 // 2 threads side by side, plus BEV voxelization of a 130k-point cloud.
-//   bench_core_model [frames=20] [partners=2] [method=core]
+//   bench_core_model [frames=20] [partners=2] [method=core] [weights dir]
+// method "all": every method that sends features (and none) side by side at 1 thread
+// in one run, so the columns compare on the same machine state; with a weights dir each
+// loads <dir>/<method>.pt (Where2comm's bytes depend on its trained confidences).
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -52,11 +55,12 @@ struct Row {
   size_t bytes = 0, boxes = 0;
 };
 
-Row run(int threads, int frames, int partners, Method method) {
+Row run(int threads, int frames, int partners, Method method, const std::string& weights = "") {
   CoreConfig c;
   c.method = method;
   c.threads = threads;
   CoreModel model(c);
+  if (!weights.empty()) model.load(weights + "/" + method_name(method) + ".pt");
   std::vector<PointCloud> clouds;
   for (int j = 0; j <= partners; ++j) clouds.push_back(lidar_like_cloud(j + 1));
   std::vector<Pose> poses(partners + 1);
@@ -88,11 +92,55 @@ Row run(int threads, int frames, int partners, Method method) {
 
 }  // namespace
 
+int all_methods(int frames, int partners, const std::string& weights) {
+  std::vector<Method> methods;
+  std::vector<Row> rows;
+  for (const std::string& name : method_names()) {
+    const Method m = method_from_name(name);
+    if (m != Method::kNone && !sends_features(m)) continue;  // early / late: other paths
+    methods.push_back(m);
+    rows.push_back(run(1, frames, partners, m, weights));
+  }
+  std::printf(
+      "Stages per method, lite config, 1 thread, %d partners, mean of %d frames, ms per agent "
+      "per frame (%s weights)\n%-18s",
+      partners, frames, weights.empty() ? "untrained" : weights.c_str(), "stage");
+  for (Method m : methods) std::printf(" %12s", method_name(m).c_str());
+  std::printf("\n");
+  const auto line = [&](const char* name, double Row::*field) {
+    std::printf("%-18s", name);
+    for (const Row& r : rows) std::printf(" %12.2f", r.*field);
+    std::printf("\n");
+  };
+  line("bev", &Row::bev);
+  line("encode", &Row::encode);
+  line("compress", &Row::compress);
+  line("decompress+warp", &Row::dw);
+  line("fuse", &Row::fuse);
+  line("heads", &Row::heads);
+  line("nms", &Row::nms);
+  line("total (wall)", &Row::total);
+  line("total (cpu)", &Row::cpu);
+  std::printf("%-18s", "ratio to core");
+  double core_total = 0;
+  for (std::size_t i = 0; i < methods.size(); ++i)
+    if (methods[i] == Method::kCore) core_total = rows[i].total;
+  for (const Row& r : rows) std::printf(" %12.2f", core_total > 0 ? r.total / core_total : 0.0);
+  std::printf("\n%-18s", "message bytes");
+  for (const Row& r : rows) std::printf(" %12zu", r.bytes);
+  std::printf("\n");
+  return 0;
+}
+
 int main(int argc, char** argv) {
   const int frames = argc > 1 ? std::max(1, std::atoi(argv[1])) : 20;
   const int partners = argc > 2 ? std::max(0, std::atoi(argv[2])) : 2;
-  const Method method = method_from_name(argc > 3 ? argv[3] : "core");
-  const Row a = run(1, frames, partners, method), b = run(2, frames, partners, method);
+  const std::string method_arg = argc > 3 ? argv[3] : "core";
+  const std::string weights = argc > 4 ? argv[4] : "";
+  if (method_arg == "all") return all_methods(frames, partners, weights);
+  const Method method = method_from_name(method_arg);
+  const Row a = run(1, frames, partners, method, weights),
+            b = run(2, frames, partners, method, weights);
   std::printf(
       "CORE stages, lite config (256x256x11 BEV, C=32, C'=16, message stride %d), method %s,\n"
       "%d partners, mean of %d frames, ms per agent per frame\n",

@@ -9,7 +9,7 @@
 namespace coopsim::core_model {
 
 namespace {
-static_assert(kModelMethodNames.size() == static_cast<std::size_t>(Method::kCoreNoRecon) + 1,
+static_assert(kModelMethodNames.size() == static_cast<std::size_t>(Method::kWhere2comm) + 1,
               "common/method_names.hpp lists one name per core_model::Method");
 
 std::string known_model_methods() {
@@ -31,6 +31,10 @@ void load_grid(YamlReader r, BevGrid& g) {
   r.finish();
 }
 }  // namespace
+
+bool sends_features(Method m) {
+  return m != Method::kNone && m != Method::kEarly && m != Method::kLate;
+}
 
 Method method_from_name(const std::string& name) {
   for (std::size_t i = 0; i < kModelMethodNames.size(); ++i)
@@ -84,12 +88,14 @@ CoreConfig load_core_config(YamlReader& r) {
     n.get("seg_channels", c.net.seg_channels, 1, 1024);
     n.get("seg_layers", c.net.seg_layers, 0, 8);
     n.get("recon_channels", c.net.recon_channels, 1, 1024);
+    n.get("v2v_rounds", c.net.v2v_rounds, 1, 8);
     n.finish();
   }
   {
     YamlReader m = r.child("compression");
     m.get("top_k", c.compression.top_k, 1e-6, 1.0);
     m.get("uniform", c.compression.uniform, 1e-6, 1.0);
+    m.get("confidence_threshold", c.compression.confidence_threshold, 0.0, 1.0);
     std::string q = c.compression.quant == WireQuant::kFp16 ? "fp16" : "int8";
     m.get("quant", q);
     if (q != "fp16" && q != "int8") m.fail("quant", "expected fp16 or int8, got '" + q + "'");
@@ -212,9 +218,7 @@ std::string shape_json(const CoreConfig& c) {
   j["seg_layers"] = c.net.seg_layers;
   // The shapes of the modules a method has, and only those: a none checkpoint fits
   // whatever message settings the config has.
-  const bool messages =
-      c.method == Method::kFCooper || c.method == Method::kCore || c.method == Method::kCoreNoRecon;
-  if (messages) {
+  if (sends_features(c.method)) {
     j["message_channels"] = c.net.message_channels;
     j["compressor_stride"] = c.net.compressor_stride;
   }
@@ -237,6 +241,9 @@ std::string config_json(const CoreConfig& c) {
   j["density_norm_count"] = c.bev.density_norm_count;
   j["top_k"] = c.compression.top_k;
   j["uniform"] = c.compression.uniform;
+  if (c.method == Method::kWhere2comm)
+    j["confidence_threshold"] = c.compression.confidence_threshold;
+  if (c.method == Method::kV2VNet) j["v2v_rounds"] = c.net.v2v_rounds;
   j["quant"] = c.compression.quant == WireQuant::kFp16 ? "fp16" : "int8";
   const auto& d = c.detection;
   j["anchor_lwhz_m"] = nlohmann::json::array();

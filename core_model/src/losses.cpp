@@ -76,8 +76,13 @@ LossTerms forward_loss(CoreModel::Impl& m, const PreparedSample& s, double recon
     // warped with it (model.cpp encode / fuse).
     const torch::Tensor msgs = m.net->compressor->forward(feats.narrow(0, 1, J));
     const int stride = c.net.feature_stride() * c.net.compressor_stride;
+    const torch::Tensor valid = valid_cells(s.bev_partners, stride);
     const torch::Tensor sent =
-        selection_mask(msgs, c.compression, valid_cells(s.bev_partners, stride));
+        c.method == Method::kWhere2comm
+            ? confidence_mask(m.net->message_confidence(feats.narrow(0, 1, J).detach(),
+                                                        c.net.compressor_stride),
+                              c.compression.confidence_threshold, valid)
+            : selection_mask(msgs, c.compression, valid);
     received = m.receive(msgs * sent, sent, s.ego_to_partner);
   }
   const torch::Tensor fused = m.net->fuse(ego, received.features, received.valid);

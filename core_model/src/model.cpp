@@ -113,7 +113,12 @@ Encoded CoreModel::encode(const PointCloud& cloud, const Pose& pose, std::uint32
     // Only cells where this agent's lidar saw something are candidates (ops.hpp).
     const int stride = m.config.net.feature_stride() * m.config.net.compressor_stride;
     const torch::Tensor valid = valid_cells(bev_t, stride)[0];
-    const torch::Tensor cells = select_cells(grid, m.config.compression, draw_seed, valid);
+    const torch::Tensor cells =
+        m.config.method == Method::kWhere2comm
+            ? confidence_cells(
+                  m.net->message_confidence(frame->features, m.config.net.compressor_stride)[0],
+                  m.config.compression.confidence_threshold, valid)
+            : select_cells(grid, m.config.compression, draw_seed, valid);
     const torch::Tensor values =
         grid.flatten(1).index_select(1, cells).t().contiguous();  // [points, C']
     msg.rows = static_cast<std::uint16_t>(grid.size(1));

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "fusion_baselines.hpp"
+
 namespace coopsim::core_model {
 
 namespace nn = torch::nn;
@@ -183,6 +185,10 @@ CoreNetImpl::CoreNetImpl(const CoreConfig& c) : method(c.method) {
   }
   if (method == Method::kCore || method == Method::kCoreNoRecon)
     collab = register_module("collab", Collaboration(c.net));
+  if (method == Method::kV2VNet)
+    v2v = register_module("v2v", std::make_shared<V2VNetFusionImpl>(c.net));
+  if (method == Method::kDiscoNet)
+    disco = register_module("disco", std::make_shared<DiscoNetFusionImpl>(c.net));
   if (method == Method::kCore)
     recon = register_module("recon", ReconDecoder(c.net, c.bev.channels()));
   det = register_module("det", DetHead(c.net, c.detection.anchors_per_cell()));
@@ -190,7 +196,7 @@ CoreNetImpl::CoreNetImpl(const CoreConfig& c) : method(c.method) {
 }
 
 bool CoreNetImpl::sends_features() const {
-  return method == Method::kFCooper || method == Method::kCore || method == Method::kCoreNoRecon;
+  return core_model::sends_features(method);
 }
 
 torch::Tensor CoreNetImpl::fuse(const torch::Tensor& ego, const torch::Tensor& warped,
@@ -201,7 +207,18 @@ torch::Tensor CoreNetImpl::fuse(const torch::Tensor& ego, const torch::Tensor& w
   // without data never wins the max.
   if (method == Method::kFCooper) return std::get<0>(torch::cat({ego, warped}, 0).max(0, true));
   if (collab) return collab->forward(ego, warped, valid);
+  if (v2v) return v2v->forward(ego, warped, valid);
+  if (disco) return disco->forward(ego, warped, valid);
+  if (method == Method::kAttFuse || method == Method::kWhere2comm)
+    return per_cell_attention(ego, warped, valid);
   return ego;
+}
+
+torch::Tensor CoreNetImpl::message_confidence(const torch::Tensor& features, int stride) {
+  const torch::Tensor conf = where2comm_confidence(det, features);
+  return stride > 1 ? torch::nn::functional::max_pool2d(
+                          conf, torch::nn::functional::MaxPool2dFuncOptions(stride))
+                    : conf;
 }
 
 }  // namespace coopsim::core_model

@@ -118,19 +118,26 @@ TORCH_MODULE(SegHead);
 
 // The whole network for one method. Modules a method does not use are not created
 // (so a checkpoint holds exactly what the method trains).
+struct V2VNetFusionImpl;
+struct DiscoNetFusionImpl;
 struct CoreNetImpl : torch::nn::Module {
   explicit CoreNetImpl(const CoreConfig& c);
-  bool sends_features() const;  // fcooper, core, core_norecon
+  bool sends_features() const;  // every method but none, early and late
   // Warped partner features and their validity masks (CoreModel::Impl::receive) ->
   // fused ego-frame features; J = 0 gives `ego`. A masked partner cell never weighs in.
   torch::Tensor fuse(const torch::Tensor& ego, const torch::Tensor& warped_partners,
                      const torch::Tensor& valid = {});
+  // where2comm: the senders' confidence on the message grid [N,1,h',w'] of their own
+  // features [N,C,h,w] (max-pooled over the compressor stride).
+  torch::Tensor message_confidence(const torch::Tensor& features, int compressor_stride);
 
   Method method;
   Encoder encoder{nullptr};
   Compressor compressor{nullptr};
   Decompressor decompressor{nullptr};
   Collaboration collab{nullptr};
+  std::shared_ptr<V2VNetFusionImpl> v2v;      // v2vnet only (fusion_baselines.hpp)
+  std::shared_ptr<DiscoNetFusionImpl> disco;  // disconet only
   ReconDecoder recon{nullptr};
   DetHead det{nullptr};
   SegHead seg{nullptr};

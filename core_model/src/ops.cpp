@@ -58,6 +58,18 @@ torch::Tensor selection_mask(const torch::Tensor& messages, const CompressionCon
   return mask.view({J, 1, h, w});
 }
 
+torch::Tensor confidence_mask(const torch::Tensor& confidence, double threshold,
+                              const torch::Tensor& valid) {
+  torch::Tensor keep = (confidence >= threshold).to(torch::kFloat32);
+  if (valid.defined()) keep = keep * (valid > 0.5).to(torch::kFloat32);
+  return keep;
+}
+
+torch::Tensor confidence_cells(const torch::Tensor& confidence, double threshold,
+                               const torch::Tensor& valid) {
+  return (confidence_mask(confidence, threshold, valid).flatten() > 0.5).nonzero().flatten();
+}
+
 torch::Tensor warp_theta(const Rigid2& r, const BevGrid& g) {
   // ego metres x = cx + hx u (u in [-1, 1]); partner p = R x + t; u' = (p - c) / h.
   const double cx = 0.5 * (g.x_min_m + g.x_max_m), cy = 0.5 * (g.y_min_m + g.y_max_m);

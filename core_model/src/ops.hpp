@@ -36,6 +36,14 @@ torch::Tensor select_cells(const torch::Tensor& message, const CompressionConfig
 torch::Tensor selection_mask(const torch::Tensor& messages, const CompressionConfig& c,
                              const torch::Tensor& valid = {});
 
+// where2comm: the valid cells whose confidence ([1,h,w] or [h,w] in [0,1]) is at least
+// `threshold`, sorted int64 (inference); and the same as a {0,1} mask of [J,1,h,w]
+// confidences and validities (training).
+torch::Tensor confidence_cells(const torch::Tensor& confidence, double threshold,
+                               const torch::Tensor& valid);
+torch::Tensor confidence_mask(const torch::Tensor& confidence, double threshold,
+                              const torch::Tensor& valid);
+
 // affine_grid theta [2,3] that samples, for each cell of the ego grid, the matching
 // point of the partner grid: ego_to_partner maps ego metres to partner metres. Both
 // grids cover `grid`'s extent (any resolution: normalized coordinates).

@@ -78,6 +78,10 @@ TrainResult train(CoreModel& model, const SampleSource& train_set, const SampleS
   if (ec) throw Error(cfg.out_dir, "cannot create output directory: " + ec.message());
   const std::string last = cfg.out_dir + "/last.pt", best = cfg.out_dir + "/best.pt";
 
+  if (m.config.method == Method::kDiscoNet && cfg.distill_from.empty())
+    throw Error("train --method disconet",
+                "DiscoNet learns from an early-fusion teacher: pass --distill-from an `early` "
+                "checkpoint (e.g. weights/early.pt)");
   // Before the seed: the teacher's construction seeds torch itself.
   std::unique_ptr<Distiller> teacher;
   if (!cfg.distill_from.empty())

@@ -73,6 +73,8 @@ std::string ModelEvalMethod::settings_json() const {
   nlohmann::json j;
   j["weights"] = config_.weights;
   j["ratio"] = config_.model.compression.ratio();
+  if (config_.model.method == cm::Method::kWhere2comm)
+    j["confidence_threshold"] = config_.model.compression.confidence_threshold;
   j["wire_values"] = config_.model.compression.quant == cm::WireQuant::kFp16 ? "fp16" : "int8";
   j["comm_range_m"] = config_.comm_range_m;
   j["max_partners"] = config_.max_partners;

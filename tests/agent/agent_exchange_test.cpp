@@ -37,8 +37,25 @@ Pose pose(double x, double y, double yaw) {
   return p;
 }
 
-TEST(AgentExchange, FusedOverDdsEqualsInProcessFuse) {
+// Every method that sends features: core and the paper's other baselines, whose messages
+// (Where2comm's confidence-selected cells included) must round-trip the same way.
+class AgentExchange : public ::testing::TestWithParam<core_model::Method> {};
+INSTANTIATE_TEST_SUITE_P(FeatureMethods, AgentExchange,
+                         ::testing::Values(core_model::Method::kCore, core_model::Method::kFCooper,
+                                           core_model::Method::kAttFuse,
+                                           core_model::Method::kV2VNet,
+                                           core_model::Method::kDiscoNet,
+                                           core_model::Method::kWhere2comm),
+                         [](const ::testing::TestParamInfo<core_model::Method>& info) {
+                           return core_model::method_name(info.param);
+                         });
+
+TEST_P(AgentExchange, FusedOverDdsEqualsInProcessFuse) {
   AgentContext ctx;
+  ctx.model.method = GetParam();
+  // Where2comm at threshold 0 sends every valid cell (an untrained head's confidence is
+  // the focal prior, ~0.01, right at the default threshold).
+  ctx.model.compression.confidence_threshold = 0.0;
   ctx.mask_grid = BevGrid::square(100.0, 256);
   ctx.gather_timeout_ms = 5000;
   // The model is untrained (seeded random init): with the shipped 0.25 threshold it may
@@ -47,7 +64,7 @@ TEST(AgentExchange, FusedOverDdsEqualsInProcessFuse) {
   ctx.model.detection.score_threshold = 0.0;
   comm::ParticipantConfig pc;
   pc.domain_id = 210;
-  pc.domain_tag = "coopsim-agent-tests-exchange";
+  pc.domain_tag = "coopsim-agent-tests-exchange-" + core_model::method_name(GetParam());
   comm::Participant pa(pc), pb(pc);
   CavAgent a("cav0", 0, pa, ctx), b("cav1", 1, pb, ctx);
   ASSERT_TRUE(a.wait_for_readers(2, 10000));  // its own inbox and b's
@@ -72,6 +89,7 @@ TEST(AgentExchange, FusedOverDdsEqualsInProcessFuse) {
   core_model::CoreModel m(ctx.model);
   const core_model::Encoded ea = m.encode(ca, ia.sensor_pose, 0, 1);
   const core_model::Encoded eb = m.encode(cb, ib.sensor_pose, 1, 1);
+  ASSERT_GT(ea.message.points(), 0u);
   const core_model::Perception fused = m.fuse(eb, {ea.message}, &ctx.mask_grid);
   const core_model::Perception solo = m.fuse(eb, {}, &ctx.mask_grid);
   ASSERT_EQ(rb.seg_labels.size(), fused.seg_labels.size());

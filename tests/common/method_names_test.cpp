@@ -12,8 +12,9 @@ namespace {
 
 TEST(MethodNames, ModelMethodsInEnumOrderThenGroundTruthMethods) {
   // Index = core_model::Method value; checkpoints and run stores carry these strings.
-  const std::array<std::string_view, 6> model = {"none",    "early", "late",
-                                                 "fcooper", "core",  "core_norecon"};
+  const std::array<std::string_view, 10> model = {"none",     "early",        "late",    "fcooper",
+                                                  "core",     "core_norecon", "attfuse", "v2vnet",
+                                                  "disconet", "where2comm"};
   EXPECT_EQ(kModelMethodNames, model);
   const std::array<std::string_view, 2> gt = {"gt", "gt-perturbed"};
   EXPECT_EQ(kGtMethodNames, gt);
@@ -30,9 +31,10 @@ TEST(MethodNames, EveryNameIsKnownOnceAndNothingElse) {
 
 // The list the CLI prints in help texts and errors is the table, in its order.
 TEST(MethodNames, ListForHelpAndErrorsIsTheTable) {
-  EXPECT_EQ(method_name_list(false), "none, early, late, fcooper, core, core_norecon");
-  EXPECT_EQ(method_name_list(true),
-            "gt, gt-perturbed, none, early, late, fcooper, core, core_norecon");
+  const std::string models =
+      "none, early, late, fcooper, core, core_norecon, attfuse, v2vnet, disconet, where2comm";
+  EXPECT_EQ(method_name_list(false), models);
+  EXPECT_EQ(method_name_list(true), "gt, gt-perturbed, " + models);
 }
 
 }  // namespace

@@ -51,7 +51,11 @@ TEST(Config, BadValuesNameTheFileAndKey) {
   EXPECT_NE(error_of("network: {feature_chanels: 8}").find("test.yaml: network.feature_chanels"),
             std::string::npos);
   EXPECT_NE(error_of("compression: {top_k: 1.5}").find("compression.top_k"), std::string::npos);
-  EXPECT_NE(error_of("method: v2vnet").find("unknown fusion method"), std::string::npos);
+  EXPECT_NE(error_of("method: v2v_net").find("unknown fusion method"), std::string::npos);
+  EXPECT_NE(
+      error_of("compression: {confidence_threshold: 1.5}").find("compression.confidence_threshold"),
+      std::string::npos);
+  EXPECT_NE(error_of("network: {v2v_rounds: 0}").find("network.v2v_rounds"), std::string::npos);
   EXPECT_NE(error_of("compression: {quant: fp8}").find("compression.quant"), std::string::npos);
   EXPECT_NE(error_of("network: {encoder_strides: [2, 3]}").find("stride must be 1 or 2"),
             std::string::npos);
@@ -70,6 +74,11 @@ TEST(Config, SpatialRatioSweepSetsKEqualR) {
   EXPECT_THROW(c.set_spatial_ratio(0.0), Error);
   EXPECT_THROW(c.set_spatial_ratio(1.2), Error);
   EXPECT_EQ(method_from_name("core_norecon"), Method::kCoreNoRecon);
+  EXPECT_EQ(method_from_name("attfuse"), Method::kAttFuse);
+  EXPECT_EQ(method_from_name("v2vnet"), Method::kV2VNet);
+  EXPECT_EQ(method_from_name("disconet"), Method::kDiscoNet);
+  EXPECT_EQ(method_from_name("where2comm"), Method::kWhere2comm);
+  for (const std::string& m : method_names()) EXPECT_EQ(method_name(method_from_name(m)), m);
   EXPECT_EQ(method_name(Method::kLate), "late");
 }
 

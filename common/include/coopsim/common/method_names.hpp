@@ -1,6 +1,6 @@
 #pragma once
 // THE table of method names. The fusion methods in core_model::Method's order (index =
-// enum value: none = 0 ... core_norecon = 5), then the eval-only ground-truth methods
+// enum value: none = 0 ... where2comm = 9), then the eval-only ground-truth methods
 // (server/eval_gt_methods.hpp). core_model maps its enum onto the first table; the
 // server's run fields accept exactly the names of both, so the two cannot drift.
 #include <array>
@@ -9,8 +9,9 @@
 
 namespace coopsim {
 
-inline constexpr std::array<std::string_view, 6> kModelMethodNames = {
-    "none", "early", "late", "fcooper", "core", "core_norecon"};
+inline constexpr std::array<std::string_view, 10> kModelMethodNames = {
+    "none",         "early",   "late",   "fcooper",  "core",
+    "core_norecon", "attfuse", "v2vnet", "disconet", "where2comm"};
 inline constexpr std::array<std::string_view, 2> kGtMethodNames = {"gt", "gt-perturbed"};
 
 // True for a name of either table.

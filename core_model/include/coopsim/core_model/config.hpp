@@ -13,8 +13,24 @@
 
 namespace coopsim::core_model {
 
-// Fusion methods: one backbone and heads, one fusion module differs.
-enum class Method { kNone, kEarly, kLate, kFCooper, kCore, kCoreNoRecon };
+// Fusion methods: one backbone and heads, one fusion module differs. The last four are
+// the CORE paper's other baselines (fusion_baselines.hpp): OPV2V's attentive fusion,
+// V2VNet's graph message passing, DiscoNet's distilled edge weights and Where2comm's
+// confidence-selected cells.
+enum class Method {
+  kNone,
+  kEarly,
+  kLate,
+  kFCooper,
+  kCore,
+  kCoreNoRecon,
+  kAttFuse,
+  kV2VNet,
+  kDiscoNet,
+  kWhere2comm
+};
+// True for the methods that send a sparse feature message (all but none, early, late).
+bool sends_features(Method m);
 Method method_from_name(const std::string& name);  // throws Error on unknown names
 std::string method_name(Method m);
 const std::vector<std::string>& method_names();  // the one table: none, early, late, ...
@@ -43,6 +59,8 @@ struct NetworkConfig {
   int seg_channels = 16;
   int seg_layers = 1;  // 3x3 convs after the upsampling deconv
   int recon_channels = 16;
+  // v2vnet: rounds of message passing at the receiver (weights shared across rounds).
+  int v2v_rounds = 2;
   int feature_stride() const {
     int s = 1;
     for (int v : encoder_strides) s *= v;
@@ -59,6 +77,10 @@ struct CompressionConfig {
   // int8 (per-channel scale) by default: 16 B a cell at C' = 16 instead of fp16's 32,
   // which puts the default message under the paper's 115.3 KB; fp16 stays selectable.
   WireQuant quant = WireQuant::kInt8;
+  // where2comm only: a valid cell is sent when the sender's own detection confidence
+  // there (max over anchors, Gaussian-smoothed 5 x 5, sigma 1 as in the Where2comm
+  // code) is at least this; top_k / uniform do not apply. 0.01 is the paper code's.
+  double confidence_threshold = 0.01;
   double ratio() const { return top_k * uniform; }  // of the valid cells
 };
 
