@@ -6,6 +6,7 @@
 #include "coopsim/comm/validation.hpp"
 #include "dds_check.hpp"
 #include "qos.hpp"
+#include "security_log.hpp"
 
 namespace coopsim::comm {
 
@@ -39,11 +40,26 @@ bool wait_matched(Get get, uint32_t n, std::chrono::milliseconds timeout) {
 }  // namespace
 
 template <class Msg>
-Writer<Msg>::Writer(Participant& p) {
+Writer<Msg>::Writer(Participant& p, const std::string& owner) {
   topic_ = create_topic<Msg>(p);
   const auto qos = detail::make_qos(topic_spec(TopicOf<Msg>::value).qos, p.ignore_own_samples());
-  writer_ = detail::dds_entity(dds_create_writer(p.handle(), topic_, qos.get(), nullptr),
-                               "create_writer", topic_name<Msg>());
+  if (p.owner_partitions()) {
+    if (owner.empty())
+      throw Error(std::string("comm writer ") + topic_name<Msg>(),
+                  "a writer on a partitioned (secured) participant needs its owner");
+    dds_qset_partition1(qos.get(), owner.c_str());
+  }
+  if (p.secured()) detail::capture_security_errors(true);  // a refusal is our Error below
+  const dds_entity_t w = dds_create_writer(p.handle(), topic_, qos.get(), nullptr);
+  if (p.secured()) detail::take_security_errors();
+  if (w == DDS_RETCODE_NOT_ALLOWED_BY_SECURITY) {
+    dds_delete(topic_);
+    throw Error("dds security: identity " + p.identity(),
+                std::string("may not publish ") + topic_name<Msg>() + " in partition '" + owner +
+                    "' (its permissions.p7s allows only its own partition)");
+  }
+  if (w < 0) dds_delete(topic_);
+  writer_ = detail::dds_entity(w, "create_writer", topic_name<Msg>());
 }
 
 template <class Msg>
@@ -92,6 +108,8 @@ template <class Msg>
 Reader<Msg>::Reader(Participant& p) {
   topic_ = create_topic<Msg>(p);
   const auto qos = detail::make_qos(topic_spec(TopicOf<Msg>::value).qos, p.ignore_own_samples());
+  // Writers sit in their owners' partitions: a reader hears them all through "*".
+  if (p.owner_partitions()) dds_qset_partition1(qos.get(), "*");
   reader_ = detail::dds_entity(dds_create_reader(p.handle(), topic_, qos.get(), nullptr),
                                "create_reader", topic_name<Msg>());
   waitset_ = detail::dds_entity(dds_create_waitset(p.handle()), "create_waitset");

@@ -9,6 +9,8 @@
 #include <sstream>
 
 #include "dds_check.hpp"
+#include "qos.hpp"
+#include "security_log.hpp"
 
 namespace coopsim::comm {
 
@@ -120,15 +122,74 @@ std::string cyclone_config_xml(const ParticipantConfig& c) {
   return x.str();
 }
 
+namespace {
+
+constexpr uint32_t kMaxSecuredDomainId = 230;
+
+// The DDS-Security participant properties (the spec's names, read by Cyclone's plugins).
+// They go into the participant QoS rather than the domain XML so that participants of
+// one process may hold different identities (the domain loads the plugins once).
+detail::QosPtr security_qos(const SecurityFiles& f) {
+  detail::QosPtr q(dds_create_qos());
+  const std::string libs = security_plugin_dir();
+  const auto file = [](const std::string& p) { return "file:" + p; };
+  const std::pair<const char*, std::string> props[] = {
+      {"dds.sec.auth.library.path", libs + "/libdds_security_auth.so"},
+      {"dds.sec.auth.library.init", "init_authentication"},
+      {"dds.sec.auth.library.finalize", "finalize_authentication"},
+      {"dds.sec.crypto.library.path", libs + "/libdds_security_crypto.so"},
+      {"dds.sec.crypto.library.init", "init_crypto"},
+      {"dds.sec.crypto.library.finalize", "finalize_crypto"},
+      {"dds.sec.access.library.path", libs + "/libdds_security_ac.so"},
+      {"dds.sec.access.library.init", "init_access_control"},
+      {"dds.sec.access.library.finalize", "finalize_access_control"},
+      {"dds.sec.auth.identity_ca", file(f.ca)},
+      {"dds.sec.auth.identity_certificate", file(f.certificate)},
+      {"dds.sec.auth.private_key", file(f.private_key)},
+      {"dds.sec.access.permissions_ca", file(f.ca)},
+      {"dds.sec.access.governance", file(f.governance)},
+      {"dds.sec.access.permissions", file(f.permissions)},
+  };
+  for (const auto& [name, value] : props) dds_qset_prop(q.get(), name, value.c_str());
+  return q;
+}
+
+}  // namespace
+
 Participant::Participant(const ParticipantConfig& config)
-    : domain_id_(config.domain_id), ignore_own_samples_(config.ignore_own_samples) {
+    : domain_id_(config.domain_id),
+      ignore_own_samples_(config.ignore_own_samples),
+      secured_(config.security.enabled()),
+      owner_partitions_(config.owner_partitions || config.security.enabled()),
+      identity_(config.security.enabled() ? config.security.identity : "") {
   check_participant_config(config, "comm participant");
   if (const std::string why = network_interface_problem(config.interface_name); !why.empty())
     throw Error("comm participant: interface " + config.interface_name, why);
+  detail::QosPtr qos;
+  SecurityFiles files;
+  if (secured_) {
+    if (config.domain_id > kMaxSecuredDomainId)
+      throw Error("dds security: domain " + std::to_string(config.domain_id),
+                  "secured domains are 0..230 (Cyclone 0.10's governance parser stops there)");
+    files = security_files(config.security, "dds security");
+    qos = security_qos(files);
+    detail::install_security_log_sink();
+    detail::capture_security_errors(true);  // only this creation's errors explain a failure
+  }
   acquire_domain(config.domain_id, cyclone_config_xml(config));
-  const dds_entity_t p = dds_create_participant(config.domain_id, nullptr, nullptr);
+  const dds_entity_t p = dds_create_participant(config.domain_id, qos.get(), nullptr);
+  const std::string security_errors = secured_ ? detail::take_security_errors() : "";
   if (p < 0) {
     release_domain(config.domain_id);
+    if (secured_) {
+      // Cyclone's own reason (e.g. "Certificate verification error: unable to get local
+      // issuer certificate") is only in its log: name the files and hand it on.
+      std::string why = security_errors;
+      if (why.empty()) why = dds_strretcode(p);
+      throw Error("dds security: identity " + config.security.identity + " (" + files.certificate +
+                      ", CA " + files.ca + ")",
+                  "refused by Cyclone's security plugins: " + why);
+    }
     detail::dds_check(p, "create_participant", "domain " + std::to_string(config.domain_id));
   }
   participant_ = p;

@@ -8,6 +8,7 @@
 // thread-safe: use each Writer / Reader from one thread at a time.
 #include <chrono>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "coopsim/comm/messages.hpp"
@@ -53,7 +54,11 @@ using Clock = std::chrono::steady_clock;
 template <class Msg>
 class Writer {
  public:
-  explicit Writer(Participant& participant);
+  // `owner`: who publishes (a CAV id, or "bridge"). On a participant with owner
+  // partitions (every secured one) the writer goes into the partition of that name, the
+  // one its identity's permissions allow; elsewhere it is unused. A writer the
+  // permissions refuse is a coopsim::Error naming the identity, topic and partition.
+  explicit Writer(Participant& participant, const std::string& owner = "");
   ~Writer();
   Writer(const Writer&) = delete;
   Writer& operator=(const Writer&) = delete;

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "coopsim/comm/dds_security.hpp"
 #include "coopsim/common/yaml_config.hpp"
 
 namespace coopsim::comm {
@@ -31,6 +32,13 @@ struct ParticipantConfig {
   // Participants only match others with the same tag (Cyclone Discovery/Tag): keeps
   // runs (or test suites) that share a machine and a domain id apart. Empty: no tag.
   std::string domain_tag;
+  // DDS Security (dds_security.hpp): authentication, access control and encryption with
+  // the identity's files; empty dir: plain DDS, exactly as without this field.
+  DdsSecurityConfig security;
+  // Writers in the partition named after their owner, readers in "*" (what per-CAV
+  // access control needs). Always on with security; off by default so plain runs keep
+  // the default partition (a plain test peer may turn it on to mimic a secured one).
+  bool owner_partitions = false;
 };
 
 // Reads a `dds` block (keys as the fields above; `interface` for interface_name):
@@ -62,11 +70,16 @@ class Participant {
   int32_t handle() const { return participant_; }  // dds_entity_t
   uint32_t domain_id() const { return domain_id_; }
   bool ignore_own_samples() const { return ignore_own_samples_; }
+  bool secured() const { return secured_; }
+  bool owner_partitions() const { return owner_partitions_; }
+  const std::string& identity() const { return identity_; }  // "" when plain
 
  private:
   int32_t participant_ = 0;
   uint32_t domain_id_ = 0;
   bool ignore_own_samples_ = false;
+  bool secured_ = false, owner_partitions_ = false;
+  std::string identity_;
 };
 
 }  // namespace coopsim::comm
