@@ -3,7 +3,7 @@
 # `coopsim-torch`, every command; `coopsim` execs it for run, agent, eval, train,
 # gen-data, lidar and bridge --domain. Each subcommand lives in its own cmd_<name>.cpp.
 set(light_commands cmd_version.cpp cmd_world.cpp cmd_scenario.cpp cmd_bridge.cpp
-    cmd_server.cpp cmd_report.cpp stop_signals.cpp sumo_options.cpp cli_main.cpp)
+    cmd_server.cpp cmd_report.cpp cmd_pki.cpp stop_signals.cpp sumo_options.cpp cli_main.cpp)
 
 add_executable(coopsim main.cpp torch_forward.cpp ${light_commands})
 add_executable(coopsim-torch main_torch.cpp ${light_commands} cmd_bridge_domain.cpp

@@ -36,6 +36,7 @@ struct ServerArgs {
   int ap_every_steps = 1;
   std::optional<std::uint32_t> domain;  // listen to this DDS domain
   std::string domain_tag;
+  std::string dds_security;  // a `coopsim pki init` folder: listen as identity `server`
   int step_deadline_ms = 3000;
   double run_idle_s = 10.0;
 };
@@ -59,6 +60,7 @@ void run_server(const ServerArgs& a) {
     server::DdsIngestOptions o;
     o.dds.domain_id = *a.domain;
     o.dds.domain_tag = a.domain_tag;
+    if (!a.dds_security.empty()) o.dds.security = {a.dds_security, "server"};
     o.step_deadline_ms = a.step_deadline_ms;
     o.run_idle_s = a.run_idle_s;
     dds = std::make_unique<server::DdsIngest>(runs, o);
@@ -131,6 +133,10 @@ void add_server_command(CLI::App& app) {
       ->check(CLI::Range(0, 232));
   sub->add_option("--domain-tag", args->domain_tag,
                   "DDS discovery tag of the run to listen to (as `coopsim run --domain-tag`)");
+  sub->add_option("--dds-security", args->dds_security,
+                  "DDS Security with a `coopsim pki init` folder (identity server: reads the "
+                  "run's topics, publishes nothing)")
+      ->needs(sub->get_option("--domain"));
   sub->add_option("--step-deadline-ms", args->step_deadline_ms,
                   "Score a step with the perceptions that came this long after its world")
       ->capture_default_str()

@@ -39,6 +39,7 @@ void add_bridge_command(CLI::App& app);
 void add_lidar_command(CLI::App& app);
 void add_gen_data_command(CLI::App& app);
 void add_server_command(CLI::App& app);
+void add_pki_command(CLI::App& app);
 void add_report_command(CLI::App& app);
 void add_run_command(CLI::App& app);
 void add_agent_command(CLI::App& app);

@@ -17,6 +17,7 @@ void add_light_commands(CLI::App& app) {
   add_scenario_command(app);
   add_plain_bridge_command(app, std::make_shared<BridgeArgs>());
   add_server_command(app);
+  add_pki_command(app);
   add_report_command(app);
   // Listed for --help; never parsed here (main hands them over before parsing).
   for (const TorchCommand& c : kTorchCommands)

@@ -16,6 +16,7 @@ void add_all_commands(CLI::App& app) {
   add_lidar_command(app);
   add_gen_data_command(app);
   add_server_command(app);
+  add_pki_command(app);
   add_report_command(app);
   add_run_command(app);
   add_agent_command(app);

@@ -17,6 +17,9 @@ CLI::Option* add_dds_options(CLI::App* sub, agent::RunConfig& c) {
   sub->add_option("--dds-peers", c.dds_peers,
                   "unicast discovery peers, comma separated (turns DDS multicast off)")
       ->delimiter(',');
+  sub->add_option("--dds-security", c.dds_security,
+                  "DDS Security with a `coopsim pki init` folder (authentication, access "
+                  "control, encryption; identity: run, bridge or the agent's CAV)");
   return domain;
 }
 

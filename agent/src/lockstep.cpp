@@ -21,7 +21,7 @@ comm::WorldMsg to_world_msg(const sim_bridge::WorldState& w) {
 
 LockstepBarrier::LockstepBarrier(comm::Participant& dds, int ready_timeout_ms)
     : ready_timeout_ms_(ready_timeout_ms),
-      world_out_(dds),
+      world_out_(dds, "bridge"),  // the partition only the bridge may publish in
       ready_in_(dds, {}, "bridge"),
       control_in_(dds, {}, "bridge") {}
 

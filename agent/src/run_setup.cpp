@@ -9,6 +9,7 @@
 #include <filesystem>
 
 #include "coopsim/comm/connectivity_config.hpp"
+#include "coopsim/common/error.hpp"
 #include "coopsim/common/yaml_config.hpp"
 
 namespace coopsim::agent {
@@ -66,6 +67,16 @@ comm::ParticipantConfig participant_config(const RunConfig& cfg) {
   dds.interface_name = cfg.dds_interface;
   dds.peers = cfg.dds_peers;
   if (!dds.peers.empty()) dds.multicast = false;
+  if (!cfg.dds_security.empty()) {
+    if (cfg.hosted_cavs.size() > 1)
+      throw UsageError("--dds-security",
+                       "a secured agent process holds one CAV identity: run one `coopsim agent "
+                       "--cavs ID` per CAV");
+    dds.security.dir = cfg.dds_security;
+    dds.security.identity = !cfg.hosted_cavs.empty() ? cfg.hosted_cavs.front()
+                            : cfg.external_agents    ? "bridge"
+                                                     : "run";
+  }
   return dds;
 }
 

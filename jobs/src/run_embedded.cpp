@@ -367,6 +367,7 @@ json EmbeddedRun::finish(const std::string& error, bool interrupted) {
   summary["real_time_factor"] = wall_s > 0 ? sim_time_s_ / wall_s : 0.0;
   summary["threads"] = cfg_.threads;
   summary["dds"] = {{"domain", cfg_.domain_id}, {"tag", cfg_.domain_tag}};
+  if (participant_.secured()) summary["dds"]["security"] = participant_.identity();
   summary["cpu"] = {{"model", cpu_model_name()},
                     {"isa_detected", cpu_isa_name(cpu_isa_detected())},
                     {"isa_in_use", cpu_isa_name(cpu_isa_in_use())},

@@ -36,6 +36,10 @@ struct RunConfig {
   // networks where multicast does not reach (or is not wanted), e.g. between hosts.
   std::string dds_interface = "lo";
   std::vector<std::string> dds_peers;
+  // DDS Security (comm/dds_security.hpp): a `coopsim pki init` folder. The identity
+  // follows the role: `run` for an embedded run, `bridge` for a distributed bridge, the
+  // hosted CAV's id for `coopsim agent`. Empty: plain DDS, as before.
+  std::string dds_security;
   std::string lidar_preset;          // overrides the manifest's lidar preset
   std::optional<int> azimuth_steps;  // overrides the lidar's rays per beam (tests)
   int gather_timeout_ms = 1000;      // how long an agent waits for partners' messages

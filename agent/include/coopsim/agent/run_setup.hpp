@@ -32,7 +32,9 @@ struct RunSetup {
 RunSetup make_run_setup(const RunConfig& cfg, int agents_in_process = -1);
 
 // The DDS participant settings of a run (domain id, discovery tag, interface and
-// peers from the CLI; peers mean unicast discovery).
+// peers from the CLI; peers mean unicast discovery; the security identity by role, see
+// RunConfig::dds_security: a secured agent process hosts one CAV, since a participant
+// holds one identity and a CAV's may publish only as that CAV).
 comm::ParticipantConfig participant_config(const RunConfig& cfg);
 
 // A DDS discovery tag no other run on this host can match: host name, process id and
