@@ -2,7 +2,10 @@
 // between two processes on loopback, one-way = round trip / 2) against Cyclone's own
 // `ddsperf ping/pong` at the same payload size and the same Cyclone config, in one run.
 //
-//   bench_comm_latency [--bytes N] [--seconds S] [--domain D]
+//   bench_comm_latency [--bytes N] [--seconds S] [--domain D] [--no-security]
+// With openssl present it also runs the ping/pong secured (DDS Security with a PKI made
+// by pki_init in a temporary folder: identities ping and pong, their writers in their
+// own partitions, every submessage encrypted) and prints secured / plain side by side.
 // The wrapper's extra cost over ddsperf is the plain-struct copy in and out (ddsperf
 // echoes the loaned sample as is) and our readers also receiving their own samples.
 #include <fcntl.h>
@@ -20,6 +23,7 @@
 
 #include "coopsim/comm/cell_mask.hpp"
 #include "coopsim/comm/endpoint.hpp"
+#include "coopsim/comm/pki.hpp"
 #include "coopsim/comm/validation.hpp"
 
 extern char** environ;
@@ -87,14 +91,15 @@ pid_t spawn(const std::vector<std::string>& args, bool quiet) {
   return pid;
 }
 
-int run_pong(uint32_t domain, int seconds, bool ignore_own) {
+int run_pong(uint32_t domain, int seconds, bool ignore_own, const std::string& pki) {
   ParticipantConfig cfg;
   cfg.domain_id = domain;
   cfg.domain_tag = kBenchTag;
   cfg.ignore_own_samples = ignore_own;
+  if (!pki.empty()) cfg.security = {pki, "pong"};
   Participant p(cfg);
   Reader<FeatureMsg> reader(p);
-  Writer<FeatureMsg> writer(p);
+  Writer<FeatureMsg> writer(p, "pong");
   const auto deadline = Clock::now() + std::chrono::seconds(seconds);
   std::vector<FeatureMsg> got;
   while (Clock::now() < deadline) {
@@ -112,19 +117,21 @@ int run_pong(uint32_t domain, int seconds, bool ignore_own) {
 }
 
 Stats run_ping(uint32_t domain, size_t bytes, double seconds, const std::string& self,
-               bool ignore_own) {
-  const pid_t pong = spawn({self, "--pong", std::to_string(domain),
-                            std::to_string(int(seconds) + 20), ignore_own ? "1" : "0"},
-                           false);
+               bool ignore_own, const std::string& pki = "") {
+  std::vector<std::string> pong_args{self, "--pong", std::to_string(domain),
+                                     std::to_string(int(seconds) + 20), ignore_own ? "1" : "0"};
+  if (!pki.empty()) pong_args.push_back(pki);
+  const pid_t pong = spawn(pong_args, false);
   ParticipantConfig cfg;
   cfg.domain_id = domain;
   cfg.domain_tag = kBenchTag;
   cfg.ignore_own_samples = ignore_own;
+  if (!pki.empty()) cfg.security = {pki, "ping"};
   // Without ignore_own_samples our own reader and writer match as well.
   const uint32_t matches = ignore_own ? 1 : 2;
   Participant p(cfg);
   Reader<FeatureMsg> reader(p);
-  Writer<FeatureMsg> writer(p);
+  Writer<FeatureMsg> writer(p, "ping");
   if (!writer.wait_for_readers(matches, 10s) || !reader.wait_for_writers(matches, 10s)) {
     std::fprintf(stderr, "pong process did not match\n");
     std::exit(1);
@@ -215,22 +222,32 @@ void print(const char* name, const Stats& s) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc == 5 && std::string(argv[1]) == "--pong") {
-    return run_pong(uint32_t(std::atoi(argv[2])), std::atoi(argv[3]), argv[4][0] == '1');
+  if ((argc == 5 || argc == 6) && std::string(argv[1]) == "--pong") {
+    return run_pong(uint32_t(std::atoi(argv[2])), std::atoi(argv[3]), argv[4][0] == '1',
+                    argc == 6 ? argv[5] : "");
   }
+  bool secured = std::system("command -v openssl >/dev/null 2>&1") == 0;
   size_t bytes = 106172;
   double seconds = 3;
   uint32_t domain = 150;
-  for (int i = 1; i + 1 < argc; i += 2) {
+  for (int i = 1; i < argc; i += 2) {
     const std::string a = argv[i];
-    if (a == "--bytes")
+    if (a == "--no-security") {
+      secured = false;
+      --i;
+    } else if (i + 1 >= argc) {
+      std::fprintf(stderr, "bench_comm_latency: %s needs a value\n", a.c_str());
+      return 2;
+    } else if (a == "--bytes")
       bytes = std::strtoull(argv[i + 1], nullptr, 10);
     else if (a == "--seconds")
       seconds = std::atof(argv[i + 1]);
     else if (a == "--domain")
       domain = uint32_t(std::atoi(argv[i + 1]));
     else {
-      std::fprintf(stderr, "usage: bench_comm_latency [--bytes N] [--seconds S] [--domain D]\n");
+      std::fprintf(stderr,
+                   "usage: bench_comm_latency [--bytes N] [--seconds S] [--domain D] "
+                   "[--no-security]\n");
       return 2;
     }
   }
@@ -256,6 +273,24 @@ int main(int argc, char** argv) {
     std::printf("  ratio comm(own samples heard)/ddsperf:  mean %.2f  median %.2f  p90 %.2f\n",
                 shared.mean_us / ref.mean_us, shared.median_us / ref.median_us,
                 shared.p90_us / ref.p90_us);
+  }
+  if (secured) {
+    // Cross-process delivery is where security costs: submessage encryption, the
+    // decryption and the MAC check (one process's participants match without it).
+    char tmpl[] = "/tmp/coopsim-bench-pki-XXXXXX";
+    if (!mkdtemp(tmpl)) {
+      std::fprintf(stderr, "cannot make a temporary folder\n");
+      return 1;
+    }
+    const std::string pki = std::string(tmpl) + "/pki";
+    pki_init(PkiConfig{pki, {"ping", "pong"}});
+    const Stats sec = run_ping(domain + 3, bytes, seconds, "/proc/self/exe", true, pki);
+    print("comm, secured (ignore_own)", sec);
+    if (own.mean_us > 0 && own.median_us > 0)
+      std::printf("  ratio secured/plain (ignore_own_samples): mean %.2f  median %.2f  p90 %.2f\n",
+                  sec.mean_us / own.mean_us, sec.median_us / own.median_us,
+                  sec.p90_us / own.p90_us);
+    std::system(("rm -rf " + std::string(tmpl)).c_str());
   }
   return 0;
 }
