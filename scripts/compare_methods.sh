@@ -13,7 +13,7 @@ set -euo pipefail
 
 cd "$(dirname "$0")/.."
 steps=600
-methods="none early late fcooper core core_norecon"
+methods="none early late fcooper core core_norecon attfuse v2vnet disconet where2comm"
 losses="0 0.3"
 out=runs/compare
 coopsim=build/release/bin/coopsim

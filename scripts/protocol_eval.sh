@@ -8,7 +8,8 @@
 # weights/eval_where2comm_sweep.json, and the AP@0.7-vs-KB figure of every method to
 # RUNS/ap70_vs_kb_methods.svg (docs/images/ in the README).
 # Usage: scripts/protocol_eval.sh DATA [RUNS] [WEIGHTS]   (COOPSIM=binary, FRAMES=cap,
-#        METHODS="none late ...", NO_SWEEP=1, EXTRA="more coopsim eval options")
+#        METHODS="none late ...", NO_SWEEP=1 (core ratios), NO_W2C_SWEEP=1 (where2comm
+#        thresholds), W2C_THRESHOLDS="0 0.01 ...", EXTRA="more coopsim eval options")
 set -euo pipefail
 data=${1:?usage: protocol_eval.sh DATA [RUNS] [WEIGHTS]}
 runs=${2:-runs/protocol_eval}
@@ -49,7 +50,7 @@ if [ -z "${NO_SWEEP:-}" ]; then
   "$coopsim" eval --plot-sweep "$weights/eval_ratio_sweep.json" --out "$runs"  # ap_vs_kb.png
 fi
 if [ -z "${NO_W2C_SWEEP:-}" ]; then
-  for t in 0 0.003 0.01 0.03 0.1 0.3; do
+  for t in ${W2C_THRESHOLDS:-0 0.003 0.01 0.03 0.1 0.3}; do
     "$coopsim" eval "${trained[@]}" "${E[@]}" --method where2comm --weights "$weights/where2comm.pt" \
       --confidence-threshold "$t" --out "$runs/w2c_sweep_$t" \
       --append-to "$weights/eval_where2comm_sweep.json" --append-key "where2comm_threshold_$t"

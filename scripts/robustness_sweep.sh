@@ -7,7 +7,7 @@
 # OUT/robustness_noise.png and OUT/robustness_latency.png plot AP@0.7 per method.
 #
 #   scripts/robustness_sweep.sh --data DIR [--data DIR2 ...] [--latency-data DIR ...]
-#       [--split test] [--weights weights] [--methods "none late early fcooper core core_norecon"]
+#       [--split test] [--weights weights] [--methods "none late early fcooper core ..."]
 #       [--noise "0 0.2 0.4 0.6 0.8 1.0"] [--latency "0 1 2 3"] [--out runs/robustness]
 #       [--coopsim build/release/bin/coopsim] [-- extra coopsim eval options...]
 #
@@ -23,7 +23,7 @@ data=()
 latency_data=()
 split=test
 weights=weights
-methods="none late early fcooper core core_norecon"
+methods="none late early fcooper core core_norecon attfuse v2vnet disconet where2comm"
 noise="0 0.2 0.4 0.6 0.8 1.0"
 latency="0 1 2 3"
 out=runs/robustness

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "coopsim/common/error.hpp"
+#include "coopsim/common/method_names.hpp"
 #include "coopsim/server/eval_sweep_plot.hpp"
 #include "coopsim/server/svg_plot.hpp"
 #include "eval_rows_file.hpp"
@@ -18,6 +19,13 @@ namespace {
 std::string key_set(const std::string& key) {
   const auto at = key.find('@');
   return at == std::string::npos ? "" : key.substr(at);
+}
+
+// A method's place in the one method table: its colour in every figure.
+int method_colour(const std::string& m) {
+  for (std::size_t i = 0; i < kModelMethodNames.size(); ++i)
+    if (kModelMethodNames[i] == m) return static_cast<int>(i % 10);
+  return 9;
 }
 
 struct Point {
@@ -71,6 +79,8 @@ std::string write_methods_bytes_plot(const std::string& eval_json,
       else
         std::snprintf(label, sizeof label, "r=%g", s.value("ratio", 1.0));
       SvgSeries& c = curves[m];
+      c.colour = method_colour(m);
+      c.marker = 0;
       c.name = m + (s.contains("confidence_threshold") ? " (threshold sweep)" : " (ratio sweep)");
       c.x.push_back(p.kb);
       c.y.push_back(p.ap70);
@@ -93,6 +103,8 @@ std::string write_methods_bytes_plot(const std::string& eval_json,
     SvgSeries s;
     s.name = m;
     s.connect = false;
+    s.colour = method_colour(m);
+    s.marker = 1 + static_cast<int>(plot.series.size() % 3);  // square, triangle, diamond
     s.x = {p.kb};
     s.y = {p.ap70};
     plot.series.push_back(std::move(s));

@@ -133,7 +133,7 @@ std::string render_svg_plot(const SvgPlot& p) {
   if (!(x_hi > x_lo)) x_hi = x_lo + 1;
   if (!(y_hi > y_lo)) y_hi = y_lo + 1;
 
-  const double left = 70, right = 230, top = 44, bottom = 62;  // legend on the right
+  const double left = 70, right = 270, top = 44, bottom = 62;  // legend on the right
   const double pw = p.width_px - left - right, ph = p.height_px - top - bottom;
   const auto X = [&](double x) {
     const double u =
@@ -182,8 +182,10 @@ std::string render_svg_plot(const SvgPlot& p) {
       << "<text x=\"" << num(left + 6) << "\" y=\"" << num(Y(h.y) - 5)
       << "\" font-size=\"11\" fill=\"#555555\">" << xml_escape(h.name) << "</text>\n";
   // Series: curve, markers, point labels; then the legend.
-  for (std::size_t i = 0; i < p.series.size(); ++i) {
-    const SvgSeries& s = p.series[i];
+  for (std::size_t n = 0; n < p.series.size(); ++n) {
+    const SvgSeries& s = p.series[n];
+    const std::size_t i = s.colour >= 0 ? static_cast<std::size_t>(s.colour) : n;
+    const std::size_t shape = s.marker >= 0 ? static_cast<std::size_t>(s.marker) : n;
     std::vector<std::size_t> order(s.x.size());
     std::iota(order.begin(), order.end(), 0);
     std::sort(order.begin(), order.end(),
@@ -194,18 +196,18 @@ std::string render_svg_plot(const SvgPlot& p) {
       o << "\"/>\n";
     }
     for (std::size_t k : order) {
-      o << marker(i, X(s.x[k]), Y(s.y[k]), colour(i)) << "\n";
+      o << marker(shape, X(s.x[k]), Y(s.y[k]), colour(i)) << "\n";
       if (!s.point_labels.empty() && !s.point_labels[k].empty())
         o << "<text x=\"" << num(X(s.x[k]) + 7) << "\" y=\"" << num(Y(s.y[k]) - 7)
           << "\" font-size=\"11\" fill=\"" << colour(i) << "\">" << xml_escape(s.point_labels[k])
           << "</text>\n";
     }
-    const double ly = top + 10 + 22.0 * static_cast<double>(i), lx = left + pw + 24;
+    const double ly = top + 10 + 22.0 * static_cast<double>(n), lx = left + pw + 24;
     if (s.connect)
       o << "<line x1=\"" << num(lx - 10) << "\" y1=\"" << num(ly) << "\" x2=\"" << num(lx + 10)
         << "\" y2=\"" << num(ly) << "\" stroke=\"" << colour(i) << "\" stroke-width=\"2\"/>\n";
-    o << marker(i, lx, ly, colour(i)) << "\n<text x=\"" << num(lx + 18) << "\" y=\"" << num(ly + 4)
-      << "\">" << xml_escape(s.name) << "</text>\n";
+    o << marker(shape, lx, ly, colour(i)) << "\n<text x=\"" << num(lx + 18) << "\" y=\""
+      << num(ly + 4) << "\">" << xml_escape(s.name) << "</text>\n";
   }
   o << "</svg>\n";
   return o.str();

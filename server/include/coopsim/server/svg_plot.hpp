@@ -14,6 +14,9 @@ struct SvgSeries {
   bool connect = true;       // a curve through the points, in x order; false: markers only
   // Text next to each point (same length as x or empty), e.g. a curve's ratio values.
   std::vector<std::string> point_labels;
+  // Palette index (0-9) and marker (0 circle, 1 square, 2 triangle, 3 diamond); -1: by the
+  // series' position. A method's curve and its point can so share a colour.
+  int colour = -1, marker = -1;
 };
 
 // A dashed horizontal reference, e.g. a method that sends nothing (no x on a log axis).
@@ -28,7 +31,7 @@ struct SvgPlot {
   std::vector<SvgHLine> hlines;
   bool log_x = false;       // x must be > 0 then
   bool y_from_zero = true;  // AP reads better with a zero baseline
-  int width_px = 860, height_px = 520;
+  int width_px = 940, height_px = 520;
 };
 
 // The SVG document. Error (naming the title) for mismatched lengths, non-finite values,
