@@ -119,7 +119,8 @@ std::vector<std::string> pki_init(const PkiConfig& c) {
   const fs::path tmp = dir.string() + ".partial-" + std::to_string(::getpid());
   fs::remove_all(tmp, ec);
   if (!fs::create_directories(tmp, ec) || ec)
-    throw Error(std::string(kWhere) + ": " + tmp.string(), "cannot create (" + ec.message() + ")");
+    throw Error(std::string(kWhere) + ": " + c.dir,
+                "cannot create a folder there (" + tmp.string() + ": " + ec.message() + ")");
   const fs::path log = tmp / "openssl.log";
   const std::string days = std::to_string(c.validity_days);
   const std::vector<std::string> ec_key{"-newkey", "ec", "-pkeyopt", "ec_paramgen_curve:prime256v1",
