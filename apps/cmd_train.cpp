@@ -66,6 +66,11 @@ void run_train(const TrainOptions& o, const CLI::App& sub) {
   }
   if (!o.distill_from.empty()) cfg.train.distill_from = o.distill_from;
   if (o.distill_weight >= 0) cfg.train.distill_weight = o.distill_weight;
+  // Before any data is read: DiscoNet is defined by its teacher (core_model checks again).
+  if (cfg.method == core_model::Method::kDiscoNet && cfg.train.distill_from.empty())
+    throw UsageError("train --method disconet",
+                     "DiscoNet learns from an early-fusion teacher: pass --distill-from an "
+                     "`early` checkpoint (e.g. weights/early.pt)");
   if (o.no_augment) cfg.train.augment = false;
   if (o.resume) {
     const fs::path last = work / "last.pt";

@@ -213,3 +213,45 @@ TEST_F(TrainEvalCli, BadMethodIsAUsageError) {
   EXPECT_EQ(run("no_weights", "eval " + data() + " --method core"), 2);
   EXPECT_NE(log().find("needs --weights"), std::string::npos) << log();
 }
+
+// The paper's other baselines through the CLI (issue 17): each trains and evaluates like
+// the others; disconet needs its early teacher before any data is read; where2comm's
+// threshold is an eval option that only it accepts and that changes its bytes.
+TEST_F(TrainEvalCli, OtherBaselinesTrainAndEvaluate) {
+  EXPECT_EQ(run("disconet_no_teacher", "train " + data() + " --method disconet --out " +
+                                           (root_ / "d.pt").string() + " --epochs 1" + small()),
+            2);
+  EXPECT_NE(log().find("--distill-from"), std::string::npos) << log();
+  EXPECT_EQ(log().find("training samples"), std::string::npos) << "it read the data: " << log();
+  train_once("early");
+  ASSERT_EQ(run("disconet", "train " + data() + " --method disconet --out " +
+                                (root_ / "disconet.pt").string() +
+                                " --epochs 1 --threads 1 "
+                                "--quiet --distill-from " +
+                                (root_ / "early.pt").string() + small()),
+            0)
+      << log();
+  EXPECT_NE(log().find("distill from"), std::string::npos) << log();
+  train_once("where2comm");
+  std::vector<double> kb;
+  for (const char* t : {"0", "0.5"}) {
+    const std::string key = std::string("w2c_") + t;
+    ASSERT_EQ(
+        run("eval_" + key, "eval " + data() + " --split test --method where2comm --weights " +
+                               (root_ / "where2comm.pt").string() + " --confidence-threshold " + t +
+                               " --out " + (root_ / ("ev_" + key)).string() + " --append-to " +
+                               (root_ / "w2c.json").string() + " --append-key " + key + small()),
+        0)
+        << log();
+  }
+  const json rows = json::parse(read(root_ / "w2c.json"));
+  EXPECT_EQ(rows["w2c_0.5"]["settings"]["confidence_threshold"], 0.5);
+  EXPECT_GT(rows["w2c_0"]["kb_per_message"].get<double>(),
+            rows["w2c_0.5"]["kb_per_message"].get<double>());
+  EXPECT_EQ(run("threshold_core", "eval " + data() +
+                                      " --method core --weights x.pt "
+                                      "--confidence-threshold 0.1" +
+                                      small()),
+            2);
+  EXPECT_NE(log().find("applies to where2comm only"), std::string::npos) << log();
+}
