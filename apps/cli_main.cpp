@@ -10,7 +10,7 @@
 
 #include "coopsim/common/cpu_isa.hpp"
 #include "coopsim/common/error.hpp"
-#include "coopsim/sim_bridge/traci_error.hpp"
+#include "coopsim/common/interrupted.hpp"
 #include "stop_signals.hpp"
 
 namespace coopsim::cli {
@@ -61,13 +61,12 @@ int parse_and_run(int argc, char** argv, void (*add_commands)(CLI::App& app)) {
 
   try {
     app.parse(argc, argv);  // subcommand callbacks run inside parse
-  } catch (const Interrupted& i) {
-    return 128 + i.signal_number;  // stop_signals.hpp: the summary is already written
-  } catch (const coopsim::sim_bridge::SumoWaitInterrupted& e) {
-    // Stopped while still connecting to SUMO: nothing to summarise yet, but a stop all
-    // the same (the jobs turn one during the run into an interrupted summary).
-    std::fprintf(stderr, "coopsim: %s\n", e.what());
-    const int sig = last_stop_signal();
+  } catch (const coopsim::Interrupted& e) {
+    // Every stop ends here alike: after the summary (stop_signals.hpp, no message), or
+    // from a wait that ended before there was anything to summarise (connecting to
+    // SUMO, waiting for agent processes), which says what it was waiting for.
+    if (*e.what() != '\0') std::fprintf(stderr, "coopsim: %s\n", e.what());
+    const int sig = e.signal_number() != 0 ? e.signal_number() : last_stop_signal();
     return 128 + (sig != 0 ? sig : SIGTERM);
   } catch (const CLI::ParseError& e) {
     const int rc = app.exit(e);

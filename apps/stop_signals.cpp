@@ -1,5 +1,7 @@
 #include "stop_signals.hpp"
 
+#include "coopsim/common/interrupted.hpp"
+
 namespace coopsim::cli {
 
 namespace {
@@ -43,7 +45,7 @@ int StopSignals::signal_number() const {
 }
 
 void StopSignals::throw_if_interrupted(bool job_interrupted) const {
-  if (job_interrupted && g_signal != 0) throw Interrupted{g_signal};
+  if (job_interrupted && g_signal != 0) throw Interrupted("", "", g_signal);
 }
 
 }  // namespace coopsim::cli

@@ -5,19 +5,15 @@
 // goes. One instance at a time (the flag is process-wide, as signals are).
 // A command that stopped on a signal still writes its summary, then exits 128 + signal
 // (130 SIGINT, 143 SIGTERM), as a shell reports an interrupted command, so a script
-// never takes a cut-short run for a whole one: it throws Interrupted, which run_cli
-// turns into that exit code.
+// never takes a cut-short run for a whole one: it throws coopsim::Interrupted (the one
+// interruption error, common/interrupted.hpp), which run_cli turns into that exit code.
 #include <atomic>
 #include <csignal>
 
 namespace coopsim::cli {
 
-struct Interrupted {
-  int signal_number;
-};
-
 // The last SIGINT/SIGTERM a StopSignals caught, 0 when none: for a stop that ended a
-// wait before the job had anything to summarise (SumoWaitInterrupted while connecting).
+// wait before the job had anything to summarise (an Interrupted thrown while connecting).
 int last_stop_signal();
 
 class StopSignals {
@@ -31,7 +27,8 @@ class StopSignals {
   const std::atomic<bool>* flag() const;
   bool stopped() const { return flag()->load(); }
   int signal_number() const;  // the last signal received, 0 when none
-  // Throws Interrupted when the job says it stopped early and a signal made it.
+  // Throws coopsim::Interrupted (no message) when the job says it stopped early and a
+  // signal made it.
   void throw_if_interrupted(bool job_interrupted) const;
 
  private:

@@ -28,6 +28,7 @@
 #include "coopsim/comm/validation.hpp"
 #include "coopsim/common/cpu_isa.hpp"
 #include "coopsim/common/error.hpp"
+#include "coopsim/common/interrupted.hpp"
 #include "coopsim/common/output_dir.hpp"
 #include "coopsim/common/progress.hpp"
 #include "coopsim/common/safe_name.hpp"
@@ -142,10 +143,21 @@ class EmbeddedRun {
  private:
   void wait_for_agent_processes() {
     if (!cfg_.external_agents || cfg_.agent_processes <= 0) return;
-    if (!lockstep_.wait_for_agents(static_cast<std::uint32_t>(cfg_.agent_processes), 60000))
-      throw Error("coopsim bridge --domain",
-                  "fewer than " + std::to_string(cfg_.agent_processes) +
-                      " agent processes subscribed to coopsim_world within 60 s");
+    // In slices, so a stop signal ends the wait within one (it ignored SIGTERM for 60 s
+    // and then exited 1 as if it had failed).
+    constexpr int kWaitMs = 60000, kSliceMs = 100;
+    const auto want = static_cast<std::uint32_t>(cfg_.agent_processes);
+    for (int waited_ms = 0;; waited_ms += kSliceMs) {
+      if (stop_ && stop_->load())
+        throw Interrupted("coopsim bridge --domain", "stopped by a signal while waiting for " +
+                                                         std::to_string(cfg_.agent_processes) +
+                                                         " agent processes");
+      if (lockstep_.wait_for_agents(want, kSliceMs)) break;
+      if (waited_ms + kSliceMs >= kWaitMs)
+        throw Error("coopsim bridge --domain",
+                    "fewer than " + std::to_string(cfg_.agent_processes) +
+                        " agent processes subscribed to coopsim_world within 60 s");
+    }
     // Let the agents' participants discover each other's feature endpoints too.
     std::this_thread::sleep_for(std::chrono::seconds(1));
   }
@@ -416,7 +428,7 @@ json run_embedded(const RunConfig& config, const std::atomic<bool>* stop) {
   int done = 0;
   try {
     while (done < run.steps() && !(stop && stop->load()) && run.step()) ++done;
-  } catch (const sim_bridge::SumoWaitInterrupted&) {
+  } catch (const Interrupted&) {
     // A stop signal while SUMO had not answered: the run ends interrupted, not failed.
   } catch (const Error& e) {
     error = e.what();  // kept in the summary; everything written so far stays

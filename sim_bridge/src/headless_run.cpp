@@ -76,7 +76,7 @@ nlohmann::json run_bridge_only(const BridgeOnlyConfig& c, const std::atomic<bool
       std::snprintf(extra, sizeof extra, "t=%.1fs vehicles=%zu", w.sim_time_s, w.vehicles.size());
       if (c.progress) progress.update(static_cast<std::uint64_t>(done), extra);
     }
-  } catch (const SumoWaitInterrupted&) {
+  } catch (const Interrupted&) {
     // A stop signal while SUMO had not answered: interrupted (below), not failed.
   } catch (const Error& e) {
     error = e.what();

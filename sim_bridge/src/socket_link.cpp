@@ -26,7 +26,7 @@ SocketLink::SocketLink(const SocketLinkOptions& o) : options_(o) {
       client_ = std::make_unique<TraciClient>("127.0.0.1", process_->port(), o.connect, [this] {
         process_->check_alive("before accepting TraCI");
       });
-    } catch (const SumoWaitInterrupted&) {
+    } catch (const Interrupted&) {
       process_->kill_now();  // a SIGTERM'd SUMO still loading may take seconds to notice
       throw;
     } catch (const TraciError& e) {

@@ -88,8 +88,8 @@ void TraciClient::connect(const std::string& host, int port, const TraciConnectO
       if (Clock::now() >= limits.deadline) outcome = WaitOutcome::kTimedOut;
     }
     if (outcome == WaitOutcome::kStopped)
-      throw SumoWaitInterrupted("TraCI connect",
-                                "stopped by a signal while connecting to SUMO at " + address_);
+      throw Interrupted("TraCI connect",
+                        "stopped by a signal while connecting to SUMO at " + address_);
     if (outcome == WaitOutcome::kTimedOut)
       throw TraciError("connect",
                        "no TraCI server at " + address_ + " after " + seconds(options.timeout_s));
@@ -118,9 +118,9 @@ TraciReader TraciClient::exchange(const char* command, std::uint8_t id) {
     drop();
     const std::string what = command_label(id, command);
     if (w == WaitOutcome::kStopped)
-      throw SumoWaitInterrupted("TraCI " + std::string(command),
-                                "stopped by a signal while waiting for SUMO at " + address_ +
-                                    " to " + verb + " command " + what);
+      throw Interrupted("TraCI " + std::string(command),
+                        "stopped by a signal while waiting for SUMO at " + address_ + " to " +
+                            verb + " command " + what);
     throw TraciError(command,
                      "SUMO at " + address_ + " did not " + verb + " command " + what + " within " +
                          seconds(reply_timeout_s_) + " (--sumo-timeout-s)",

@@ -71,7 +71,7 @@ TEST(StuckSumo, StopFlagEndsAStuckStepAtOnce) {
     stop.store(true);
   });
   const auto t0 = Clock::now();
-  EXPECT_THROW(bridge.step(), SumoWaitInterrupted);
+  EXPECT_THROW(bridge.step(), Interrupted);
   EXPECT_LT(seconds_since(t0), 0.3 + 0.25 + 0.7);
   signal.join();
   const auto t1 = Clock::now();

@@ -84,7 +84,7 @@ TEST(TraciTimeout, StopFlagEndsTheWaitWithinTheGrace) {
   try {
     TraciClient client("127.0.0.1", server.port(), o);
     ADD_FAILURE() << "a server that never answers was accepted";
-  } catch (const SumoWaitInterrupted& e) {
+  } catch (const Interrupted& e) {
     EXPECT_NE(std::string(e.what()).find(
                   "stopped by a signal while waiting for SUMO at 127.0.0.1:" +
                   std::to_string(server.port()) + " to answer command 0x00 (getVersion)"),
@@ -115,7 +115,7 @@ TEST(TraciTimeout, NothingListeningTimesOutAndStopEndsTheRetries) {
   o.timeout_s = 30.0;
   o.stop = &stop;
   t0 = Clock::now();
-  EXPECT_THROW(TraciClient("127.0.0.1", port, o), SumoWaitInterrupted);
+  EXPECT_THROW(TraciClient("127.0.0.1", port, o), Interrupted);
   EXPECT_LT(seconds_since(t0), 1.0);
 }
 

@@ -14,7 +14,7 @@
 // exits cleanly under the socket client is not an error: ended(). (SUMO's end time
 // does not end a simulation a client drives: callers decide how many steps to run.)
 // Socket only: a SUMO that does not answer within sumo_timeout_s is an Error too (the
-// child is killed), and a set `stop` flag ends a wait with SumoWaitInterrupted.
+// child is killed), and a set `stop` flag ends a wait with coopsim::Interrupted.
 #include <atomic>
 #include <cstdint>
 #include <memory>

@@ -9,7 +9,7 @@
 //
 // No wait is unbounded (traci_socket.hpp): connecting, each send and each reply have a
 // deadline, and a set `stop` flag (SIGINT/SIGTERM) ends any wait within stop_grace_s
-// plus a poll slice, throwing SumoWaitInterrupted. After a timeout or an interruption
+// plus a poll slice, throwing coopsim::Interrupted. After a timeout or an interruption
 // the connection is dropped without the close command (a half-read reply leaves the
 // stream unusable), so close() and the destructor never wait on such a SUMO again.
 #include <atomic>
@@ -43,7 +43,7 @@ class TraciClient {
   // Connects with retry and TCP_NODELAY, sends setOrder when asked, then checks the API version (a
   // different version is refused with a TraciError naming both). `while_waiting` runs between
   // attempts and may throw (the launcher checks that SUMO is still alive there). A set stop
-  // flag throws SumoWaitInterrupted.
+  // flag throws coopsim::Interrupted.
   TraciClient(const std::string& host, int port, const TraciConnectOptions& options = {},
               const std::function<void()>& while_waiting = {});
   ~TraciClient();

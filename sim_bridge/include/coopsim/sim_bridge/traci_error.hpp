@@ -8,11 +8,13 @@
 // kills, since a SUMO that stopped answering cannot be asked to exit.
 //
 // A wait on SUMO given up because the caller asked to stop (SIGINT/SIGTERM) is not a
-// failure of SUMO: it is a SumoWaitInterrupted, which the jobs take as the end of an
-// interrupted run (summary marked interrupted, exit 130/143), not as an error.
+// failure of SUMO: it is a coopsim::Interrupted (common/interrupted.hpp), which the jobs
+// take as the end of an interrupted run (summary marked interrupted, exit 130/143), not
+// as an error.
 #include <string>
 
 #include "coopsim/common/error.hpp"
+#include "coopsim/common/interrupted.hpp"
 
 namespace coopsim::sim_bridge {
 
@@ -30,11 +32,6 @@ class TraciError : public Error {
  private:
   std::string command_;
   TraciFailure kind_;
-};
-
-class SumoWaitInterrupted : public Error {
- public:
-  using Error::Error;
 };
 
 }  // namespace coopsim::sim_bridge
