@@ -36,8 +36,9 @@ void add_sumo_options(CLI::App* sub, sim_bridge::SumoConnection& c) {
            }
            c.timeout_s = s;
          },
-         "socket: the longest wait on SUMO, connecting and for each reply (default 30); a SUMO "
-         "that does not answer in time ends the run with an error and is killed")
+         "socket only: the longest wait on SUMO, connecting and for each reply (default 30); a "
+         "SUMO that does not answer in time ends the run with an error and is killed. Refused "
+         "with libsumo (exit 2): its step runs in this process and cannot be ended safely")
       ->type_name("S");
 }
 

@@ -34,8 +34,8 @@ SumoTransport transport_for(const SimBridgeOptions& o) {
 
 TraciConnectOptions connect_options(const SimBridgeOptions& o) {
   TraciConnectOptions c;
-  c.timeout_s = o.sumo_timeout_s;
-  c.reply_timeout_s = o.sumo_timeout_s;
+  c.timeout_s = o.sumo_timeout_s.value_or(kDefaultSumoTimeoutS);
+  c.reply_timeout_s = c.timeout_s;
   c.stop = o.stop;
   c.order = o.client_order;
   return c;
@@ -72,6 +72,13 @@ void check_sumo_timeout(double timeout_s) {
     throw UsageError("--sumo-timeout-s", "must be in (0, 86400] seconds");
 }
 
+void check_sumo_timeout_transport(const std::optional<double>& timeout_s, SumoTransport transport) {
+  if (timeout_s && transport == SumoTransport::kLibsumo)
+    throw UsageError("--sumo-timeout-s",
+                     "needs --sumo-transport socket: libsumo runs SUMO's step in this process, "
+                     "where a stuck step cannot be ended safely, so it would be ignored");
+}
+
 SimBridge::SimBridge(const ScenarioManifest& manifest, const SimBridgeOptions& options)
     : manifest_(manifest),
       options_(options),
@@ -95,7 +102,8 @@ SimBridge::SimBridge(const ScenarioManifest& manifest, const SimBridgeOptions& o
     sel.count = *options.cav_count;
     selector_ = CavSelector(sel);
   }
-  check_sumo_timeout(options.sumo_timeout_s);
+  if (options.sumo_timeout_s) check_sumo_timeout(*options.sumo_timeout_s);
+  check_sumo_timeout_transport(options.sumo_timeout_s, transport_for(options));
   connect(options);
 }
 

@@ -160,5 +160,19 @@ TEST_F(StuckSumoCli, TimeoutOptionIsValidated) {
       << slurp(c.output_path);
 }
 
+// Before: with the default libsumo transport the option was accepted and ignored (the
+// run went on, exit 0): a user believed a stuck step would end in 2 s. Now refused.
+TEST_F(StuckSumoCli, TimeoutWithLibsumoIsRefused) {
+  const Child c = spawn({"bridge", scenario_path("pose.sumocfg"), "--steps", "5", "--out",
+                         out("run"), "--sumo-timeout-s", "2"},
+                        out("stdout.txt"));
+  EXPECT_EQ(wait_exit_code(c.pid), 2) << slurp(c.output_path);
+  EXPECT_NE(slurp(c.output_path)
+                .find("coopsim: usage: --sumo-timeout-s: needs --sumo-transport socket: libsumo "
+                      "runs SUMO's step in this process"),
+            std::string::npos)
+      << slurp(c.output_path);
+}
+
 }  // namespace
 }  // namespace coopsim::sim_bridge

@@ -56,10 +56,11 @@ struct SimBridgeOptions {
   // limits, the safe-speed and right-of-way checks (bits 0, 3, 4) are off, so only
   // coopsim's planner keeps the gap (and perception errors can cause collisions).
   int cav_speed_mode = 6;
-  // Socket: the longest wait on SUMO (connecting, each reply; sumo_connection.hpp), and
-  // a flag that gives up any wait when set (SIGINT/SIGTERM), throwing
-  // SumoWaitInterrupted (traci_error.hpp) within ~0.3 s.
-  double sumo_timeout_s = kDefaultSumoTimeoutS;
+  // Socket: the longest wait on SUMO (connecting, each reply; sumo_connection.hpp;
+  // unset: kDefaultSumoTimeoutS, set with libsumo: a UsageError), and a flag that gives
+  // up any wait when set (SIGINT/SIGTERM), throwing coopsim::Interrupted
+  // (common/interrupted.hpp) within ~0.3 s.
+  std::optional<double> sumo_timeout_s;
   const std::atomic<bool>* stop = nullptr;
   // Type, length, width and height are the vehicle's vType's and fixed for its trip
   // (unless some client calls setType, which coopsim never does): read them once at

@@ -14,7 +14,10 @@
 // host gone) ends the run with an error naming the address and the command; a SUMO
 // child is then killed. A step of a big city takes well under a second, so the default
 // leaves room for a loaded machine. The libsumo transport has no such wait: SUMO runs
-// in this thread (sim_bridge/README.md, "Stuck SUMO").
+// in this thread, and a step stuck inside it cannot be ended safely (no thread can be
+// cancelled in the middle of SUMO's code, nor its state trusted afterwards), so a
+// timeout given with libsumo is refused rather than silently ignored
+// (sim_bridge/README.md, "Stuck SUMO").
 #include <optional>
 #include <string>
 #include <string_view>
@@ -33,14 +36,18 @@ inline constexpr double kMaxSumoTimeoutS = 86400.0;
 
 struct SumoConnection {
   SumoTransport transport = SumoTransport::kLibsumo;
-  std::string sumo_binary;    // socket: the sumo to launch; empty: default_sumo_binary()
-  std::string traci_address;  // socket: "host:port" of a running SUMO to attach to
-  double timeout_s = kDefaultSumoTimeoutS;  // socket: longest wait on SUMO, see above
+  std::string sumo_binary;          // socket: the sumo to launch; empty: default_sumo_binary()
+  std::string traci_address;        // socket: "host:port" of a running SUMO to attach to
+  std::optional<double> timeout_s;  // socket: longest wait on SUMO, see above; unset: default
 };
 
 // Throws coopsim::UsageError naming --sumo-timeout-s unless 0 < timeout_s <= 1 day
 // (NaN included): a zero or negative wait would fail every run, an endless one is the
 // hang this option exists to end.
 void check_sumo_timeout(double timeout_s);
+
+// Throws coopsim::UsageError naming --sumo-timeout-s when a timeout is set but `transport`
+// (the one in use, after the socket-only settings chose it) is libsumo: see above.
+void check_sumo_timeout_transport(const std::optional<double>& timeout_s, SumoTransport transport);
 
 }  // namespace coopsim::sim_bridge
