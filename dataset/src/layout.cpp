@@ -3,6 +3,8 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "coopsim/common/safe_name.hpp"
+
 namespace coopsim::dataset {
 
 namespace fs = std::filesystem;
@@ -15,12 +17,15 @@ std::string frame_stem(int frame) {
 
 std::string scenario_dir(const std::string& root, const std::string& split,
                          const std::string& scenario) {
-  return (fs::path(root) / split / scenario).string();
+  // Both come from outside (the manifest's `name`, --split): one path component each,
+  // so "../x" or "a/b" can neither leave the root nor make a subfolder. A name that is
+  // already safe maps to itself, so the folder names a reader lists come back unchanged.
+  return (fs::path(root) / safe_file_component(split) / safe_file_component(scenario)).string();
 }
 
 std::string cav_dir(const std::string& root, const std::string& split, const std::string& scenario,
                     std::int64_t cav_id) {
-  return (fs::path(root) / split / scenario / std::to_string(cav_id)).string();
+  return (fs::path(scenario_dir(root, split, scenario)) / std::to_string(cav_id)).string();
 }
 
 std::string frame_file(const std::string& root, const std::string& split,

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "coopsim/common/error.hpp"
+#include "coopsim/common/safe_name.hpp"
 
 namespace coopsim::dataset {
 
@@ -78,7 +79,7 @@ void check_same_generation(const std::string& root, const ScenarioProtocol& prot
       if (!scen.is_directory()) continue;
       const std::string rel =
           split.path().filename().string() + "/" + scen.path().filename().string();
-      if (scen.path().filename() != protocol.scenario) {
+      if (scen.path().filename() != safe_file_component(protocol.scenario)) {  // layout.hpp
         diffs.push_back("scenario: " + scen.path().filename().string() + " in " + rel + ", now " +
                         protocol.scenario);
         continue;

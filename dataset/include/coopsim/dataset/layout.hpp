@@ -7,6 +7,10 @@
 //   DIR/<split>/<scenario>/<cav_id>/<frame:06d>.yaml
 //   DIR/<split>/<scenario>/<cav_id>/<frame:06d>_road.png | _lane.png | _vehicle.png
 //
+// <split> and <scenario> are safe_file_component() of the names given (common/
+// safe_name.hpp): the manifest's name is anybody's string, and "../../x" must stay a
+// folder inside DIR. data_protocol.yaml keeps the name as given.
+//
 // Completion: a frame's files are written under `<name>.tmp` and renamed; the yaml is
 // renamed LAST, so it is the completion marker. A frame is complete when its yaml and
 // pcd exist. A killed writer leaves at most a pcd / png / *.tmp without a yaml, which
