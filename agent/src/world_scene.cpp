@@ -12,7 +12,7 @@ raycast::StaticWorld to_scene_input(const sim_bridge::StaticWorld& world) {
   scene.ground.reserve(world.road.size());
   for (const auto& surface : world.road) {
     // Lanes and junctions are both drivable surface: the lidar labels them road.
-    scene.ground.push_back({surface.outline, 0.0, SemanticLabel::kRoad});
+    scene.ground.push_back({surface.outline, 0.0, SemanticLabel::kRoad, surface.id});
   }
   // Markings as their painted outlines (dashes already cut by sim_bridge), so the
   // lidar's lane-marking points and the lane mask come from the same paint.
@@ -22,7 +22,7 @@ raycast::StaticWorld to_scene_input(const sim_bridge::StaticWorld& world) {
   scene.buildings.reserve(world.buildings.size());
   for (const auto& b : world.buildings) {
     if (b.height_m <= 0.0) continue;  // a footprint without height casts nothing
-    scene.buildings.push_back({b.outline, b.height_m, 0.0});
+    scene.buildings.push_back({b.outline, b.height_m, 0.0, b.id});
   }
   return scene;
 }

@@ -1,5 +1,7 @@
 #include "static_mesh.hpp"
 
+#include <spdlog/spdlog.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -37,11 +39,39 @@ void check_finite(const std::vector<Vec2>& pts, double z, const std::string& whe
   }
 }
 
-// Adds a flat polygon at height z; false when it is degenerate (skipped).
-bool add_flat_polygon(LabelledMesh& mesh, const std::vector<Vec2>& outline, double z,
-                      SemanticLabel label) {
+// Why a cleaned outline cannot be meshed, nullptr when it can.
+const char* degenerate_reason(const std::vector<Vec2>& poly) {
+  if (poly.size() < 3) return "fewer than 3 distinct non-collinear vertices";
+  if (signed_area_m2(poly) == 0.0) return "zero area";
+  return nullptr;
+}
+
+// Records a skipped polygon: counted, and named for the one warning line.
+void skip(StaticSceneStats& stats, const char* list, std::size_t i, const std::string& id,
+          const char* reason) {
+  ++stats.skipped_polygons;
+  stats.skipped.push_back(std::string(list) + "[" + std::to_string(i) + "]" +
+                          (id.empty() ? "" : " '" + id + "'") + ": " + reason);
+}
+
+// One line per scene, not one per polygon: a city may have hundreds of empty junction
+// shapes, and the lidar (and so the run) lacks every one of them.
+void log_skipped(const StaticSceneStats& stats) {
+  if (stats.skipped.empty()) return;
+  constexpr std::size_t kShown = 5;
+  std::string shown;
+  for (std::size_t i = 0; i < stats.skipped.size() && i < kShown; ++i)
+    shown += (i ? "; " : "") + stats.skipped[i];
+  if (stats.skipped.size() > kShown) shown += "; ...";
+  spdlog::warn("lidar scene: {} polygon(s) skipped, not in the lidar scene: {}",
+               stats.skipped.size(), shown);
+}
+
+// Adds a flat polygon at height z; the reason when it is degenerate (skipped).
+const char* add_flat_polygon(LabelledMesh& mesh, const std::vector<Vec2>& outline, double z,
+                             SemanticLabel label) {
   const std::vector<Vec2> poly = clean_polygon(outline);
-  if (poly.size() < 3 || signed_area_m2(poly) == 0.0) return false;
+  if (const char* why = degenerate_reason(poly)) return why;
   const std::uint32_t base = static_cast<std::uint32_t>(mesh.xyz.size() / 3);
   for (const Vec2& p : poly) mesh.add_vertex(p.x, p.y, z);
   for (const auto& t : triangulate_polygon(poly)) {
@@ -49,12 +79,12 @@ bool add_flat_polygon(LabelledMesh& mesh, const std::vector<Vec2>& outline, doub
                       base + static_cast<std::uint32_t>(t[1]),
                       base + static_cast<std::uint32_t>(t[2]), label);
   }
-  return true;
+  return nullptr;
 }
 
-bool add_building(LabelledMesh& mesh, const Building& b) {
+const char* add_building(LabelledMesh& mesh, const Building& b) {
   const std::vector<Vec2> poly = clean_polygon(b.footprint);
-  if (poly.size() < 3 || signed_area_m2(poly) == 0.0) return false;
+  if (const char* why = degenerate_reason(poly)) return why;
   const double z0 = b.base_z_m, z1 = b.base_z_m + b.height_m;
   const std::uint32_t n = static_cast<std::uint32_t>(poly.size());
   const std::uint32_t base = static_cast<std::uint32_t>(mesh.xyz.size() / 3);
@@ -70,7 +100,7 @@ bool add_building(LabelledMesh& mesh, const Building& b) {
                       base + n + static_cast<std::uint32_t>(t[1]),
                       base + n + static_cast<std::uint32_t>(t[2]), SemanticLabel::kBuilding);
   }
-  return true;
+  return nullptr;
 }
 
 void add_strip(LabelledMesh& mesh, const MarkingStrip& s, double z) {
@@ -117,15 +147,15 @@ StaticMeshes build_static_meshes(const StaticWorld& world) {
         g.label == SemanticLabel::kBuilding) {
       throw Error(where_of("ground", i), "label must be road, lane marking or terrain");
     }
-    if (!add_flat_polygon(out.ground, g.outline, g.z_m, g.label)) ++out.stats.skipped_polygons;
+    if (const char* why = add_flat_polygon(out.ground, g.outline, g.z_m, g.label))
+      skip(out.stats, "ground", i, g.id, why);
   }
   for (std::size_t i = 0; i < world.marking_polygons.size(); ++i) {
     const GroundPolygon& g = world.marking_polygons[i];
     check_finite(g.outline, g.z_m, where_of("marking_polygons", i), bounds);
-    if (!add_flat_polygon(out.markings, g.outline, g.z_m + world.marking_lift_m,
-                          SemanticLabel::kLaneMarking)) {
-      ++out.stats.skipped_polygons;
-    }
+    if (const char* why = add_flat_polygon(out.markings, g.outline, g.z_m + world.marking_lift_m,
+                                           SemanticLabel::kLaneMarking))
+      skip(out.stats, "marking_polygons", i, g.id, why);
   }
   for (std::size_t i = 0; i < world.marking_strips.size(); ++i) {
     const MarkingStrip& s = world.marking_strips[i];
@@ -142,7 +172,8 @@ StaticMeshes build_static_meshes(const StaticWorld& world) {
       throw Error(where_of("buildings", i),
                   "height_m must be > 0, got " + std::to_string(b.height_m));
     }
-    if (!add_building(out.buildings, b)) ++out.stats.skipped_polygons;
+    if (const char* why = add_building(out.buildings, b))
+      skip(out.stats, "buildings", i, b.id, why);
   }
   const TerrainPlane& t = world.terrain;
   if (t.enabled) {
@@ -176,6 +207,7 @@ StaticMeshes build_static_meshes(const StaticWorld& world) {
   }
   out.stats.triangles =
       out.ground.triangles() + out.markings.triangles() + out.buildings.triangles();
+  log_skipped(out.stats);
   return out;
 }
 

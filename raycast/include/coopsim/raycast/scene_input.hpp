@@ -10,8 +10,12 @@
 // Error model: non-finite coordinates, negative heights or widths are fatal
 // (coopsim::Error naming the list and index). Degenerate polygons (fewer than three
 // distinct vertices or zero area) are skipped and counted in StaticSceneStats, since
-// real networks contain a few of them (e.g. empty dead-end junction shapes).
+// real networks contain a few of them (e.g. empty dead-end junction shapes); building
+// the scene logs one warning line with their count and the first ids and reasons, as
+// sim_bridge's static world does for the buildings it skips. (The ids have a default
+// initializer so that brace lists without them stay warning-free.)
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "coopsim/common/geometry.hpp"
@@ -25,6 +29,7 @@ struct GroundPolygon {
   std::vector<Vec2> outline;
   double z_m = 0.0;
   SemanticLabel label = SemanticLabel::kRoad;
+  std::string id{};  // the source's id (lane, junction), for the skip warning; may be empty
 };
 
 // A painted line given as its centre polyline: one thin quad per segment, lifted
@@ -41,6 +46,7 @@ struct Building {
   std::vector<Vec2> footprint;
   double height_m = 10.0;
   double base_z_m = 0.0;
+  std::string id{};  // the source's polygon id, for the skip warning; may be empty
 };
 
 // The ground plane beyond the road: a square around everything else, labelled
@@ -80,6 +86,9 @@ struct VehicleInstance {
 struct StaticSceneStats {
   std::size_t triangles = 0;
   std::size_t skipped_polygons = 0;  // degenerate inputs (see the error model above)
+  // One entry per skipped polygon: "ground[3] ':J7_0': zero area" (list, index, id when
+  // given, reason).
+  std::vector<std::string> skipped;
 };
 
 }  // namespace coopsim::raycast
