@@ -29,6 +29,7 @@ struct ServerArgs {
   std::string db = "coopsim_runs.db";
   bool allow_writes = false;
   int read_timeout_s = server::HttpOptions{}.read_timeout_s;
+  double request_deadline_s = server::HttpOptions{}.request_deadline_s;
   int http_workers = server::HttpOptions{}.workers;
   std::size_t max_body_bytes = server::HttpOptions{}.max_body_bytes;
   // bench_server_live: with the incremental AP an ingest + refresh after 3000 steps of
@@ -45,6 +46,7 @@ void run_server(const ServerArgs& a) {
   server::HttpOptions options = server::parse_http_address(a.http, "--http");
   options.allow_writes = a.allow_writes;
   options.read_timeout_s = a.read_timeout_s;
+  options.request_deadline_s = a.request_deadline_s;
   options.workers = a.http_workers;
   options.max_body_bytes = a.max_body_bytes;
   // Stop signals only set a flag: a signal handler may not call into the HTTP server,
@@ -113,6 +115,11 @@ void add_server_command(CLI::App& app) {
                   "requests hold a worker at most this long)")
       ->capture_default_str()
       ->check(CLI::Range(1, 3600));
+  sub->add_option("--request-deadline-s", args->request_deadline_s,
+                  "Close a connection still open this long after it was accepted, however "
+                  "steadily it trickles bytes (one request: receive, handle, answer)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.1, 3600.0));
   sub->add_option("--http-workers", args->http_workers,
                   "Connections served at once (more wait to be accepted)")
       ->capture_default_str()

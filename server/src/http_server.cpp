@@ -4,10 +4,12 @@
 #include <sys/socket.h>
 
 #include <cerrno>
+#include <cmath>
 #include <cstring>
 #include <nlohmann/json.hpp>
 
 #include "coopsim/common/error.hpp"
+#include "http_deadline.hpp"
 #include "http_limits.hpp"
 #include "http_routes.hpp"
 
@@ -51,6 +53,7 @@ struct HttpServer::Impl {
   LiveRuns& runs;
   HttpOptions options;
   httplib::Server http;
+  std::unique_ptr<ConnectionDeadline> deadline;  // from bind() to stop()
 };
 
 HttpServer::HttpServer(LiveRuns& runs, HttpOptions options)
@@ -59,6 +62,8 @@ HttpServer::HttpServer(LiveRuns& runs, HttpOptions options)
   const HttpOptions& o = impl_->options;
   if (o.workers < 1 || o.read_timeout_s < 1 || o.max_body_bytes == 0)
     throw Error("HttpOptions", "workers, read_timeout_s and max_body_bytes must be positive");
+  if (!std::isfinite(o.request_deadline_s) || !(o.request_deadline_s > 0.0))
+    throw Error("HttpOptions", "request_deadline_s must be a positive number of seconds");
   // httplib's default also sets SO_REUSEPORT, which lets a second server bind the same
   // port and the kernel split connections between two stores. SO_REUSEADDR alone still
   // allows a restart while old connections linger in TIME_WAIT, but never two listeners.
@@ -114,6 +119,7 @@ int HttpServer::bind() {
     const std::string why = errno != 0 ? std::strerror(errno) : "in use or bad host";
     throw Error("--http " + o.host + ":" + std::to_string(o.port), "cannot bind: " + why);
   }
+  impl_->deadline = std::make_unique<ConnectionDeadline>(port_, o.request_deadline_s);
   return port_;
 }
 
@@ -131,6 +137,7 @@ void HttpServer::start_background() {
 void HttpServer::stop() {
   impl_->http.stop();
   if (thread_.joinable()) thread_.join();
+  impl_->deadline.reset();
 }
 
 }  // namespace coopsim::server

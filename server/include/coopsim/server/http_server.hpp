@@ -15,7 +15,8 @@
 //   POST /api/runs/<id>/steps           a StepRecord (step_record.hpp JSON) -> step row
 //   POST /api/runs/<id>/finish          {"status": "done"|"failed"|"interrupted"} (optional)
 // Every POST must carry Content-Length (else 400 at once, instead of reading until the
-// read timeout); a body over max_body_bytes is 413 before it is read.
+// read timeout); a body over max_body_bytes is 413 before it is read. A connection still
+// open request_deadline_s after it was accepted is closed.
 // Errors are {"error": "..."} with 400 (malformed id, query or body), 403 (writes off),
 // 404 (unknown run or path), 409 (run not live / step not increasing), 413 (body too
 // large), 500 (store). Reads open their own store connection per request (WAL: they
@@ -38,6 +39,9 @@ struct HttpOptions {
   // is closed, so it holds a worker for at most this long (whole seconds: httplib's
   // wait for a request's first byte counts in seconds).
   int read_timeout_s = 5;
+  // The longest a connection (one request: receiving, handling, answering) may take in
+  // all, however steadily it trickles bytes; then it is closed (http_deadline.hpp).
+  double request_deadline_s = 10.0;
   // Connections served at once; more wait in the accept queue. Above the dashboard's
   // and a few clients' needs, so some idle sockets do not starve the API.
   int workers = 16;
