@@ -121,11 +121,12 @@ int all_methods(int frames, int partners, const std::string& weights) {
   line("nms", &Row::nms);
   line("total (wall)", &Row::total);
   line("total (cpu)", &Row::cpu);
-  std::printf("%-18s", "ratio to core");
-  double core_total = 0;
+  // Process CPU is the ratio's measure: on a shared machine wall time also counts others.
+  std::printf("%-18s", "cpu ratio to core");
+  double core_cpu = 0;
   for (std::size_t i = 0; i < methods.size(); ++i)
-    if (methods[i] == Method::kCore) core_total = rows[i].total;
-  for (const Row& r : rows) std::printf(" %12.2f", core_total > 0 ? r.total / core_total : 0.0);
+    if (methods[i] == Method::kCore) core_cpu = rows[i].cpu;
+  for (const Row& r : rows) std::printf(" %12.2f", core_cpu > 0 ? r.cpu / core_cpu : 0.0);
   std::printf("\n%-18s", "message bytes");
   for (const Row& r : rows) std::printf(" %12zu", r.bytes);
   std::printf("\n");

@@ -23,9 +23,8 @@ std::string key_set(const std::string& key) {
 
 // A method's place in the one method table: its colour in every figure.
 int method_colour(const std::string& m) {
-  for (std::size_t i = 0; i < kModelMethodNames.size(); ++i)
-    if (kModelMethodNames[i] == m) return static_cast<int>(i % 10);
-  return 9;
+  const int i = model_method_index(m);
+  return i < 0 ? 9 : i % 10;
 }
 
 struct Point {

@@ -7,7 +7,9 @@
 
 #include "coopsim/common/error.hpp"
 #include "coopsim/common/image.hpp"
+#include "coopsim/common/method_names.hpp"
 #include "coopsim/server/plot.hpp"
+#include "coopsim/server/svg_plot.hpp"
 #include "eval_rows_file.hpp"
 
 namespace coopsim::server {
@@ -54,6 +56,27 @@ LinePlot curves(const std::map<std::string, std::vector<Point>>& rows, bool late
   return p;
 }
 
+// The same curves as SVG: real text, and each method in its own colour (from the method
+// table) with one of four markers, so ten methods stay apart.
+SvgPlot as_svg(const LinePlot& p, bool latency) {
+  SvgPlot s;
+  s.title = latency ? "AP@0.7 against latency of the partners' data"
+                    : "AP@0.7 against partner pose noise";
+  s.x_label = p.x_label;
+  s.y_label = p.y_label;
+  for (const LineSeries& l : p.series) {
+    SvgSeries v;
+    v.name = l.name;
+    v.x = l.x;
+    v.y = l.y;
+    const int i = model_method_index(l.name);
+    v.colour = i < 0 ? -1 : i % 10;
+    v.marker = i < 0 ? -1 : i % 4;
+    s.series.push_back(std::move(v));
+  }
+  return s;
+}
+
 }  // namespace
 
 std::vector<std::string> write_robustness_plots(const std::string& sweep_json,
@@ -79,6 +102,10 @@ std::vector<std::string> write_robustness_plots(const std::string& sweep_json,
         (fs::path(out_dir) / (latency ? "robustness_latency.png" : "robustness_noise.png"))
             .string());
     write_png(files.back(), render_line_plot(plot));
+    files.push_back(
+        (fs::path(out_dir) / (latency ? "robustness_latency.svg" : "robustness_noise.svg"))
+            .string());
+    write_svg_plot(files.back(), as_svg(plot, latency));
   }
   if (files.empty()) throw Error(sweep_json, "no row on a noise or latency curve");
   return files;

@@ -208,6 +208,10 @@ TEST_F(EvalCli, RobustnessRowsArePlotted) {
   ASSERT_EQ(std::system(cmd.c_str()), 0);
   EXPECT_GT(fs::file_size(root_ / "plots" / "robustness_noise.png"), 1000u);
   EXPECT_GT(fs::file_size(root_ / "plots" / "robustness_latency.png"), 1000u);
+  std::ifstream svg(root_ / "plots" / "robustness_noise.svg");
+  const std::string text((std::istreambuf_iterator<char>(svg)), {});
+  EXPECT_NE(text.find("<svg"), std::string::npos);
+  EXPECT_NE(text.find(">gt</text>"), std::string::npos) << "legend names the method";
 }
 
 // A message sweep's rows become one AP-vs-KB picture; a row without its numbers is an

@@ -14,6 +14,13 @@ inline constexpr std::array<std::string_view, 10> kModelMethodNames = {
     "core_norecon", "attfuse", "v2vnet", "disconet", "where2comm"};
 inline constexpr std::array<std::string_view, 2> kGtMethodNames = {"gt", "gt-perturbed"};
 
+// Position of a model method in the table (its colour in every figure), -1 if none.
+constexpr int model_method_index(std::string_view name) {
+  for (std::size_t i = 0; i < kModelMethodNames.size(); ++i)
+    if (kModelMethodNames[i] == name) return static_cast<int>(i);
+  return -1;
+}
+
 // True for a name of either table.
 constexpr bool is_method_name(std::string_view name) {
   for (const std::string_view m : kModelMethodNames)

@@ -9,7 +9,8 @@
 namespace coopsim::server {
 
 // Reads `sweep_json` (an object of eval rows), writes robustness_noise.png and
-// robustness_latency.png into out_dir and returns their paths. Error naming the file
+// robustness_latency.png, and the same as .svg (legible text, a colour per method), into
+// out_dir and returns their paths. Error naming the file
 // when it is not such an object, or a row lacks "method", "ap70" or "perturbation";
 // a curve with an undefined AP skips that point.
 std::vector<std::string> write_robustness_plots(const std::string& sweep_json,
