@@ -15,9 +15,17 @@ endif()
 option(COOPSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(COOPSIM_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(COOPSIM_BUILD_BENCH "Build the benchmark programs" ON)
+option(COOPSIM_FUZZ "Build only the libFuzzer targets of tests/fuzz (clang; preset fuzz)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(cmake/coopsim.cmake)
+
+# The fuzz tree (build/fuzz) is its own small build: the parsing sources under
+# libFuzzer + ASan/UBSan, none of torch, Embree, PCL or SUMO (tests/fuzz/CMakeLists.txt).
+if(COOPSIM_FUZZ)
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
 include(GoogleTest)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 

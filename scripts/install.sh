@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages coopsim needs (only those missing), then
-# configures and builds the release preset. Idempotent: a second run installs
-# nothing and rebuilds only what changed.
+# configures and builds the release preset and the fuzz preset (tests/fuzz).
+# Idempotent: a second run installs nothing and rebuilds only what changed.
 #   usage: bash scripts/install.sh [preset]      (preset: release | debug | asan)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -18,6 +18,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev chromium
   iproute2  # `ip netns` for the two-host (network namespace) test
   python3-open3d  # the OpenCOOD interop test (tests/dataset/pcd_open3d_test.cpp)
+  clang libclang-rt-14-dev  # the libFuzzer targets (tests/fuzz; the runtime is only Recommended)
 )
 
 missing=()
@@ -43,3 +44,13 @@ if [ ! -f "build/$preset/build.ninja" ]; then
 fi
 # Two jobs: a TU including torch takes ~1.2 GB and the machine has 2 cores.
 cmake --build --preset "$preset" -j "${COOPSIM_JOBS:-2}"
+
+# The fuzz tree (tests/fuzz): the parsing sources under clang's libFuzzer + ASan/UBSan,
+# whose fuzzers ctest runs for a bounded time (fuzz.* tests). Small: no torch, Embree,
+# PCL or SUMO. COOPSIM_FUZZ=0 skips it (ctest then reports the fuzz tests skipped).
+if [ "${COOPSIM_FUZZ:-1}" != 0 ]; then
+  if [ ! -f build/fuzz/build.ninja ]; then
+    cmake --preset fuzz >/dev/null
+  fi
+  cmake --build --preset fuzz -j "${COOPSIM_JOBS:-2}"
+fi

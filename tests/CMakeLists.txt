@@ -6,3 +6,5 @@ foreach(component common sim_bridge raycast dataset core_model comm server agent
     add_subdirectory(${component})
   endif()
 endforeach()
+# The libFuzzer targets live in their own clang tree (preset fuzz); ctest runs them here.
+include(fuzz/fuzz_tests.cmake)
