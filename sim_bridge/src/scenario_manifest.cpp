@@ -24,7 +24,14 @@ StepRange read_range(YamlReader& r, const std::string& key, StepRange def) {
   r.mark_seen(key);
   const YAML::Node n = r.node()[key];
   if (!n.IsSequence() || n.size() != 2) r.fail(key, "expected [begin, end] in steps");
-  StepRange out{n[0].as<int>(), n[1].as<int>()};
+  // yaml-cpp's own conversion error names neither the file nor the key (found by the
+  // scenario_manifest fuzzer: `train: [0, x]` reached the user as "bad conversion").
+  StepRange out;
+  try {
+    out = {n[0].as<int>(), n[1].as<int>()};
+  } catch (const YAML::Exception&) {
+    r.fail(key, "expected [begin, end] as whole numbers of steps");
+  }
   if (out.begin < 0 || out.end < out.begin) r.fail(key, "need 0 <= begin <= end");
   return out;
 }

@@ -184,3 +184,20 @@ TEST(ScenarioManifests, NonFiniteNumbersNameTheManifestAndTheKey) {
   EXPECT_EQ(error_of("step_length_s: .inf"),
             manifest + ": step_length_s: value '.inf' is not a finite number");
 }
+
+// Found by the scenario_manifest fuzzer (tests/fuzz/corpus/scenario_manifest/
+// crash_split_not_a_number.yaml): yaml-cpp's conversion error escaped, naming neither
+// the manifest nor the key.
+TEST(ScenarioManifests, ASplitThatIsNotAStepNamesTheManifestAndTheKey) {
+  const test_support::TempDir dir;
+  const std::string path = dir / "scenario.yaml";
+  std::ofstream(path) << "sumocfg: " << kScenarios << "urban_grid/urban_grid.sumocfg\n"
+                      << "splits: {train: [0, 4x], val: [420, 510]}\n";
+  try {
+    load_scenario(path);
+    FAIL() << "loaded";
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()),
+              path + ": splits.train: expected [begin, end] as whole numbers of steps");
+  }
+}
