@@ -1,6 +1,7 @@
 // .net.xml -> RoadNet. SUMO nets are trusted for geometry but not for presence: a
 // truncated or hand-edited file must fail with the file and line, not crash later.
 #include <algorithm>
+#include <cmath>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -34,6 +35,8 @@ int RoadNet::internal_lane_count() const {
 
 namespace {
 
+constexpr int kMaxLaneIndex = 1 << 16;
+
 void read_location(const XmlFile& f, const pugi::xml_node& n, NetLocation& loc) {
   loc.present = true;
   const Where w(f, n);
@@ -64,7 +67,14 @@ void read_edge(const XmlFile& f, const pugi::xml_node& n, RoadNet& net) {
     l.id = ln.attribute("id").value();
     if (l.id.empty()) throw Error(w.str(), "lane without id");
     l.edge_id = e.id;
-    l.index = static_cast<int>(detail::number_attr(f, ln, "index"));
+    // A whole number that fits an int before the cast: 3e105 made the cast undefined
+    // (found by the net_xml fuzzer). SUMO numbers lanes 0.. per edge.
+    const double index = detail::number_attr(f, ln, "index");
+    if (!(index >= 0.0 && index <= kMaxLaneIndex) || index != std::floor(index))
+      throw Error(w.attribute("index").str(), "lane index must be a whole number in [0, " +
+                                                  std::to_string(kMaxLaneIndex) + "], got " +
+                                                  ln.attribute("index").value());
+    l.index = static_cast<int>(index);
     l.width_m = detail::number_attr_or(f, ln, "width", 3.2);
     if (l.width_m <= 0.0) throw Error(w.str(), "lane width must be > 0");
     l.speed_mps = detail::number_attr_or(f, ln, "speed", l.speed_mps);

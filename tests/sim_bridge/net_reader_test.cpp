@@ -148,6 +148,21 @@ TEST(NetReader, BadShapeAndNumbersAreErrors) {
             std::string::npos);
 }
 
+// Found by the net_xml fuzzer (tests/fuzz/corpus/net_xml/crash_lane_index_out_of_int.net.xml):
+// an index no int holds was cast anyway (undefined behaviour, UBSan's report).
+TEST(NetReader, LaneIndexMustBeAWholeNumberInRange) {
+  const auto lane = [](const std::string& index) {
+    return error_of("<net><edge id=\"a\"><lane id=\"a_0\" index=\"" + index +
+                    "\" shape=\"0,0 1,0\"/></edge></net>");
+  };
+  EXPECT_EQ(lane("3e105"),
+            "bad.net.xml:1 <lane id='a_0'> attribute 'index': lane index must be a whole number "
+            "in [0, 65536], got 3e105");
+  EXPECT_NE(lane("-1").find("lane index must be a whole number"), std::string::npos);
+  EXPECT_NE(lane("0.5").find("lane index must be a whole number"), std::string::npos);
+  EXPECT_EQ(lane("1"), "");
+}
+
 TEST(NetReader, TruncatedGzipIsAnErrorNotACrash) {
   std::ifstream in(kData + "tiny.net.xml.gz", std::ios::binary);
   const std::string gz((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
