@@ -1,11 +1,22 @@
 #include "coopsim/common/yaml_config.hpp"
 
 #include <filesystem>
+#include <new>
+
+#include "coopsim/common/file_size_cap.hpp"
 
 namespace coopsim {
 
+namespace {
+// The cap on a YAML file read whole. Manifests, model configs and dataset protocols are
+// a few KB; yaml-cpp builds a node per scalar (tens of bytes each), so a file this big
+// already takes a GB to parse.
+constexpr std::uintmax_t kMaxYamlFileBytes = 16 * kMiB;
+}  // namespace
+
 YamlReader YamlReader::load_file(const std::string& path) {
   if (!std::filesystem::exists(path)) throw Error(path, "file not found");
+  check_file_size(path, kMaxYamlFileBytes, "YAML file");
   try {
     YAML::Node root = YAML::LoadFile(path);
     if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
@@ -13,6 +24,8 @@ YamlReader YamlReader::load_file(const std::string& path) {
     return YamlReader(root, path);
   } catch (const YAML::Exception& e) {
     throw Error(path, std::string("YAML syntax error: ") + e.what());
+  } catch (const std::bad_alloc&) {  // deep nesting or aliases within the size cap
+    throw Error(path, "out of memory while parsing the YAML file");
   }
 }
 

@@ -1,16 +1,22 @@
 #include "checkpoint.hpp"
 
+#include <cstdint>
 #include <filesystem>
+#include <new>
 #include <nlohmann/json.hpp>
 
 #include "coopsim/common/atomic_file.hpp"
 #include "coopsim/common/error.hpp"
+#include "coopsim/common/file_size_cap.hpp"
 
 namespace coopsim::core_model {
 
 namespace {
 constexpr const char* kMetaKey = "coopsim_meta";
 constexpr const char* kFormat = "coopsim-core-checkpoint";
+// The cap on a checkpoint file: the shipped ones are 0.2-0.3 MB and the paper-size CORE
+// tens of MB, while torch's reader sizes its buffers from the zip records it finds.
+constexpr std::uintmax_t kMaxCheckpointBytes = 1024 * kMiB;
 }  // namespace
 
 void save_checkpoint(const CoreModel::Impl& m, const std::string& path, const std::string& extra) {
@@ -40,6 +46,7 @@ namespace {
 // Opens a coopsim checkpoint: the archive and its checked metadata (format, version).
 nlohmann::json read_meta(const std::string& path, torch::serialize::InputArchive& archive) {
   if (!std::filesystem::exists(path)) throw Error(path, "checkpoint not found");
+  check_file_size(path, kMaxCheckpointBytes, "checkpoint");
   nlohmann::json meta;
   try {
     archive.load_from(path);
@@ -51,6 +58,8 @@ nlohmann::json read_meta(const std::string& path, torch::serialize::InputArchive
     throw Error(path, std::string("cannot read checkpoint: ") + e.what_without_backtrace());
   } catch (const nlohmann::json::exception& e) {
     throw Error(path, std::string("corrupt checkpoint metadata: ") + e.what());
+  } catch (const std::bad_alloc&) {  // a record whose header claims more than memory holds
+    throw Error(path, "cannot read checkpoint: out of memory (a corrupt or forged file?)");
   }
   if (meta.value("format", "") != kFormat) throw Error(path, "not a coopsim checkpoint");
   if (meta.value("format_version", -1) != kCheckpointFormatVersion)
@@ -93,6 +102,8 @@ std::string load_checkpoint(CoreModel::Impl& m, const std::string& path) {
     m.net->load(archive);
   } catch (const c10::Error& e) {
     throw Error(path, std::string("checkpoint tensors do not fit: ") + e.what_without_backtrace());
+  } catch (const std::bad_alloc&) {
+    throw Error(path, "cannot read checkpoint tensors: out of memory (a corrupt or forged file?)");
   }
   m.net->eval();
   return meta["extra"].dump();

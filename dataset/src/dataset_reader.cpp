@@ -7,6 +7,7 @@
 
 #include "coopsim/common/atomic_file.hpp"
 #include "coopsim/common/error.hpp"
+#include "coopsim/common/file_size_cap.hpp"
 #include "coopsim/dataset/layout.hpp"
 #include "coopsim/dataset/pcd_io.hpp"
 
@@ -15,6 +16,10 @@ namespace coopsim::dataset {
 namespace fs = std::filesystem;
 
 namespace {
+
+// The cap on a frame's yaml, read whole: a frame lists its vehicles at about 300 bytes
+// each, so this is some 50,000 vehicles around one CAV; a dataset is outside input.
+constexpr std::uintmax_t kMaxFrameYamlBytes = 16 * kMiB;
 
 std::vector<std::string> subdirs(const std::string& dir) {
   std::vector<std::string> out;
@@ -112,6 +117,7 @@ FrameRecord DatasetReader::load_frame(const std::string& split, const std::strin
   FrameRecord r;
   r.cav_id = cav_id;
   r.frame = frame;
+  check_file_size(yaml, kMaxFrameYamlBytes, "frame YAML");
   parse_frame_yaml(read_text_file(yaml), yaml, r);
   if (with_cloud) r.cloud = read_pcd(pcd);
   return r;

@@ -8,26 +8,42 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <new>
 
 #include "coopsim/common/error.hpp"
+#include "coopsim/common/file_size_cap.hpp"
 
 namespace coopsim::sim_bridge::detail {
 
 void XmlFile::load_file(const std::string& path, XmlFile& out) {
   if (!std::filesystem::is_regular_file(path)) throw Error(path, "file not found");
+  check_file_size(path, kMaxXmlBytes, "XML file");
   // gzopen reads gzip and plain files alike, so .net.xml.gz needs no special case.
   gzFile gz = gzopen(path.c_str(), "rb");
   if (gz == nullptr) throw Error(path, std::string("cannot open: ") + std::strerror(errno));
-  // Read straight into the text, sized for a plain file (a gzip one grows by doubling):
+  // Read straight into the text, sized for a plain file (a gzip one grows by doubling,
+  // to one byte past the cap, which tells an over-long one):
   // a city's 50 MB net appended 64 KB at a time was a tenth of its load time.
-  std::string text(static_cast<size_t>(std::filesystem::file_size(path)) + 1, '\0');
+  std::string text;
   size_t len = 0;
   int n = 0;
-  for (;;) {
-    if (len == text.size()) text.resize(2 * text.size());
-    const size_t want = std::min<size_t>(text.size() - len, 1u << 30);
-    if ((n = gzread(gz, &text[len], static_cast<unsigned>(want))) <= 0) break;
-    len += static_cast<size_t>(n);
+  try {
+    text.assign(static_cast<size_t>(std::filesystem::file_size(path)) + 1, '\0');
+    for (;;) {
+      if (len == text.size()) text.resize(std::min(2 * text.size(), kMaxXmlBytes + 1));
+      const size_t want = std::min<size_t>(text.size() - len, 1u << 30);
+      if (want == 0 || (n = gzread(gz, &text[len], static_cast<unsigned>(want))) <= 0) break;
+      len += static_cast<size_t>(n);
+    }
+  } catch (const std::bad_alloc&) {
+    gzclose(gz);
+    throw Error(
+        path, "out of memory while reading the XML file (" + std::to_string(len) + " bytes read)");
+  }
+  if (len > kMaxXmlBytes) {
+    gzclose(gz);
+    throw Error(path, "inflates to more than the limit of " + size_text(kMaxXmlBytes) +
+                          " for an XML file (refused)");
   }
   text.resize(len);
   int err = 0;

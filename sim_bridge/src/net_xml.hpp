@@ -9,6 +9,7 @@
 #include <pugixml.hpp>
 
 #include <array>
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -16,9 +17,16 @@
 
 namespace coopsim::sim_bridge::detail {
 
+// The cap on a SUMO XML file (.net.xml, .poly.xml, .sumocfg) read whole, plain or after
+// gunzip: a 15 km x 15 km city's net is 50 MB, and pugixml's DOM needs about as much
+// again. A gzip file is capped on what it inflates to, so a small bomb is refused too.
+inline constexpr std::size_t kMaxXmlBytes = std::size_t(512) << 20;
+
 class XmlFile {
  public:
-  // Reads `path` (plain or gzip) and parses it; throws Error("<path>:<line>", ...).
+  // Reads `path` (plain or gzip) and parses it; throws Error("<path>:<line>", ...), and
+  // Error(path, ...) naming kMaxXmlBytes for a file over it (before reading a plain
+  // one, as soon as a gzip one inflates past it).
   static void load_file(const std::string& path, XmlFile& out);
   static void load_text(const std::string& text, const std::string& origin, XmlFile& out);
 
