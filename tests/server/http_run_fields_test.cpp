@@ -58,7 +58,7 @@ TEST_F(HttpRunFields, RejectsUnknownMethodsAndMarkupInNames) {
   // Every name of the one table (common/method_names.hpp) and nothing else.
   std::vector<std::string> methods(kModelMethodNames.begin(), kModelMethodNames.end());
   methods.insert(methods.end(), kGtMethodNames.begin(), kGtMethodNames.end());
-  ASSERT_EQ(methods.size(), 8u);
+  ASSERT_EQ(methods.size(), 12u);  // 10 model methods (4 added by issue 17) + 2 ground truth
   for (const std::string& method : methods) {
     const auto [status, body] = post("/api/runs", {{"scenario", "scenarios/town_05.v2"},
                                                    {"method", method},
