@@ -197,6 +197,8 @@ void add_eval_command(CLI::App& app) {
       ->check(CLI::Range(0, 1000));
   sub->callback([opts, sub] {
     EvalOptions& o = *opts;
+    if (o.plot_methods.empty() && (!o.plot_methods_sweeps.empty() || !o.plot_methods_set.empty()))
+      throw UsageError("eval --with-sweep / --rows", "only go with --plot-methods FILE");
     if (!o.plot_methods.empty()) {
       std::printf("-> %s\n", server::write_methods_bytes_plot(o.plot_methods, o.plot_methods_sweeps,
                                                               o.config.out_dir, o.plot_methods_set)

@@ -239,4 +239,15 @@ TEST_F(EvalCli, SweepRowsArePlottedAgainstBytes) {
   const std::string text((std::istreambuf_iterator<char>(log_in)), {});
   EXPECT_NE(text.find(bad.string()), std::string::npos) << text;
   EXPECT_NE(text.find("lacks kb_per_message"), std::string::npos) << text;
+
+  // Every method's figure: the rows as points, the sweep as core's curve; its options
+  // alone are a usage error, not a silent scoring run.
+  const std::string methods = std::string(COOPSIM_BINARY_DIR) + "/bin/coopsim eval --plot-methods ";
+  ASSERT_EQ(std::system((methods + rows.string() + " --with-sweep " + rows.string() + out).c_str()),
+            0);
+  EXPECT_GT(fs::file_size(root_ / "sweep_plot" / "ap70_vs_kb_methods.svg"), 1000u);
+  const int alone = std::system(
+      (std::string(COOPSIM_BINARY_DIR) + "/bin/coopsim eval --with-sweep " + rows.string() + out)
+          .c_str());
+  EXPECT_EQ(WEXITSTATUS(alone), 2);
 }
