@@ -24,4 +24,9 @@ void check_file_size(const std::string& path, std::uintmax_t max_bytes, const ch
                           " (refused before reading it)");
 }
 
+bool path_exists(const std::string& path) {
+  std::error_code ec;
+  return std::filesystem::exists(path, ec) && !ec;
+}
+
 }  // namespace coopsim

@@ -15,7 +15,7 @@ constexpr std::uintmax_t kMaxYamlFileBytes = 16 * kMiB;
 }  // namespace
 
 YamlReader YamlReader::load_file(const std::string& path) {
-  if (!std::filesystem::exists(path)) throw Error(path, "file not found");
+  if (!path_exists(path)) throw Error(path, "file not found");
   check_file_size(path, kMaxYamlFileBytes, "YAML file");
   try {
     YAML::Node root = YAML::LoadFile(path);
@@ -43,7 +43,11 @@ YamlReader YamlReader::load_string(const std::string& text, const std::string& o
 void YamlReader::finish() const {
   if (!node_.IsMap()) return;
   for (const auto& kv : node_) {
-    const auto key = kv.first.as<std::string>();
+    // A flow key such as `{[0, 800]: x}` is a sequence; as<std::string>() would throw
+    // yaml-cpp's TypedBadConversion past the one error type (found by fuzz.scenario_manifest).
+    if (!kv.first.IsScalar())
+      throw Error(file_ + ": " + key_path("<key>"), "a key must be a plain name");
+    const auto key = kv.first.Scalar();
     if (!seen_.count(key)) throw Error(file_ + ": " + key_path(key), "unknown key");
   }
 }

@@ -45,7 +45,7 @@ namespace {
 
 // Opens a coopsim checkpoint: the archive and its checked metadata (format, version).
 nlohmann::json read_meta(const std::string& path, torch::serialize::InputArchive& archive) {
-  if (!std::filesystem::exists(path)) throw Error(path, "checkpoint not found");
+  if (!path_exists(path)) throw Error(path, "checkpoint not found");
   check_file_size(path, kMaxCheckpointBytes, "checkpoint");
   nlohmann::json meta;
   try {

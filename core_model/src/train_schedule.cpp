@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "coopsim/common/error.hpp"
+#include "coopsim/common/file_size_cap.hpp"
 
 namespace coopsim::core_model {
 
@@ -60,7 +61,7 @@ void TrainOptimizer::save(const std::string& path) {
 }
 
 void TrainOptimizer::load(const std::string& path) {
-  if (!std::filesystem::exists(path)) throw Error(path, "optimizer state for resume not found");
+  if (!path_exists(path)) throw Error(path, "optimizer state for resume not found");
   try {
     torch::load(*adamw_, path);
   } catch (const c10::Error& e) {

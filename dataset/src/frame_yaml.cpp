@@ -119,14 +119,18 @@ void parse_frame_yaml(const std::string& text, const std::string& origin, FrameR
   r.ego_pose = as_pose(need(root, "true_ego_pos", origin, "true_ego_pos"), origin, "true_ego_pos");
   r.ego_speed_mps =
       as_double(need(root, "ego_speed", origin, "ego_speed"), origin, "ego_speed") / kKmhPerMps;
-  if (root["sumo_id"]) r.cav_sumo_id = root["sumo_id"].as<std::string>();
+  if (root["sumo_id"]) {
+    if (!root["sumo_id"].IsScalar()) fail(origin, "sumo_id", "expected a string");
+    r.cav_sumo_id = root["sumo_id"].Scalar();
+  }
   if (root["timestamp_s"]) r.time_s = as_double(root["timestamp_s"], origin, "timestamp_s");
   const YAML::Node vehicles = need(root, "vehicles", origin, "vehicles");
   if (!vehicles.IsMap() && !vehicles.IsNull()) fail(origin, "vehicles", "expected a mapping");
   r.objects.clear();
   for (const auto& kv : vehicles) {
     ObjectRecord o;
-    const std::string key_text = kv.first.as<std::string>();
+    if (!kv.first.IsScalar()) fail(origin, "vehicles", "a vehicle id must be a plain integer");
+    const std::string key_text = kv.first.Scalar();
     const std::string at = "vehicles." + key_text;
     try {
       o.id = kv.first.as<std::int64_t>();

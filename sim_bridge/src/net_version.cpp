@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <regex>
+#include <system_error>
 
 #include "coopsim/common/error.hpp"
 
@@ -99,7 +100,8 @@ std::optional<SumoVersion> installed_sumo_version() {
 
 NetWriter read_net_writer(const std::string& net_path) {
   NetWriter w;
-  if (!fs::is_regular_file(net_path)) return w;
+  std::error_code ec;  // a name the OS refuses is "no such net", not an exception
+  if (!fs::is_regular_file(net_path, ec)) return w;
   gzFile gz = gzopen(net_path.c_str(), "rb");
   if (gz == nullptr) return w;
   std::string head;

@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "coopsim/common/error.hpp"
+#include "coopsim/common/file_size_cap.hpp"
 #include "coopsim/common/yaml_config.hpp"
 #include "coopsim/sim_bridge/net_version.hpp"
 
@@ -66,7 +67,7 @@ CavSelection read_cavs(YamlReader r) {
 }  // namespace
 
 ScenarioManifest load_scenario(const std::string& path) {
-  if (!fs::exists(path)) throw Error(path, "scenario not found");
+  if (!path_exists(path)) throw Error(path, "scenario not found");
   ScenarioManifest m;
   const auto ext = fs::path(path).extension().string();
   if (ext == ".sumocfg" || ext == ".xml") {
@@ -85,7 +86,7 @@ ScenarioManifest load_scenario(const std::string& path) {
   std::string cfg;
   r.require("sumocfg", cfg);
   m.sumocfg_path = (fs::path(path).parent_path() / cfg).lexically_normal().string();
-  if (!fs::exists(m.sumocfg_path)) r.fail("sumocfg", "file not found: " + m.sumocfg_path);
+  if (!path_exists(m.sumocfg_path)) r.fail("sumocfg", "file not found: " + m.sumocfg_path);
   // Every command loads its scenario first: a network from a newer SUMO fails here, in
   // one line, before SUMO starts or the world is parsed.
   check_sumocfg_net_version(m.sumocfg_path);

@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "coopsim/common/error.hpp"
+#include "coopsim/common/file_size_cap.hpp"
 #include "coopsim/sim_bridge/net_version.hpp"
 #include "net_xml.hpp"
 
@@ -210,12 +211,12 @@ StaticWorld static_world_from_sumocfg(const std::string& sumocfg_path,
   for (const auto& a :
        detail::split_words(input.child("additional-files").attribute("value").value())) {
     const std::string p = resolve(a);
-    if (!fs::exists(p))
+    if (!path_exists(p))
       throw Error(f.where(input.child("additional-files")), "additional file not found: " + p);
     polys.push_back(p);
   }
   const std::string net = resolve(net_node.attribute("value").value());
-  if (!fs::exists(net)) throw Error(f.where(net_node), "net file not found: " + net);
+  if (!path_exists(net)) throw Error(f.where(net_node), "net file not found: " + net);
   return load_static_world(net, polys, config);
 }
 

@@ -201,3 +201,35 @@ TEST(ScenarioManifests, ASplitThatIsNotAStepNamesTheManifestAndTheKey) {
               path + ": splits.train: expected [begin, end] as whole numbers of steps");
   }
 }
+
+// Found by the scenario_manifest fuzzer in CI (corpus crash_sequence_key.yaml): a flow
+// key that is a sequence (`{[0, 800]: x}`) threw yaml-cpp's TypedBadConversion from the
+// unknown-key check.
+TEST(ScenarioManifests, AKeyThatIsNotAPlainNameIsAnError) {
+  const test_support::TempDir dir;
+  const std::string path = dir / "scenario.yaml";
+  std::ofstream(path) << "sumocfg: " << kScenarios << "urban_grid/urban_grid.sumocfg\n"
+                      << "splits: {[0, 800], val: [800, 1000]}\n";
+  try {
+    load_scenario(path);
+    FAIL() << "loaded";
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()), path + ": splits.<key>: a key must be a plain name");
+  }
+}
+
+// Found by the scenario_manifest fuzzer (corpus crash_name_too_long.yaml): a sumocfg
+// name longer than the OS allows threw std::filesystem_error from exists().
+TEST(ScenarioManifests, ASumocfgNameTheOsRefusesIsNotFound) {
+  const test_support::TempDir dir;
+  const std::string path = dir / "scenario.yaml";
+  const std::string name(300, 'x');
+  std::ofstream(path) << "sumocfg: " << name << ".sumocfg\n";
+  try {
+    load_scenario(path);
+    FAIL() << "loaded";
+  } catch (const Error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find(path + ": sumocfg: file not found: "), std::string::npos) << what;
+  }
+}
