@@ -28,6 +28,7 @@ add_link_options(${sanitizers})
 
 # common/ whole: small, and what every reader's errors and YAML go through.
 file(GLOB common_srcs CONFIGURE_DEPENDS ${src}/common/src/*.cpp)
+list(FILTER common_srcs EXCLUDE REGEX "build_info\\.cpp$")  # needs the release tree's commit header; no reader uses it
 add_library(fuzz_common STATIC ${common_srcs})
 target_include_directories(fuzz_common PUBLIC ${src}/common/include)
 target_link_libraries(fuzz_common PUBLIC spdlog::spdlog yaml-cpp Threads::Threads
