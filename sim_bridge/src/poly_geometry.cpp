@@ -1,5 +1,7 @@
 // Small exact-enough polygon predicates for building outlines.
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "coopsim/sim_bridge/poly_model.hpp"
 
@@ -30,16 +32,27 @@ bool segments_intersect(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
 
 }  // namespace
 
-// O(n^2) over edge pairs that are not neighbours: building outlines have tens of
-// points, and a bow-tie footprint would extrude into a broken solid.
+// Edge pairs that are not neighbours, swept by x: edges sorted by their left end, and
+// an edge is tested only against those whose x range overlaps its own. Real outlines
+// (tens to a few thousand points) cost about n log n; a bow-tie footprint would extrude
+// into a broken solid. The reader caps the points per outline (kMaxOutlinePoints), so
+// even an adversarial outline whose edges all overlap in x stays bounded.
 bool polygon_self_intersects(const std::vector<Vec2>& p) {
   const size_t n = p.size();
   if (n < 4) return false;
-  for (size_t i = 0; i < n; ++i) {
-    const Vec2 a = p[i], b = p[(i + 1) % n];
-    for (size_t j = i + 2; j < n; ++j) {
-      if (i == 0 && j == n - 1) continue;  // edges n-1 and 0 share a vertex
-      if (segments_intersect(a, b, p[j], p[(j + 1) % n])) return true;
+  std::vector<size_t> order(n);
+  for (size_t i = 0; i < n; ++i) order[i] = i;
+  auto min_x = [&](size_t e) { return std::min(p[e].x, p[(e + 1) % n].x); };
+  auto max_x = [&](size_t e) { return std::max(p[e].x, p[(e + 1) % n].x); };
+  std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return min_x(a) < min_x(b); });
+  for (size_t k = 0; k < n; ++k) {
+    const size_t i = order[k];
+    const double right = max_x(i);
+    for (size_t m = k + 1; m < n && min_x(order[m]) <= right; ++m) {
+      const size_t j = order[m];
+      const size_t lo = std::min(i, j), hi = std::max(i, j);
+      if (hi == lo + 1 || (lo == 0 && hi == n - 1)) continue;  // neighbours share a vertex
+      if (segments_intersect(p[i], p[(i + 1) % n], p[j], p[(j + 1) % n])) return true;
     }
   }
   return false;

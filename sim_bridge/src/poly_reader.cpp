@@ -17,6 +17,19 @@ using detail::XmlFile;
 
 namespace {
 
+// Limits on what one building may be; beyond them the input is wrong, not a building.
+// The tallest building on Earth is 828 m; OSM's most detailed footprints have a few
+// thousand points (and the self-intersection test is superlinear in them).
+constexpr double kMaxBuildingHeightM = 1000.0;
+constexpr size_t kMaxOutlinePoints = 20000;
+
+double checked_height(const Where& w, double v, const std::string& param, const std::string& text) {
+  if (!(v > 0.0)) throw Error(w.str(), "param " + param + " must be > 0, got " + text);
+  if (!(v <= kMaxBuildingHeightM))
+    throw Error(w.str(), "param " + param + " gives a height over 1000 m, got " + text);
+  return v;
+}
+
 std::string param_of(const pugi::xml_node& poly, const char* key) {
   for (const pugi::xml_node& p : poly.children("param")) {
     if (std::string(p.attribute("key").value()) == key) return p.attribute("value").value();
@@ -41,15 +54,14 @@ double height_of(const Where& w, const pugi::xml_node& poly, const std::string& 
     std::string num = h;
     if (num.size() > 1 && num.back() == 'm') num.pop_back();
     while (!num.empty() && num.back() == ' ') num.pop_back();
-    const double v = detail::parse_number(num.c_str(), w.part("param height"));
-    if (v <= 0.0) throw Error(w.str(), "param height must be > 0, got " + h);
-    return v;
+    return checked_height(w, detail::parse_number(num.c_str(), w.part("param height")), "height",
+                          h);
   }
   const std::string lv = param_of(poly, "building:levels");
   if (!lv.empty()) {
     const double v = detail::parse_number(lv.c_str(), w.part("param building:levels"));
-    if (v <= 0.0) throw Error(w.str(), "param building:levels must be > 0, got " + lv);
-    return v * cfg.metres_per_level;
+    if (!(v > 0.0)) throw Error(w.str(), "param building:levels must be > 0, got " + lv);
+    return checked_height(w, v * cfg.metres_per_level, "building:levels", lv);
   }
   return is_house_type(type) ? cfg.default_house_height_m : cfg.default_height_m;
 }
@@ -95,6 +107,11 @@ PolyData parse_doc(const XmlFile& f, const PolyConfig& cfg) {
     b.outline = clean_outline(detail::parse_shape(n.attribute("shape").value(), w));
     if (b.outline.size() < 3) {
       skip("building outline has fewer than 3 distinct points, skipped");
+      continue;
+    }
+    if (b.outline.size() > kMaxOutlinePoints) {
+      skip("building outline has " + std::to_string(b.outline.size()) +
+           " points, over the limit of " + std::to_string(kMaxOutlinePoints) + ", skipped");
       continue;
     }
     if (polygon_self_intersects(b.outline)) {
