@@ -5,6 +5,7 @@
 #include <new>
 #include <nlohmann/json.hpp>
 
+#include "checkpoint_guard.hpp"
 #include "coopsim/common/atomic_file.hpp"
 #include "coopsim/common/error.hpp"
 #include "coopsim/common/file_size_cap.hpp"
@@ -47,6 +48,7 @@ namespace {
 nlohmann::json read_meta(const std::string& path, torch::serialize::InputArchive& archive) {
   if (!path_exists(path)) throw Error(path, "checkpoint not found");
   check_file_size(path, kMaxCheckpointBytes, "checkpoint");
+  check_checkpoint_container(path);
   nlohmann::json meta;
   try {
     archive.load_from(path);

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "checkpoint_guard.hpp"
 #include "coopsim/common/error.hpp"
 #include "coopsim/common/file_size_cap.hpp"
 
@@ -62,6 +63,8 @@ void TrainOptimizer::save(const std::string& path) {
 
 void TrainOptimizer::load(const std::string& path) {
   if (!path_exists(path)) throw Error(path, "optimizer state for resume not found");
+  check_file_size(path, std::uintmax_t(1) << 30, "optimizer state");
+  check_checkpoint_container(path);  // written by torch::save like a checkpoint
   try {
     torch::load(*adamw_, path);
   } catch (const c10::Error& e) {
