@@ -8,7 +8,7 @@ set(light_commands cmd_version.cpp cmd_world.cpp cmd_scenario.cpp cmd_bridge.cpp
 add_executable(coopsim main.cpp torch_forward.cpp ${light_commands})
 add_executable(coopsim-torch main_torch.cpp ${light_commands} cmd_bridge_domain.cpp
   cmd_eval.cpp cmd_lidar.cpp cmd_gen_data.cpp cmd_run.cpp cmd_agent.cpp cmd_train.cpp
-  eval_append.cpp model_options.cpp run_options.cpp)
+  eval_append.cpp model_options.cpp run_options.cpp cmd_stress.cpp)
 
 foreach(app coopsim coopsim-torch)
   target_compile_options(${app} PRIVATE ${COOPSIM_WARNINGS})

@@ -24,6 +24,7 @@ inline constexpr TorchCommand kTorchCommands[] = {
     {"train", "Train a fusion method on a dataset (OPV2V layout)"},
     {"gen-data", "Generate an OPV2V-layout dataset (lidar, labels, ground truth, BEV masks)"},
     {"lidar", "Raycast the CAVs (or one vehicle) at one step"},
+    {"stress", "Agent-count stress sweep: cost per agent-step, real time, DDS, memory"},
 };
 inline const char* torch_command_description(std::string_view name) {
   for (const TorchCommand& c : kTorchCommands)
@@ -44,5 +45,6 @@ void add_report_command(CLI::App& app);
 void add_run_command(CLI::App& app);
 void add_agent_command(CLI::App& app);
 void add_train_command(CLI::App& app);
+void add_stress_command(CLI::App& app);
 
 }  // namespace coopsim::cli

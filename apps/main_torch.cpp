@@ -21,6 +21,7 @@ void add_all_commands(CLI::App& app) {
   add_run_command(app);
   add_agent_command(app);
   add_train_command(app);
+  add_stress_command(app);
 }
 
 }  // namespace

@@ -61,7 +61,8 @@ CavAgent::CavAgent(std::string id, std::uint32_t index, comm::Participant& dds,
       ready_out_(dds, id_),
       features_in_(dds, comm::ValidationLimits{}, id_),
       points_in_(dds, comm::ValidationLimits{}, id_),
-      boxes_in_(dds, comm::ValidationLimits{}, id_) {
+      boxes_in_(dds, comm::ValidationLimits{}, id_),
+      features_latency_(features_in_.reader_handle()) {
   if (!ctx.weights.empty()) model_.load(ctx.weights);
 }
 
@@ -181,6 +182,7 @@ AgentStepResult CavAgent::collaborate(const AgentStepInput& in) {
     }
   } else if (method_ != core_model::Method::kNone) {
     gather(in, features_in_, feats, r);
+    r.dds_latency_ms = features_latency_.take_ms();
     for (auto& m : feats) {
       links_.submit(comm::make_offer(m, next_payload_));
       feature_payloads_.emplace(next_payload_++, std::move(m));

@@ -17,6 +17,7 @@
 #include "coopsim/agent/agent_process.hpp"
 #include "coopsim/agent/agent_wire.hpp"
 #include "coopsim/agent/run_setup.hpp"
+#include "coopsim/agent/timings_line.hpp"
 #include "coopsim/comm/inbox.hpp"
 #include "coopsim/comm/participant.hpp"
 #include "coopsim/comm/validation.hpp"
@@ -111,6 +112,7 @@ json run_agent_process(const RunConfig& cfg, const std::atomic<bool>* stop) {
                      << '\n';
           json t = {{"step", w.step}, {"agent", id}, {"raycast_all_ms", hs.raycast_ms}};
           for (const auto& [stage, ms] : r.timings_ms) t[stage] = ms;
+          add_message_fields(t, r);
           timings << t.dump() << '\n';
         }
         connectivity << json{{"step", w.step}, {"links", links}}.dump() << '\n';

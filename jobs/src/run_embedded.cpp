@@ -24,6 +24,7 @@
 #include "coopsim/agent/lockstep.hpp"
 #include "coopsim/agent/run_setup.hpp"
 #include "coopsim/agent/run_world_glue.hpp"
+#include "coopsim/agent/timings_line.hpp"
 #include "coopsim/comm/participant.hpp"
 #include "coopsim/comm/validation.hpp"
 #include "coopsim/common/cpu_isa.hpp"
@@ -315,6 +316,7 @@ class EmbeddedRun {
       tot_.add_agent_step(id, r);
       json t = {{"step", step}, {"agent", id}, {"raycast_all_ms", st.host.raycast_ms}};
       for (const auto& [stage, ms] : r.timings_ms) t[stage] = ms;
+      add_message_fields(t, r);
       timings_log_.write(t);
       if (r.drops.total()) drops[id] = drops_json(r.drops);
     }

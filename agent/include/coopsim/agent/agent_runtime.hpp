@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "coopsim/agent/planner.hpp"
+#include "coopsim/comm/arrival_latency.hpp"
 #include "coopsim/comm/connectivity.hpp"
 #include "coopsim/comm/endpoint.hpp"
 #include "coopsim/comm/inbox.hpp"
@@ -63,6 +64,7 @@ struct AgentStepResult {
   std::vector<std::pair<Pose, std::string>> partner_poses;  // capture poses used
   std::uint64_t bytes_out = 0, bytes_in = 0, messages_out = 0;
   int expected = 0, arrived = 0;  // partners' messages of this step
+  std::vector<double> dds_latency_ms;  // features: arrival - source timestamp, this step
   double sent_ratio = 0.0;        // the sampling ratio actually sent (features)
   bool thinned = false;           // lowered to fit the budget
   std::map<std::string, double> timings_ms;
@@ -110,6 +112,7 @@ class CavAgent {
   comm::Inbox<comm::FeatureMsg> features_in_;
   comm::Inbox<comm::PointsMsg> points_in_;
   comm::Inbox<comm::BoxesMsg> boxes_in_;
+  comm::ArrivalLatency features_latency_;  // after features_in_: detached before it goes
 
   // Phase A state for phase B.
   core_model::Encoded encoded_;

@@ -94,6 +94,7 @@ class Reader {
   bool wait(std::chrono::milliseconds timeout);
   // Waits until at least `n` writers matched; false at the timeout.
   bool wait_for_writers(uint32_t n, std::chrono::milliseconds timeout);
+  int32_t handle() const { return reader_; }  // dds_entity_t (arrival_latency.hpp)
 
  private:
   int32_t topic_ = 0, reader_ = 0, waitset_ = 0, readcond_ = 0;

@@ -26,6 +26,7 @@ class Inbox {
     return reader_.wait_for_writers(n, timeout);
   }
   const DropCounters& drops() const { return drops_; }
+  int32_t reader_handle() const { return reader_.handle(); }
   uint64_t accepted() const { return accepted_; }
 
  private:
