@@ -27,6 +27,7 @@
 #include "coopsim/agent/timings_line.hpp"
 #include "coopsim/comm/participant.hpp"
 #include "coopsim/comm/validation.hpp"
+#include "coopsim/common/build_info.hpp"
 #include "coopsim/common/cpu_isa.hpp"
 #include "coopsim/common/error.hpp"
 #include "coopsim/common/interrupted.hpp"
@@ -39,6 +40,7 @@
 #include "coopsim/raycast/lidar_scene.hpp"
 #include "coopsim/server/comm_stats.hpp"
 #include "coopsim/server/ground_truth.hpp"
+#include "coopsim/server/machine_json.hpp"
 #include "coopsim/sim_bridge/scenario_manifest.hpp"
 #include "coopsim/sim_bridge/sim_bridge.hpp"
 #include "coopsim/sim_bridge/traci_error.hpp"
@@ -386,6 +388,8 @@ json EmbeddedRun::finish(const std::string& error, bool interrupted) {
                     {"isa_detected", cpu_isa_name(cpu_isa_detected())},
                     {"isa_in_use", cpu_isa_name(cpu_isa_in_use())},
                     {"isa_capped", cpu_isa_capped()}};
+  summary["git_commit"] = build_commit();  // what built this binary; "+dirty" if uncommitted
+  summary["machine"] = server::this_machine_json();
   summary["torch_threads_per_agent"] = setup_.ctx.torch_threads;
   summary["cavs_seen"] = host_.agents_created();
   summary["external_agents"] = cfg_.external_agents;

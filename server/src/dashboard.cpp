@@ -4,8 +4,8 @@ namespace coopsim::server {
 
 namespace {
 
-// Element ids (#run-title, #steps, #ap50, #ap70, #kbpm, #status, #buckets) are what
-// the headless-browser test reads: keep them stable.
+// Element ids (#run-title, #steps, #ap50, #ap70, #kbpm, #status, #buckets, #run-build)
+// are what the headless-browser test reads: keep them stable.
 const char* kPage = R"html(<!doctype html>
 <html lang="en"><head><meta charset="utf-8"><title>coopsim server</title>
 <style>
@@ -21,7 +21,8 @@ th{color:#99a;border-bottom:1px solid #333} td:first-child,th:first-child{text-a
 select{background:#2a2e36;color:#dde;border:1px solid #444}
 </style></head><body>
 <header><h1>coopsim</h1><span id="run-title" class="muted">no run yet</span>
-<span>status <b id="status">-</b></span><select id="run-select"></select></header>
+<span>status <b id="status">-</b></span><select id="run-select"></select>
+<span id="run-build" class="muted"></span><a href="/bench" style="color:#9bf">benchmark nights</a></header>
 <main><section>
 <div class="card kpis">
 <div class="kpi">steps<b id="steps">0</b></div><div class="kpi">AP@0.5<b id="ap50">-</b></div>
@@ -74,6 +75,9 @@ async function refresh() {
     const run = await get('/api/runs/' + runId);
     $('run-title').textContent = `run ${run.id} · ${run.scenario} · ${run.method}`;
     $('status').textContent = run.status + (run.live ? ' (live)' : '');
+    const mc = run.machine || {};
+    $('run-build').textContent = `commit ${(run.git_commit || '?').slice(0, 12)} · ` +
+      (run.machine ? `${mc.cpu_model}, ${mc.cores} cores, ${mc.hostname}` : 'machine not recorded');
     $('steps').textContent = run.steps;
     // Only the new rows: a long run is not re-sent every second.
     if (cache.run !== runId) cache = {run: runId, rows: []};

@@ -51,6 +51,9 @@ json to_json(const RunInfo& r) {
           {"method", r.method},
           {"config", parse(r.config_json)},
           {"git_commit", r.git_commit},
+          // The recording machine (machine_json.hpp); null for runs stored before.
+          {"machine", r.machine_json.empty() ? json() : parse(r.machine_json)},
+          {"machine_fingerprint", r.machine_fingerprint},
           {"started_at", r.started_at},
           {"ended_at", r.ended_at},
           {"status", r.status},

@@ -5,7 +5,9 @@
 #include <ctime>
 #include <limits>
 
+#include "coopsim/common/build_info.hpp"
 #include "coopsim/common/error.hpp"
+#include "coopsim/server/machine_json.hpp"
 #include "run_store_stmt.hpp"
 #include "writer_identity.hpp"
 
@@ -46,14 +48,15 @@ std::string utc_now() {
 
 const char* kRunColumns =
     "SELECT r.id, r.scenario, r.method, r.config_json, r.git_commit, r.started_at, r.ended_at, "
-    "r.status, r.last_step, (SELECT COUNT(*) FROM steps s WHERE s.run_id = r.id), r.totals_json "
-    "FROM runs r ";
+    "r.status, r.last_step, (SELECT COUNT(*) FROM steps s WHERE s.run_id = r.id), r.totals_json, "
+    "r.machine_fingerprint, r.machine_json FROM runs r ";
 
 RunInfo run_from(const Stmt& s) {
   RunInfo r;
   r.id = s.i64(0), r.scenario = s.text(1), r.method = s.text(2), r.config_json = s.text(3);
   r.git_commit = s.text(4), r.started_at = s.text(5), r.ended_at = s.text(6);
   r.status = s.text(7), r.last_step = s.i64(8), r.steps = s.i64(9), r.totals_json = s.text(10);
+  r.machine_fingerprint = s.text(11), r.machine_json = s.text(12);
   return r;
 }
 
@@ -74,7 +77,7 @@ RunStore::RunStore(const std::string& path) : path_(path) {
     exec("PRAGMA synchronous=NORMAL;");
     exec("PRAGMA foreign_keys=ON;");
     exec(kSchema);
-    add_writer_columns();
+    add_columns();
   } catch (...) {
     sqlite3_close(db_);
     throw;
@@ -83,28 +86,6 @@ RunStore::RunStore(const std::string& path) : path_(path) {
 
 RunStore::~RunStore() {
   sqlite3_close(db_);
-}
-
-// The writer columns came after the first stores: one migration path for old and new
-// files. IMMEDIATE, so two processes opening an old store at once add them once.
-void RunStore::add_writer_columns() {
-  exec("BEGIN IMMEDIATE;");
-  try {
-    bool has = false;
-    {
-      Stmt s(db_, path_, "SELECT 1 FROM pragma_table_info('runs') WHERE name = 'writer_pid'");
-      has = s.step();
-    }
-    if (!has) {
-      exec("ALTER TABLE runs ADD COLUMN writer_pid INTEGER NOT NULL DEFAULT 0;");
-      exec("ALTER TABLE runs ADD COLUMN writer_host TEXT NOT NULL DEFAULT '';");
-      exec("ALTER TABLE runs ADD COLUMN writer_start TEXT NOT NULL DEFAULT '';");
-    }
-    exec("COMMIT;");
-  } catch (...) {
-    sqlite3_exec(db_, "ROLLBACK;", nullptr, nullptr, nullptr);
-    throw;
-  }
 }
 
 void RunStore::exec(const char* sql) const {
@@ -118,12 +99,19 @@ void RunStore::exec(const char* sql) const {
 
 std::int64_t RunStore::create_run(const RunInfo& info) {
   const WriterIdentity w = this_process_writer();
+  std::string fingerprint = info.machine_fingerprint, machine = info.machine_json;
+  if (machine.empty()) {
+    const nlohmann::json m = this_machine_json();
+    machine = m.dump();
+    fingerprint = m["fingerprint"].get<std::string>();
+  }
   Stmt s(db_, path_,
          "INSERT INTO runs (scenario, method, config_json, git_commit, started_at, status, "
-         "writer_pid, writer_host, writer_start) VALUES (?, ?, ?, ?, ?, 'running', ?, ?, ?)");
+         "writer_pid, writer_host, writer_start, machine_fingerprint, machine_json) "
+         "VALUES (?, ?, ?, ?, ?, 'running', ?, ?, ?, ?, ?)");
   s.bind(1, info.scenario).bind(2, info.method).bind(3, info.config_json);
-  s.bind(4, info.git_commit).bind(5, utc_now());
-  s.bind(6, w.pid).bind(7, w.host).bind(8, w.start);
+  s.bind(4, info.git_commit.empty() ? build_commit() : info.git_commit).bind(5, utc_now());
+  s.bind(6, w.pid).bind(7, w.host).bind(8, w.start).bind(9, fingerprint).bind(10, machine);
   s.run();
   return sqlite3_last_insert_rowid(db_);
 }

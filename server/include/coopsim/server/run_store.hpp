@@ -4,8 +4,9 @@
 //
 //   runs     scenario, method, config JSON, git commit, start/end (UTC ISO 8601),
 //            status (running, done, failed, interrupted), last step, run totals JSON,
-//            and the writer process (pid, host, start time; added to older stores on
-//            open) so a run whose writer died is not `running` forever
+//            the writer process (pid, host, start time) so a run whose writer died is
+//            not `running` forever, and the machine (fingerprint + machine_json.hpp's
+//            document); writer and machine columns are added to older stores on open
 //   steps    one row per scored step (StepMetrics) plus the step's StepRecord JSON,
 //            the replay log a restarted server resumes from
 //   buckets  the per-condition table of each run, upserted as steps arrive
@@ -32,6 +33,9 @@ struct RunInfo {
   std::string started_at, ended_at, status;
   std::int64_t last_step = -1, steps = 0;
   std::string totals_json = "{}";
+  // The machine that recorded the run: machine_json.hpp's document and its fingerprint.
+  // Empty only for runs stored before machines were recorded.
+  std::string machine_fingerprint, machine_json;
 };
 
 class RunStore {
@@ -41,7 +45,11 @@ class RunStore {
   RunStore(const RunStore&) = delete;
   RunStore& operator=(const RunStore&) = delete;
 
-  // A new run with status "running"; scenario/method/config/commit from `info`.
+  // A new run with status "running"; scenario/method/config from `info`. Its commit is
+  // info.git_commit or, when that is empty, this binary's (build_commit(): 40 hex digits,
+  // "+dirty" when built from uncommitted changes); its machine is info's or, when
+  // empty, this process's machine. So every stored run names both: for `coopsim run
+  // --db` the run's own; for runs a server ingests (DDS, POST) the recording server's.
   std::int64_t create_run(const RunInfo& info);
   void append_step(std::int64_t run_id, const StepRecord& record, const StepMetrics& metrics,
                    const std::vector<BucketMetrics>& touched, const std::string& totals_json);
@@ -70,7 +78,7 @@ class RunStore {
 
  private:
   void exec(const char* sql) const;
-  void add_writer_columns();
+  void add_columns();  // run_store_columns.cpp
   void upsert_buckets(std::int64_t run_id, const std::vector<BucketMetrics>& rows);
   std::string path_;
   sqlite3* db_ = nullptr;
