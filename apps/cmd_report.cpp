@@ -1,8 +1,10 @@
-// `coopsim report <run-dir | run id> [--db FILE] [--out DIR] [--compare ID]`: report.md
-// and PNG plots of a stored run (see coopsim/server/report.hpp).
+// `coopsim report <run-dir | run id> [--db FILE] [--out DIR] [--compare ID|DIR]`:
+// report.md and SVG plots of a run (see coopsim/server/report.hpp).
 //   run id   a run in --db (default coopsim_runs.db); output in --out (default report_<id>)
-//   run-dir  a folder holding coopsim_runs.db: its newest run, or the id written in
-//            <dir>/run_id; output in the folder unless --out is given
+//   run-dir  a folder holding coopsim_runs.db (or --db given): its newest run, or the id
+//            written in <dir>/run_id; else a plain `coopsim run` output folder
+//            (summary.json + .jsonl logs), compared with another such folder by
+//            --compare DIR; output in the folder unless --out is given
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -24,6 +26,12 @@ bool is_id(const std::string& s) {
   return !s.empty() && s.size() < 19 && s.find_first_not_of("0123456789") == std::string::npos;
 }
 
+void print_files(const server::ReportFiles& files) {
+  std::cout << files.markdown << "\n";
+  for (const auto& p : files.plots) std::cout << p << "\n";
+  for (const auto& n : files.not_drawn) std::cout << "not drawn: " << n << "\n";
+}
+
 void run_report(const ReportArgs& a) {
   namespace fs = std::filesystem;
   server::ReportOptions o;
@@ -32,6 +40,25 @@ void run_report(const ReportArgs& a) {
     o.db_path = a.db.empty() ? "coopsim_runs.db" : a.db;
     o.run_id = std::stoll(a.target);
     o.out_dir = a.out.empty() ? "report_" + a.target : a.out;
+  } else if (fs::is_directory(a.target) && a.db.empty() &&
+             !fs::exists(fs::path(a.target) / "coopsim_runs.db")) {
+    if (!fs::is_regular_file(fs::path(a.target) / "summary.json"))
+      throw Error(a.target,
+                  "neither a run store (coopsim_runs.db) nor a `coopsim run` output "
+                  "folder (summary.json) here");
+    server::FolderReportOptions f;
+    f.run_dir = a.target;
+    f.out_dir = a.out;
+    if (!a.compare.empty()) {
+      if (!fs::is_directory(a.compare))
+        throw UsageError("report --compare",
+                         "a run folder is compared with another run folder, "
+                         "got '" +
+                             a.compare + "'");
+      f.compare_dir = a.compare;
+    }
+    print_files(server::write_folder_report(f));
+    return;
   } else if (fs::is_directory(a.target)) {
     o.db_path = a.db.empty() ? (fs::path(a.target) / "coopsim_runs.db").string() : a.db;
     o.out_dir = a.out.empty() ? a.target : a.out;
@@ -56,20 +83,22 @@ void run_report(const ReportArgs& a) {
     }
   }
   if (!a.compare.empty()) o.compare_id = std::stoll(a.compare);
-  const server::ReportFiles files = server::write_report(o);
-  std::cout << files.markdown << "\n";
-  for (const auto& p : files.plots) std::cout << p << "\n";
+  print_files(server::write_report(o));
 }
 
 }  // namespace
 
 void add_report_command(CLI::App& app) {
   auto args = std::make_shared<ReportArgs>();
-  auto* sub = app.add_subcommand("report", "Write report.md and PNG plots of a stored run");
-  sub->add_option("target", args->target, "A run id (in --db) or a run folder")->required();
+  auto* sub =
+      app.add_subcommand("report", "Write report.md and SVG plots of a stored run or a run folder");
+  sub->add_option("target", args->target,
+                  "A run id (in --db), a folder with a run store, or a `coopsim run` output folder")
+      ->required();
   sub->add_option("--db", args->db, "SQLite run store (default coopsim_runs.db)");
   sub->add_option("--out", args->out, "Output folder");
-  sub->add_option("--compare", args->compare, "Another run id to put side by side");
+  sub->add_option("--compare", args->compare,
+                  "Another run id (or, for a run folder, another run folder) to put side by side");
   sub->callback([args] { run_report(*args); });
 }
 

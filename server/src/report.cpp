@@ -8,6 +8,7 @@
 
 #include "coopsim/common/error.hpp"
 #include "coopsim/common/output_dir.hpp"
+#include "coopsim/server/machine_json.hpp"
 #include "report_data.hpp"
 
 namespace coopsim::server {
@@ -15,26 +16,19 @@ namespace coopsim::server {
 namespace {
 
 std::string num(double v, int decimals = 3) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  return buf;
+  return md_num(v, decimals);
 }
 
 std::string opt_num(bool defined, double v) {
   return defined ? num(v) : "n/a";
 }
 
-// A markdown table row from cells.
 std::string row(const std::vector<std::string>& cells) {
-  std::string s = "|";
-  for (const auto& c : cells) s += " " + c + " |";
-  return s + "\n";
+  return md_row(cells);
 }
 
 std::string header(const std::vector<std::string>& cells) {
-  std::string s = row(cells) + "|";
-  for (std::size_t i = 0; i < cells.size(); ++i) s += i ? " ---: |" : " --- |";
-  return s + "\n";
+  return md_header(cells);
 }
 
 std::string totals_num(const RunView& r, const char* key, int decimals) {
@@ -55,6 +49,10 @@ void summary(std::ostringstream& md, const std::vector<RunView>& runs) {
   line("method", [](const RunView& r) { return r.info.method; });
   line("config", [](const RunView& r) { return "`" + r.config.dump() + "`"; });
   line("git commit", [](const RunView& r) { return r.info.git_commit; });
+  line("machine", [](const RunView& r) {
+    const std::string m = machine_summary(r.info.machine_json);
+    return m.empty() ? std::string("not recorded") : m;
+  });
   line("status", [](const RunView& r) { return r.info.status; });
   line("started / ended",
        [](const RunView& r) { return r.info.started_at + " / " + r.info.ended_at; });
@@ -142,8 +140,8 @@ void buckets(std::ostringstream& md, const std::vector<RunView>& runs) {
 
 ReportFiles write_report(const ReportOptions& o) {
   RunStore store(o.db_path);
-  std::vector<RunView> runs{load_run_view(store, o.run_id)};
-  if (o.compare_id) runs.push_back(load_run_view(store, *o.compare_id));
+  std::vector<RunView> runs{load_run_view(store, o.run_id, true)};
+  if (o.compare_id) runs.push_back(load_run_view(store, *o.compare_id, true));
   std::vector<RunView> scenario_runs;
   for (const RunInfo& r : store.runs())
     if (r.scenario == runs.front().info.scenario)
@@ -151,7 +149,7 @@ ReportFiles write_report(const ReportOptions& o) {
 
   create_output_dir(o.out_dir);
   ReportFiles files;
-  files.plots = write_report_plots(runs, scenario_runs, o.out_dir);
+  files.plots = write_report_plots(runs, scenario_runs, o.out_dir, files.not_drawn);
 
   std::ostringstream md;
   md << "# coopsim report: " << runs.front().label;
@@ -174,6 +172,7 @@ ReportFiles write_report(const ReportOptions& o) {
     const std::string name = std::filesystem::path(p).filename().string();
     md << "![" << name << "](" << name << ")\n";
   }
+  for (const auto& n : files.not_drawn) md << "\nNot drawn: " << n << "\n";
   files.markdown = o.out_dir + "/report.md";
   std::ofstream out(files.markdown);
   out << md.str();

@@ -1,6 +1,8 @@
 #include "report_data.hpp"
 
 #include <algorithm>
+#include <cstdio>
+#include <limits>
 
 #include "coopsim/common/error.hpp"
 
@@ -32,7 +34,7 @@ double RunView::kb_per_message() const {
   return totals.value("bytes_per_message_mean", 0.0) / 1000.0;
 }
 
-RunView load_run_view(const RunStore& store, std::int64_t run_id) {
+RunView load_run_view(const RunStore& store, std::int64_t run_id, bool with_steps) {
   const auto info = store.run(run_id);
   if (!info) throw Error(store.path(), "no run with id " + std::to_string(run_id));
   RunView v;
@@ -42,8 +44,27 @@ RunView load_run_view(const RunStore& store, std::int64_t run_id) {
   v.config = nlohmann::json::parse(info->config_json, nullptr, false);
   if (!v.config.is_object()) v.config = nlohmann::json::object();
   v.buckets = store.buckets(run_id);
+  if (with_steps) v.steps = store.metrics(run_id, 0, std::numeric_limits<std::int64_t>::max());
   v.label = "run " + std::to_string(run_id) + " (" + info->method + ")";
   return v;
+}
+
+std::string md_num(double v, int decimals) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+  return buf;
+}
+
+std::string md_row(const std::vector<std::string>& cells) {
+  std::string s = "|";
+  for (const auto& c : cells) s += " " + c + " |";
+  return s + "\n";
+}
+
+std::string md_header(const std::vector<std::string>& cells) {
+  std::string s = md_row(cells) + "|";
+  for (std::size_t i = 0; i < cells.size(); ++i) s += i ? " ---: |" : " --- |";
+  return s + "\n";
 }
 
 double bucket_x(const std::string& dimension, const std::string& label) {

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "coopsim/server/run_store.hpp"
+#include "coopsim/server/svg_plot.hpp"
 
 namespace coopsim::server {
 
@@ -14,7 +15,8 @@ struct RunView {
   RunInfo info;
   nlohmann::json totals, config;
   std::vector<BucketMetrics> buckets;
-  std::string label;  // "run 3 (core)"
+  std::vector<StepMetrics> steps;  // loaded only for the runs the report is about
+  std::string label;               // "run 3 (core)"
 
   const BucketMetrics* bucket(const std::string& dim, const std::string& label) const;
   std::vector<const BucketMetrics*> dimension(const std::string& dim) const;
@@ -22,14 +24,29 @@ struct RunView {
   double kb_per_message() const;
 };
 
-RunView load_run_view(const RunStore& store, std::int64_t run_id);
+RunView load_run_view(const RunStore& store, std::int64_t run_id, bool with_steps = false);
 
 // Numeric x of a bucket label: partners "7+" -> 7, loss "[0.1,0.3)" -> 0.2 (midpoint).
 double bucket_x(const std::string& dimension, const std::string& label);
 
+// Writes plots into out_dir; a plot without any point is not drawn but named, with
+// why, in not_drawn (report.md lists it).
+struct ReportPlotWriter {
+  std::string out_dir;
+  std::vector<std::string> files, not_drawn;
+  void line(const std::string& name, const SvgPlot& plot);
+  void bars(const std::string& name, const SvgBarPlot& plot);
+};
+
 // The plots of report.hpp, written into out_dir; returns their paths.
 std::vector<std::string> write_report_plots(const std::vector<RunView>& runs,
                                             const std::vector<RunView>& scenario_runs,
-                                            const std::string& out_dir);
+                                            const std::string& out_dir,
+                                            std::vector<std::string>& not_drawn);
+
+// Markdown pieces both reports use.
+std::string md_num(double v, int decimals = 3);
+std::string md_row(const std::vector<std::string>& cells);
+std::string md_header(const std::vector<std::string>& cells);  // row + "| --- | ---: |"
 
 }  // namespace coopsim::server

@@ -9,10 +9,11 @@
 #include "coopsim/common/atomic_file.hpp"
 #include "coopsim/common/error.hpp"
 #include "coopsim/server/plot.hpp"
+#include "svg_util.hpp"
 
 namespace coopsim::server {
 
-namespace {
+namespace svg {
 
 // Ten distinguishable colours (Tableau 10); markers cycle too, so series stay apart in
 // grey print and for colour-blind readers.
@@ -53,6 +54,21 @@ std::string marker(std::size_t i, double x, double y, const char* fill) {
              num(x) + " " + num(y + 6) + " L" + num(x - 6) + " " + num(y) + " Z\"" + f + "/>";
   }
 }
+
+double text_width(const std::string& text, double font_px) {
+  std::size_t chars = 0;
+  for (const unsigned char c : text) chars += (c & 0xC0) != 0x80;  // UTF-8 code points
+  return static_cast<double>(chars) * kLabelCharPx * font_px / kLabelFontPx;
+}
+
+}  // namespace svg
+
+namespace {
+
+using svg::colour;
+using svg::marker;
+using svg::num;
+using svg::tick_text;
 
 // Decades covering [lo, hi] on a log axis, with 2 and 5 between them.
 std::vector<double> log_ticks(double lo, double hi, std::vector<double>& minor) {
@@ -103,6 +119,13 @@ std::string render_svg_plot(const SvgPlot& p) {
       throw Error(where, "series '" + s.name + "': x and y lengths differ");
     if (!s.point_labels.empty() && s.point_labels.size() != s.x.size())
       throw Error(where, "series '" + s.name + "': one point label per point needed");
+    if (s.y_lo.size() != s.y_hi.size() || (!s.y_lo.empty() && s.y_lo.size() != s.x.size()))
+      throw Error(where, "series '" + s.name + "': one whisker (y_lo, y_hi) per point needed");
+    for (std::size_t i = 0; i < s.y_lo.size(); ++i) {
+      if (!std::isfinite(s.y_lo[i]) || !std::isfinite(s.y_hi[i]))
+        throw Error(where, "series '" + s.name + "': non-finite whisker");
+      y_lo = std::min(y_lo, s.y_lo[i]), y_hi = std::max(y_hi, s.y_hi[i]);
+    }
     for (std::size_t i = 0; i < s.x.size(); ++i) {
       if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i]))
         throw Error(where, "series '" + s.name + "': non-finite value");
@@ -121,7 +144,19 @@ std::string render_svg_plot(const SvgPlot& p) {
 
   // Axes: log x over whole decades; linear axes over nice ticks.
   std::vector<double> xt, xminor;
-  if (p.log_x) {
+  if (!p.x_ticks.empty()) {
+    for (const auto& [x, text] : p.x_ticks) {
+      if (!std::isfinite(x)) throw Error(where, "tick '" + text + "': non-finite x");
+      xt.push_back(x);
+      x_lo = std::min(x_lo, x), x_hi = std::max(x_hi, x);
+    }
+    if (x_hi - x_lo > 0) {  // a margin of half a step either side
+      const double pad = 0.5 * (x_hi - x_lo) / std::max<double>(1, xt.size() - 1);
+      x_lo -= pad, x_hi += pad;
+    } else {
+      x_lo -= 0.5, x_hi += 0.5;
+    }
+  } else if (p.log_x) {
     xt = log_ticks(x_lo, x_hi, xminor);
     x_lo = xt.front(), x_hi = xt.back();
   } else {
@@ -134,7 +169,10 @@ std::string render_svg_plot(const SvgPlot& p) {
   if (!(y_hi > y_lo)) y_hi = y_lo + 1;
 
   const double left = 70, right = 270, top = 44, bottom = 62;  // legend on the right
-  const double pw = p.width_px - left - right, ph = p.height_px - top - bottom;
+  // Room for every legend entry (22 px each) next to the plot.
+  const int height_px =
+      std::max(p.height_px, static_cast<int>(top + bottom + 20 + 22.0 * p.series.size()));
+  const double pw = p.width_px - left - right, ph = height_px - top - bottom;
   const auto X = [&](double x) {
     const double u =
         p.log_x ? (std::log10(x) - std::log10(x_lo)) / (std::log10(x_hi) - std::log10(x_lo))
@@ -145,7 +183,7 @@ std::string render_svg_plot(const SvgPlot& p) {
 
   std::ostringstream o;
   o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << p.width_px << "\" height=\""
-    << p.height_px << "\" viewBox=\"0 0 " << p.width_px << " " << p.height_px
+    << height_px << "\" viewBox=\"0 0 " << p.width_px << " " << height_px
     << "\" font-family=\"DejaVu Sans, Liberation Sans, Arial, sans-serif\" font-size=\"13\">\n"
     << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
     << "<text x=\"" << num(p.width_px / 2.0)
@@ -156,12 +194,18 @@ std::string render_svg_plot(const SvgPlot& p) {
     if (v > x_lo && v < x_hi)
       o << "<line x1=\"" << num(X(v)) << "\" y1=\"" << num(top) << "\" x2=\"" << num(X(v))
         << "\" y2=\"" << num(top + ph) << "\" stroke=\"#eeeeee\"/>\n";
-  for (double v : xt) {
+  double last_tick_end = -INFINITY;  // named ticks: skip one that would overlap
+  for (std::size_t k = 0; k < xt.size(); ++k) {
+    const double v = xt[k];
     if (v < x_lo || v > x_hi) continue;
     o << "<line x1=\"" << num(X(v)) << "\" y1=\"" << num(top) << "\" x2=\"" << num(X(v))
-      << "\" y2=\"" << num(top + ph) << "\" stroke=\"#dddddd\"/>\n"
-      << "<text x=\"" << num(X(v)) << "\" y=\"" << num(top + ph + 18)
-      << "\" text-anchor=\"middle\">" << tick_text(v) << "</text>\n";
+      << "\" y2=\"" << num(top + ph) << "\" stroke=\"#dddddd\"/>\n";
+    const std::string text = p.x_ticks.empty() ? tick_text(v) : xml_escape(p.x_ticks[k].second);
+    const double half = 0.5 * svg::text_width(p.x_ticks.empty() ? text : p.x_ticks[k].second, 13);
+    if (X(v) - half < last_tick_end + 6) continue;
+    last_tick_end = X(v) + half;
+    o << "<text x=\"" << num(X(v)) << "\" y=\"" << num(top + ph + 18)
+      << "\" text-anchor=\"middle\">" << text << "</text>\n";
   }
   for (double v : yt) {
     if (v < y_lo || v > y_hi) continue;
@@ -172,7 +216,7 @@ std::string render_svg_plot(const SvgPlot& p) {
   }
   o << "<rect x=\"" << num(left) << "\" y=\"" << num(top) << "\" width=\"" << num(pw)
     << "\" height=\"" << num(ph) << "\" fill=\"none\" stroke=\"#333333\"/>\n"
-    << "<text x=\"" << num(left + pw / 2) << "\" y=\"" << num(p.height_px - 16)
+    << "<text x=\"" << num(left + pw / 2) << "\" y=\"" << num(height_px - 16)
     << "\" text-anchor=\"middle\">" << xml_escape(p.x_label) << "</text>\n"
     << "<text transform=\"translate(18," << num(top + ph / 2)
     << ") rotate(-90)\" text-anchor=\"middle\">" << xml_escape(p.y_label) << "</text>\n";
@@ -195,8 +239,13 @@ std::string render_svg_plot(const SvgPlot& p) {
       for (std::size_t k : order) o << num(X(s.x[k])) << "," << num(Y(s.y[k])) << " ";
       o << "\"/>\n";
     }
+    for (std::size_t k = 0; k < s.y_lo.size(); ++k)
+      o << "<line class=\"whisker\" x1=\"" << num(X(s.x[k])) << "\" y1=\"" << num(Y(s.y_lo[k]))
+        << "\" x2=\"" << num(X(s.x[k])) << "\" y2=\"" << num(Y(s.y_hi[k])) << "\" stroke=\""
+        << colour(i) << "\" stroke-width=\"1.5\"/>\n";
     for (std::size_t k : order) {
-      o << marker(shape, X(s.x[k]), Y(s.y[k]), colour(i)) << "\n";
+      if (s.markers || !s.connect || order.size() == 1)
+        o << marker(shape, X(s.x[k]), Y(s.y[k]), colour(i)) << "\n";
       if (!s.point_labels.empty() && !s.point_labels[k].empty())
         o << "<text x=\"" << num(X(s.x[k]) + 7) << "\" y=\"" << num(Y(s.y[k]) - 7)
           << "\" font-size=\"11\" fill=\"" << colour(i) << "\">" << xml_escape(s.point_labels[k])
@@ -206,8 +255,9 @@ std::string render_svg_plot(const SvgPlot& p) {
     if (s.connect)
       o << "<line x1=\"" << num(lx - 10) << "\" y1=\"" << num(ly) << "\" x2=\"" << num(lx + 10)
         << "\" y2=\"" << num(ly) << "\" stroke=\"" << colour(i) << "\" stroke-width=\"2\"/>\n";
-    o << marker(shape, lx, ly, colour(i)) << "\n<text x=\"" << num(lx + 18) << "\" y=\""
-      << num(ly + 4) << "\">" << xml_escape(s.name) << "</text>\n";
+    if (s.markers || !s.connect) o << marker(shape, lx, ly, colour(i)) << "\n";
+    o << "<text x=\"" << num(lx + 18) << "\" y=\"" << num(ly + 4) << "\">" << xml_escape(s.name)
+      << "</text>\n";
   }
   o << "</svg>\n";
   return o.str();

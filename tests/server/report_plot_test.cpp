@@ -1,12 +1,16 @@
-// Plots: tick placement and pixels where a correct plot must put them. Reports:
-// report.md numbers from a store fed by known streams, PNGs written, CLI exit codes.
+// Plots: tick placement and pixels where a correct (eval PNG) plot must put them.
+// Reports: report.md numbers from a store fed by known streams, the commit and machine
+// of the run, SVG plots with their labels as text, CLI exit codes.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
 #include <filesystem>
 #include <fstream>
+#include <pugixml.hpp>
+#include <regex>
 #include <sstream>
 
+#include "coopsim/common/build_info.hpp"
 #include "coopsim/common/error.hpp"
 #include "coopsim/server/live_scorer_runs.hpp"
 #include "coopsim/server/plot.hpp"
@@ -111,12 +115,33 @@ TEST(Report, MarkdownAndPlotsFromTheStore) {
   EXPECT_NE(md.find("| inference | 14.50 | 14.50 |"), std::string::npos) << md;
   EXPECT_NE(md.find("| lost | 10 | 10 |"), std::string::npos) << md;
   EXPECT_NE(md.find("| 3 | late | `{}` | 1.00 |"), std::string::npos) << md;  // 2000 B * 0.5
-  ASSERT_EQ(files.plots.size(), 5u);
-  for (const auto& p : files.plots) {
-    const Image img = read_png(p);
-    EXPECT_EQ(img.width, 720) << p;
-    EXPECT_EQ(img.height, 440) << p;
+  // The commit and machine that recorded the runs.
+  EXPECT_TRUE(std::regex_search(md, std::regex(R"(\| git commit \| [0-9a-f]{40}(\+dirty)? \|)")))
+      << md;
+  EXPECT_NE(md.find("| machine | " + machine_info().cpu_model + ", "), std::string::npos) << md;
+  const std::vector<std::string> names = {
+      "ap_vs_bytes.svg",   "ap_vs_loss.svg",     "ap_vs_partners.svg", "ap_over_steps.svg",
+      "kb_over_steps.svg", "rtf_over_steps.svg", "safety.svg",         "timing.svg"};
+  ASSERT_EQ(files.plots.size(), names.size()) << md;
+  EXPECT_TRUE(files.not_drawn.empty());
+  std::map<std::string, std::vector<std::string>> texts;  // file -> its <text> contents
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    EXPECT_EQ(std::filesystem::path(files.plots[i]).filename(), names[i]);
+    EXPECT_NE(md.find("![" + names[i] + "](" + names[i] + ")"), std::string::npos) << names[i];
+    pugi::xml_document doc;
+    ASSERT_TRUE(doc.load_file(files.plots[i].c_str())) << files.plots[i];
+    for (const auto& n : doc.select_nodes("//text"))
+      texts[names[i]].push_back(n.node().text().get());
   }
+  auto has = [&](const std::string& file, const std::string& text) {
+    const auto& t = texts[file];
+    return std::find(t.begin(), t.end(), text) != t.end();
+  };
+  EXPECT_TRUE(has("timing.svg", "inference"));  // the stage name as real text
+  EXPECT_TRUE(has("timing.svg", "run 1 (core)") && has("timing.svg", "run 2 (core)"));
+  EXPECT_TRUE(has("safety.svg", "late") && has("safety.svg", "hard brakes"));
+  EXPECT_TRUE(has("ap_vs_bytes.svg", "run 3"));
+  EXPECT_TRUE(has("rtf_over_steps.svg", "real-time factor"));
   // Kept for a human to look at; the folder does not exist in a fresh build tree.
   const auto artifacts = std::filesystem::path(COOPSIM_BINARY_DIR) / "test_artifacts" / "report";
   std::filesystem::create_directories(artifacts);
