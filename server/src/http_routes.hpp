@@ -8,6 +8,7 @@ namespace coopsim::server {
 
 void install_read_routes(httplib::Server& http, LiveRuns& runs);
 void install_write_routes(httplib::Server& http, LiveRuns& runs, bool allow_writes);
+void install_bench_routes(httplib::Server& http, LiveRuns& runs);  // http_routes_bench.cpp
 
 // Shared helpers of both route files.
 void send_json(httplib::Response& res, int status, const std::string& body);

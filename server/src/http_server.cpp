@@ -83,6 +83,7 @@ HttpServer::HttpServer(LiveRuns& runs, HttpOptions options)
   http.new_task_queue = [workers] { return new httplib::ThreadPool(workers); };
   install_body_limits(http, o.max_body_bytes);
   install_read_routes(http, runs);
+  install_bench_routes(http, runs);
   install_write_routes(http, runs, impl_->options.allow_writes);
   // Unknown paths and any other error without a body still answer JSON.
   http.set_error_handler(

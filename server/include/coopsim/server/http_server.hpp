@@ -8,6 +8,10 @@
 //   GET  /api/runs/<id>/metrics?from=&to=   {"run_id", "metrics": [step rows]}
 //   GET  /api/runs/<id>/buckets         {"run_id", "buckets": {dimension: [rows]}}
 //   GET  /api/runs/<id>/frame.png       the latest BEV frame (GT vs predicted, first CAV)
+//   GET  /api/bench                     {"benchmark_tables", "matrices": [...]}
+//   GET  /api/bench/<matrix>?machine=FP the matrix's nights and per (metric, cell) trend
+//                                       series (bench_history.hpp); 404 without nights
+//   GET  /bench[?matrix=M&machine=FP]   benchmark nights page: matrices, trend SVG plots
 // only with allow_writes (otherwise 403):
 //   POST /api/runs                      {scenario, method, config, git_commit} -> 201 {"id"}
 //                                       (http_run_fields.hpp: known methods, bounded names)
