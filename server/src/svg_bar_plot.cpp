@@ -55,7 +55,8 @@ std::string render_svg_bar_plot(const SvgBarPlot& p) {
   double hi = 0, lo = 0;
   for (const auto& row : p.values)
     for (const double v : row) hi = std::max(hi, v), lo = std::min(lo, v);
-  const std::vector<double> yt = nice_ticks(lo, hi > lo ? hi : lo + 1);
+  // Headroom for the value printed above the tallest bar.
+  const std::vector<double> yt = nice_ticks(lo, hi > lo ? hi * 1.06 : lo + 1);
   lo = std::min(lo, yt.front()), hi = std::max(hi, yt.back());
   const auto Y = [&](double v) { return top + ph - (v - lo) / (hi - lo) * ph; };
 
