@@ -94,7 +94,7 @@ void BM_StoreAppendStep(benchmark::State& state) {
     RunStore store(path);
     LiveScorer scorer;
     const auto id =
-        store.create_run(RunInfo{0, "bench", "core", "{}", "", "", "", "", -1, 0, "{}"});
+        store.create_run(RunInfo{0, "bench", "core", "{}", "", "", "", "", -1, 0, "{}", "", ""});
     std::int64_t step = 0;
     const StepRecord base = busy_step(0, rng);
     for (auto _ : state) {
