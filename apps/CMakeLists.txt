@@ -10,6 +10,9 @@ add_executable(coopsim-torch main_torch.cpp ${light_commands} cmd_bridge_domain.
   cmd_eval.cpp cmd_lidar.cpp cmd_gen_data.cpp cmd_run.cpp cmd_agent.cpp cmd_train.cpp
   eval_append.cpp model_options.cpp run_options.cpp cmd_stress.cpp)
 
+# `coopsim bench` (jobs/bench.hpp): the nightly benchmark matrix.
+target_sources(coopsim-torch PRIVATE cmd_bench.cpp)
+
 foreach(app coopsim coopsim-torch)
   target_compile_options(${app} PRIVATE ${COOPSIM_WARNINGS})
   target_compile_definitions(${app} PRIVATE COOPSIM_VERSION="${PROJECT_VERSION}"

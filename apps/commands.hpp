@@ -18,6 +18,7 @@ struct TorchCommand {
   const char* description;
 };
 inline constexpr TorchCommand kTorchCommands[] = {
+    {"bench", "Nightly benchmark matrix: cells, store, regression check, report, JUnit"},
     {"run", "Closed-loop cooperative perception run (embedded)"},
     {"agent", "CAV agents of a distributed run (one DDS domain)"},
     {"eval", "Score a method offline on a dataset split (AP, IoU, bytes)"},
@@ -33,6 +34,7 @@ inline const char* torch_command_description(std::string_view name) {
 }
 
 void add_version_command(CLI::App& app);
+void add_bench_command(CLI::App& app);
 void add_eval_command(CLI::App& app);
 void add_world_command(CLI::App& app);
 void add_scenario_command(CLI::App& app);

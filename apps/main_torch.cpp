@@ -9,6 +9,7 @@ namespace {
 void add_all_commands(CLI::App& app) {
   using namespace coopsim::cli;
   add_version_command(app);
+  add_bench_command(app);
   add_eval_command(app);
   add_world_command(app);
   add_scenario_command(app);

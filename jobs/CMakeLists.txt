@@ -7,3 +7,10 @@ coopsim_add_component(NAME jobs
               nlohmann_json::nlohmann_json
   PRIVATE_DEPS coopsim_raycast coopsim_core_model coopsim_comm
                coopsim_dataset TBB::tbb ${TORCH_LIBRARIES} spdlog::spdlog)
+# `coopsim bench` writes its two tables into the run store file itself, and runs the
+# bridge benchmark script of the source tree.
+if(TARGET coopsim_jobs)
+  target_link_libraries(coopsim_jobs PRIVATE SQLite::SQLite3)
+  set_property(SOURCE src/bench_component.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+    COOPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()
