@@ -67,6 +67,12 @@ comm::ParticipantConfig participant_config(const RunConfig& cfg) {
   dds.interface_name = cfg.dds_interface;
   dds.peers = cfg.dds_peers;
   if (!dds.peers.empty()) dds.multicast = false;
+  // Each process of a host takes a participant index (a port pair) in [0, max - 1], and
+  // unicast discovery probes that many ports per peer. Cyclone's default of 10 stopped
+  // the 11th process of a distributed run on one host; a run's processes cannot know how
+  // many others share the host, so every one allows the most that one domain's ports
+  // hold (7410 + 2 * 119 < 7650, the next domain's base): 120 processes per host.
+  dds.max_participants = kMaxParticipantsPerHost;
   if (!cfg.dds_security.empty()) {
     if (cfg.hosted_cavs.size() > 1)
       throw UsageError("--dds-security",
