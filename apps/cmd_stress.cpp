@@ -72,6 +72,9 @@ void add_stress_command(CLI::App& app) {
       ->capture_default_str();
   sub->add_option("--domain", c.domain_id, "DDS domain of the runs (each has its own tag)")
       ->capture_default_str();
+  sub->add_option("--dds-peers", c.dds_peers,
+                  "unicast discovery peers of every run process (turns multicast off)")
+      ->delimiter(',');
   sub->add_option("--ready-timeout-ms", c.ready_timeout_ms,
                   "lockstep barrier and partner-message deadline of the runs")
       ->capture_default_str();

@@ -62,7 +62,7 @@ CavAgent::CavAgent(std::string id, std::uint32_t index, comm::Participant& dds,
       features_in_(dds, comm::ValidationLimits{}, id_),
       points_in_(dds, comm::ValidationLimits{}, id_),
       boxes_in_(dds, comm::ValidationLimits{}, id_),
-      features_latency_(features_in_.reader_handle()) {
+      features_latency_(features_in_.reader_handle(), features_out_.handle()) {
   if (!ctx.weights.empty()) model_.load(ctx.weights);
 }
 

@@ -18,7 +18,13 @@ void on_data_available(dds_entity_t reader, void* arg) {
 }
 }  // namespace
 
-ArrivalLatency::ArrivalLatency(int32_t reader) : reader_(reader) {
+ArrivalLatency::ArrivalLatency(int32_t reader, int32_t own_writer) : reader_(reader) {
+  if (own_writer != 0) {
+    dds_instance_handle_t h = 0;
+    detail::dds_check(dds_get_instance_handle(own_writer, &h), "get_instance_handle",
+                      "arrival latency");
+    own_writer_ = h;
+  }
   dds_listener_t* l = dds_create_listener(this);
   dds_lset_data_available(l, on_data_available);
   const dds_return_t rc = dds_set_listener(reader_, l);
@@ -40,7 +46,8 @@ void ArrivalLatency::on_data(int32_t reader) {
     {
       std::lock_guard<std::mutex> lock(mutex_);
       for (dds_return_t i = 0; i < n; ++i)
-        if (infos[i].valid_data && ms_.size() < kMaxKept)
+        if (infos[i].valid_data && infos[i].publication_handle != own_writer_ &&
+            ms_.size() < kMaxKept)
           ms_.push_back(static_cast<double>(now - infos[i].source_timestamp) / 1e6);
     }
     for (dds_return_t i = 0; i < n; ++i) ddsi_serdata_unref(bufs[i]);

@@ -61,6 +61,8 @@ void StressConfig::check() const {
   if (ready_timeout_ms < 1) throw UsageError("--ready-timeout-ms", "must be >= 1");
   if (azimuth_steps && (*azimuth_steps < 8 || *azimuth_steps > 100000))
     throw UsageError("--azimuth-steps", "must be in 8..100000");
+  if (!dds_peers.empty() && hosts > 1)
+    throw UsageError("--dds-peers", "not with --hosts (the hosts' addresses are the peers)");
   if (out_dir.empty()) throw UsageError("--out", "must not be empty");
 }
 

@@ -82,6 +82,12 @@ CountRun launch_count(const StressConfig& cfg, int cavs, const std::vector<std::
   const std::vector<std::string> common = {"--domain",     std::to_string(cfg.domain_id),
                                            "--domain-tag", tag,
                                            "--steps",      std::to_string(cfg.steps)};
+  std::vector<std::string> common_dds = common;
+  if (!cfg.dds_peers.empty() && cfg.hosts == 1) {
+    std::string p;
+    for (const std::string& a : cfg.dds_peers) p += (p.empty() ? "" : ",") + a;
+    append(common_dds, {"--dds-peers", p});
+  }
   std::unique_ptr<NetnsHosts> hosts;
   if (cfg.hosts > 1) hosts = std::make_unique<NetnsHosts>(cfg.hosts, r.dir + "/netns.log");
   auto on_host = [&](int h, std::vector<std::string> argv) {
@@ -97,21 +103,15 @@ CountRun launch_count(const StressConfig& cfg, int cavs, const std::vector<std::
   const bool distributed = cfg.agent_processes > 1;
   if (!distributed) {
     r.run_dir = r.dir + "/run";
-    std::vector<std::string> a = {bin,
-                                  "run",
-                                  manifest,
-                                  "--out",
-                                  r.run_dir,
-                                  "--png-frames",
-                                  "0",
-                                  "--no-progress",
-                                  "--threads",
-                                  std::to_string(cfg.threads),
-                                  "--ready-timeout-ms",
-                                  std::to_string(cfg.ready_timeout_ms),
-                                  "--gather-timeout-ms",
+    std::vector<std::string> a = {bin, "run", manifest, "--out", r.run_dir, "--png-frames", "0",
+                                  "--no-progress", "--threads",
+                                  // One torch thread per agent at every count: 1 CAV with 2
+                                  // torch threads measured 319 CPU ms / agent-step on a
+                                  // busy 2-core machine, 2 CAVs with one each 40.
+                                  std::to_string(std::min(cfg.threads, cavs)), "--ready-timeout-ms",
+                                  std::to_string(cfg.ready_timeout_ms), "--gather-timeout-ms",
                                   std::to_string(cfg.ready_timeout_ms)};
-    append(a, common);
+    append(a, common_dds);
     append(a, model_args(cfg));
     children.push_back(std::make_unique<Child>("run", a, r.dir + "/run.log"));
   } else {
@@ -134,7 +134,7 @@ CountRun launch_count(const StressConfig& cfg, int cavs, const std::vector<std::
                                     "120",
                                     "--gather-timeout-ms",
                                     std::to_string(cfg.ready_timeout_ms)};
-      append(a, common);
+      append(a, common_dds);
       append(a, model_args(cfg));
       children.push_back(std::make_unique<Child>(
           "agent_" + std::to_string(k), on_host(hosts ? k % cfg.hosts : 0, a), out + ".log"));
@@ -152,7 +152,7 @@ CountRun launch_count(const StressConfig& cfg, int cavs, const std::vector<std::
                                   "--no-progress",
                                   "--ready-timeout-ms",
                                   std::to_string(cfg.ready_timeout_ms)};
-    append(a, common);
+    append(a, common_dds);
     append(a, model_args(cfg));
     children.push_back(std::make_unique<Child>("bridge", on_host(0, a), r.dir + "/bridge.log"));
   }

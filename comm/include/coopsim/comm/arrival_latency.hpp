@@ -14,8 +14,10 @@ namespace coopsim::comm {
 
 class ArrivalLatency {
  public:
-  explicit ArrivalLatency(int32_t reader);  // a reader's dds_entity_t (Reader::handle())
-  ~ArrivalLatency();                        // detaches the listener (waits for a call in progress)
+  // `reader`: a Reader's handle(); samples of `own_writer` (a Writer's handle(), or 0) are
+  // not noted: a reader that hears its own writer would count a local delivery.
+  ArrivalLatency(int32_t reader, int32_t own_writer);
+  ~ArrivalLatency();  // detaches the listener (waits for a call in progress)
   ArrivalLatency(const ArrivalLatency&) = delete;
   ArrivalLatency& operator=(const ArrivalLatency&) = delete;
 
@@ -26,6 +28,7 @@ class ArrivalLatency {
 
  private:
   int32_t reader_;
+  uint64_t own_writer_ = 0;  // its instance handle
   std::mutex mutex_;
   std::vector<double> ms_;
 };

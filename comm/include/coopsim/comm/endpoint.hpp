@@ -70,6 +70,7 @@ class Writer {
   // Waits until at least `n` readers matched; false at the timeout.
   bool wait_for_readers(uint32_t n, std::chrono::milliseconds timeout);
   uint32_t matched_readers() const;
+  int32_t handle() const { return writer_; }  // dds_entity_t (arrival_latency.hpp)
   // Waits until every matched reader acknowledged what was written (reliable topics),
   // so that a process about to exit does not take its last samples with it; false at
   // the timeout.

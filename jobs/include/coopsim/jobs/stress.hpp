@@ -25,12 +25,13 @@ struct StressConfig {
   int hosts = 1;            // > 1: agent processes spread over that many netns "hosts"
   std::string method = "core";
   std::optional<std::uint64_t> seed;
-  std::string lidar_preset;          // passed to the runs (e.g. vlp32)
-  std::optional<int> azimuth_steps;  // passed to the runs (small lidar for tests)
-  int threads = 2;                   // the embedded run's workers; each agent process gets 1
-  std::uint32_t domain_id = 0;       // DDS domain of the runs (each has its own tag too)
-  int run_timeout_s = 900;           // a run still going after this is killed and reported
-  int ready_timeout_ms = 20000;      // the lockstep barrier of the runs
+  std::string lidar_preset;            // passed to the runs (e.g. vlp32)
+  std::optional<int> azimuth_steps;    // passed to the runs (small lidar for tests)
+  int threads = 2;                     // embedded run: workers (<= CAVs); agent procs: 1
+  std::uint32_t domain_id = 0;         // DDS domain of the runs (each has its own tag too)
+  std::vector<std::string> dds_peers;  // one host: unicast discovery (e.g. 127.0.0.1)
+  int run_timeout_s = 900;             // a run still going after this is killed and reported
+  int ready_timeout_ms = 20000;        // the lockstep barrier of the runs
   std::string out_dir = "stress_out";
   std::string torch_binary;  // coopsim-torch; empty: next to this executable
   bool progress = true;
