@@ -42,6 +42,7 @@ std::string render_bench_trend_svg(const BenchTrend& t, const std::string& metri
     if (s.metric != metric) continue;
     SvgSeries c;
     c.name = s.cell_key;
+    c.max_x_gap = 1;  // consecutive nights only
     for (const BenchPoint& pt : s.points) {
       c.x.push_back(static_cast<double>(pt.night_index));
       c.y.push_back(pt.value);

@@ -234,10 +234,19 @@ std::string render_svg_plot(const SvgPlot& p) {
     std::iota(order.begin(), order.end(), 0);
     std::sort(order.begin(), order.end(),
               [&](std::size_t a, std::size_t b) { return s.x[a] < s.x[b]; });
-    if (s.connect && order.size() > 1) {
-      o << "<polyline fill=\"none\" stroke=\"" << colour(i) << "\" stroke-width=\"2\" points=\"";
-      for (std::size_t k : order) o << num(X(s.x[k])) << "," << num(Y(s.y[k])) << " ";
-      o << "\"/>\n";
+    // One polyline per stretch without a gap wider than max_x_gap.
+    for (std::size_t a = 0; s.connect && a + 1 < order.size();) {
+      std::size_t b = a + 1;
+      while (b < order.size() &&
+             (s.max_x_gap <= 0 || s.x[order[b]] - s.x[order[b - 1]] <= s.max_x_gap))
+        ++b;
+      if (b - a > 1) {
+        o << "<polyline fill=\"none\" stroke=\"" << colour(i) << "\" stroke-width=\"2\" points=\"";
+        for (std::size_t k = a; k < b; ++k)
+          o << num(X(s.x[order[k]])) << "," << num(Y(s.y[order[k]])) << " ";
+        o << "\"/>\n";
+      }
+      a = b;
     }
     for (std::size_t k = 0; k < s.y_lo.size(); ++k)
       o << "<line class=\"whisker\" x1=\"" << num(X(s.x[k])) << "\" y1=\"" << num(Y(s.y_lo[k]))

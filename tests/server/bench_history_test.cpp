@@ -127,6 +127,8 @@ TEST(BenchHistory, TrendsOverNightsOfOneMachine) {
        {"urban_grid/core/loss0", "urban_grid/late/loss0", "#1 12-14", "#4 12-16", "step_ms"})
     EXPECT_NE(std::find(texts.begin(), texts.end(), want), texts.end()) << want;
   EXPECT_EQ(doc.select_nodes("//line[@class='whisker']").size(), 5u);
+  // core's three nights are one curve; late, missing in night 2, is two lone points.
+  EXPECT_EQ(doc.select_nodes("//polyline").size(), 1u);
   EXPECT_TRUE(write_bench_trend_plots(db, "weekly", "", dir / "none").empty());
   EXPECT_FALSE(std::filesystem::exists(dir / "none"));
   EXPECT_THROW(BenchHistory(dir / "missing.db"), Error);

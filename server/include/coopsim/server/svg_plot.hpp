@@ -23,6 +23,9 @@ struct SvgSeries {
   // A vertical whisker from y_lo to y_hi at each point (same length as x or empty), e.g.
   // the range of a benchmark's repetitions.
   std::vector<double> y_lo, y_hi;
+  // > 0: the curve breaks where neighbouring x are further apart (a night without the
+  // value stays a gap instead of a straight line across it).
+  double max_x_gap = 0;
 };
 
 // A dashed horizontal reference, e.g. a method that sends nothing (no x on a log axis).
