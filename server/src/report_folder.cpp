@@ -53,7 +53,9 @@ void summary_table(std::ostringstream& md, const std::vector<FolderRun>& runs) {
         r.summary.contains("machine") ? machine_summary(r.summary["machine"].dump()) : "";
     return m.empty() ? std::string("not recorded") : m;
   });
-  f("steps (requested)", "steps", 0);
+  line("steps (done / requested)", [](const FolderRun& r) {
+    return field(r.summary, "steps", 0) + " / " + field(r.summary, "steps_requested", 0);
+  });
   f("closed loop", "closed_loop", 0);
   f("interrupted", "interrupted", 0);
   f("AP@0.5", "ap50/value", 3);

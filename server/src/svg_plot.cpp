@@ -169,9 +169,13 @@ std::string render_svg_plot(const SvgPlot& p) {
   if (!(y_hi > y_lo)) y_hi = y_lo + 1;
 
   const double left = 70, right = 270, top = 44, bottom = 62;  // legend on the right
-  // Room for every legend entry (22 px each) next to the plot.
+  // Room for every legend entry (22 px each) next to the plot, and for its longest name
+  // (the picture grows wider; the plot keeps its width).
   const int height_px =
       std::max(p.height_px, static_cast<int>(top + bottom + 20 + 22.0 * p.series.size()));
+  double legend_w = 0;
+  for (const SvgSeries& s : p.series) legend_w = std::max(legend_w, svg::text_width(s.name, 13));
+  const int width_px = p.width_px + static_cast<int>(std::max(0.0, legend_w + 52 - right));
   const double pw = p.width_px - left - right, ph = height_px - top - bottom;
   const auto X = [&](double x) {
     const double u =
@@ -182,12 +186,11 @@ std::string render_svg_plot(const SvgPlot& p) {
   const auto Y = [&](double y) { return top + ph - (y - y_lo) / (y_hi - y_lo) * ph; };
 
   std::ostringstream o;
-  o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << p.width_px << "\" height=\""
-    << height_px << "\" viewBox=\"0 0 " << p.width_px << " " << height_px
+  o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << width_px << "\" height=\""
+    << height_px << "\" viewBox=\"0 0 " << width_px << " " << height_px
     << "\" font-family=\"DejaVu Sans, Liberation Sans, Arial, sans-serif\" font-size=\"13\">\n"
     << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
-    << "<text x=\"" << num(p.width_px / 2.0)
-    << "\" y=\"24\" text-anchor=\"middle\" font-size=\"15\""
+    << "<text x=\"" << num(width_px / 2.0) << "\" y=\"24\" text-anchor=\"middle\" font-size=\"15\""
     << " font-weight=\"bold\">" << xml_escape(p.title) << "</text>\n";
   // Grid and ticks.
   for (double v : xminor)

@@ -1,6 +1,7 @@
 // SVG bar charts and the label layout the report's timing chart needs: category labels
 // are <text> elements with the names themselves, and no two labels overlap, whether
-// they stay horizontal or are rotated. Named x ticks are thinned, whiskers drawn.
+// they stay horizontal or are rotated. Named x ticks are thinned, whiskers drawn, long
+// legend names fit.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -167,6 +168,26 @@ TEST(SvgPlot, NamedTicksAreThinnedAndWhiskersDrawn) {
   s.y_hi.pop_back();
   p.series = {s};
   EXPECT_THROW(render_svg_plot(p), Error);
+}
+
+}  // namespace
+}  // namespace coopsim::server
+
+namespace coopsim::server {
+namespace {
+
+TEST(SvgPlot, LongLegendNamesWidenThePictureInsteadOfBeingCut) {
+  SvgPlot p;
+  p.title = "links";
+  const std::string name = "links delivered (fraction), /tmp/some/long/run/folder (core)";
+  p.series.push_back({name, {0, 1}, {0, 1}, true, {}});
+  pugi::xml_document doc;
+  ASSERT_TRUE(doc.load_string(render_svg_plot(p).c_str()));
+  const double width = doc.child("svg").attribute("width").as_double();
+  for (const auto& n : doc.select_nodes("//text"))
+    if (n.node().text().get() == name)
+      EXPECT_LE(n.node().attribute("x").as_double() + kLabelCharPx * 13 / 12 * name.size(), width);
+  EXPECT_GT(width, 940);
 }
 
 }  // namespace
