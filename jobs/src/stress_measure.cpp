@@ -32,6 +32,10 @@ std::vector<json> read_lines(const std::string& path) {
   return out;
 }
 
+double num_or(const json& j, const char* k) {
+  return j.contains(k) && j[k].is_number() ? j[k].get<double>() : 0.0;
+}
+
 double percentile(std::vector<double> v, double q) {
   if (v.empty()) return 0.0;
   std::sort(v.begin(), v.end());
@@ -185,6 +189,19 @@ json measure_count(const StressConfig& cfg, const CountRun& run) {
   m["peak_rss_mb_mean"] =
       run.processes.empty() ? 0.0 : peak_sum / 1024.0 / static_cast<double>(run.processes.size());
   m["cpu_ms_per_agent_step"] = agent_steps > 0 ? 1000.0 * cpu_window / agent_steps : 0.0;
+  // The agents' share (the bridge's: world, its own lidar cast for the scorer, scoring),
+  // and the stage times scaled to it: a stage's ms are its thread's wall time, CPU time
+  // only while the threads do not outnumber the cores (8 processes on 2 cores do).
+  double cpu_agents = 0.0;
+  for (const auto& p : run.processes) cpu_agents += p.role == "bridge" ? 0.0 : p.cpu_window_s;
+  const double agents_ms = agent_steps > 0 ? 1000.0 * cpu_agents / agent_steps : 0.0;
+  m["cpu_ms_per_agent_step_agents"] = agents_ms;
+  m["cpu_ms_per_agent_step_bridge"] = num_or(m, "cpu_ms_per_agent_step") - agents_ms;
+  json cpu_stages = json::object();
+  for (const auto& [k, v] : stages.items())
+    if (k != "gather_ms" && stage_total > 0)
+      cpu_stages[k] = v.get<double>() / stage_total * agents_ms;
+  m["stage_cpu_ms_per_agent_step"] = cpu_stages;
   m["wall_ms_per_agent_step"] = agent_steps > 0 ? 1000.0 * run.wall_window_s / agent_steps : 0.0;
 
   // Real time: the window's simulated time over its wall time; the run's own figure

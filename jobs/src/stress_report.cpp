@@ -72,22 +72,25 @@ json flatness_of(const json& counts) {
 
 std::string table_of(const json& counts) {
   std::ostringstream t;
-  t << "| CAVs | agent procs | RTF | CPU ms / agent-step | wall ms / agent-step | raycast | "
+  t << "| CAVs | agent procs | RTF | CPU ms / agent-step | of it bridge | wall ms / agent-step | "
+       "raycast | "
        "bev | encode | compress | warp | fuse | heads | gather (wait) | partners | KB/msg | "
        "DDS p50 / p99 ms | peak MB (max) | CAV-steps unscored | not ready | msgs not arrived |\n"
-       "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+       "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const json& c : counts) {
     const json& lat = c["dds_latency_ms"];
     t << "| " << c["cavs"].get<int>() << " | " << std::max(1, c.value("agent_processes", 0))
       << " | " << fmt("%.3f", num(c, "real_time_factor")) << " | "
       << fmt("%.1f", num(c, "cpu_ms_per_agent_step")) << " | "
+      << fmt("%.1f", num(c, "cpu_ms_per_agent_step_bridge")) << " | "
       << fmt("%.1f", num(c, "wall_ms_per_agent_step")) << " | "
       << fmt("%.1f", stage(c, "raycast_ms")) << " | " << fmt("%.1f", stage(c, "bev_ms")) << " | "
       << fmt("%.1f", stage(c, "encode_ms")) << " | " << fmt("%.1f", stage(c, "compress_ms"))
       << " | " << fmt("%.1f", stage(c, "decompress_warp_ms")) << " | "
       << fmt("%.1f", stage(c, "fuse_ms")) << " | " << fmt("%.1f", stage(c, "heads_ms")) << " | "
-      << fmt("%.1f", stage(c, "gather_ms")) << " | " << fmt("%.2f", num(c, "partners_used_mean"))
-      << " | " << fmt("%.1f", num(c, "bytes_per_message_mean") / 1000.0) << " | "
+      << fmt("%.1f", num(c["stage_ms_per_agent_step"], "gather_ms")) << " | "
+      << fmt("%.2f", num(c, "partners_used_mean")) << " | "
+      << fmt("%.1f", num(c, "bytes_per_message_mean") / 1000.0) << " | "
       << (num(lat, "samples") > 0
               ? fmt("%.2f", num(lat, "p50")) + " / " + fmt("%.2f", num(lat, "p99"))
               : std::string("-"))
@@ -175,9 +178,14 @@ std::string write_stress_report(const StressConfig& cfg, json& result) {
        << fmt("%.1f", num(result["cost_4_and_up"], "mean_ms")) << " ms, largest deviation "
        << fmt("%.0f", 100 * num(result["cost_4_and_up"], "max_deviation")) << "%.";
   md << "\n\nCPU ms / agent-step: the CPU time of every process of the run (/proc) over the steps "
-        "after the warm-up, divided by the agent-steps done in them. Stage columns: each "
-        "agent's own mean ms (raycast: the shared cast divided among the process's agents); "
-        "gather is waiting for partners' messages, not work.\n";
+        "after the warm-up, divided by the agent-steps done in them; \"of it bridge\": the "
+        "bridge's part (world, its own lidar cast for the scorer, scoring). Stage columns "
+        "(raycast .. heads): the agents' CPU split by each stage's share of their thread "
+        "time (raycast: the shared cast divided among a process's agents; "
+        "stage_ms_per_agent_step in stress.json has the raw thread ms, which time-slicing "
+        "inflates when processes outnumber cores); gather (wait) is raw thread ms waiting "
+        "for partners' messages, not work. DDS p50 / p99: a feature sample's arrival at a "
+        "reader minus its source timestamp.\n";
   write_file_atomic(cfg.out_dir + "/stress.md", md.str());
   write_plots(cfg.out_dir, counts, result["knee"]);
   return table;
