@@ -1,11 +1,14 @@
 #include <malloc.h>
 
 #include <chrono>
+#include <cstdlib>
+#include <string>
 
 #include "coopsim/common/error.hpp"
 #include "coopsim/core_model/compute_threads.hpp"
 #include "model_impl.hpp"
 #include "ops.hpp"
+#include "sparse_fusion.hpp"
 
 namespace coopsim::core_model {
 
@@ -27,6 +30,10 @@ CoreModel::Impl::Impl(const CoreConfig& c) : config(c) {
   // 20 ms for fuse() with 2 partners. Keep freed blocks up to 32 MiB in the heap.
   mallopt(M_MMAP_THRESHOLD, 32 * 1024 * 1024);
   mallopt(M_TRIM_THRESHOLD, 256 * 1024 * 1024);
+  // COOPSIM_DENSE_FUSION=1: the dense path, so that a run, eval or bench can be
+  // repeated with it by the same binary and compared (tests set the member).
+  const char* dense = std::getenv("COOPSIM_DENSE_FUSION");
+  dense_fusion = dense != nullptr && std::string(dense) == "1";
   torch::manual_seed(c.seed);
   net = CoreNet(c);
   net->eval();
@@ -55,10 +62,7 @@ CoreModel::Impl::Received CoreModel::Impl::receive(const torch::Tensor& grids,
   const int64_t Cm = grids.size(1);
   const torch::Tensor warped =
       warp_features(torch::cat({grids, sent_masks}, 1), rel, message_grid());
-  // affine_grid's float arithmetic leaks ~1e-7 of a sent neighbour into cells whose
-  // every sample is unsent (even an identity warp): below kMaskFloor a cell counts as
-  // unsent, so "no data" is exactly 0 and not 1e-7 x relu(BN(0)).
-  constexpr double kMaskFloor = 1e-3;
+  // Cells below kMaskFloor count as unsent (ops.hpp).
   torch::Tensor valid = warped.narrow(1, Cm, 1);
   valid = valid * (valid >= kMaskFloor);
   const int s = config.net.compressor_stride;
@@ -74,6 +78,64 @@ Heads CoreModel::Impl::heads(const torch::Tensor& fused, bool with_recon) {
   h.seg = net->seg->forward(fused);
   if (with_recon && net->recon) h.recon = net->recon->forward(fused);
   return h;
+}
+
+torch::Tensor CoreModel::Impl::fuse_partners(const torch::Tensor& feats, const Pose& ego_pose,
+                                             const std::vector<SparseMessage>& partners,
+                                             StageTimings* timings) {
+  auto t0 = Clock::now();
+  Received received;
+  // Inference takes the sparse path (sparse_fusion.hpp: the same function on the cells
+  // that carry partner data) unless dense_fusion asks for the dense formulation.
+  const bool sparse = !dense_fusion && sparse_receive_applies(*net, config.net.compressor_stride);
+  SparseReceived sparse_received;
+  if (net->sends_features() && !partners.empty()) {
+    const int Cm = config.net.message_channels;
+    const int64_t h = feats.size(2) / config.net.compressor_stride;
+    const int64_t w = feats.size(3) / config.net.compressor_stride;
+    std::vector<torch::Tensor> grids, sent;
+    std::vector<Rigid2> rel;
+    for (const SparseMessage& msg : partners) {
+      const std::string where =
+          "CoreModel::fuse: message of sender " + std::to_string(msg.sender_id);
+      msg.validate(where);
+      if (msg.channels != Cm || msg.rows != h || msg.cols != w)
+        throw Error(where, "grid " + std::to_string(msg.channels) + "x" + std::to_string(msg.rows) +
+                               "x" + std::to_string(msg.cols) + " does not match the model's " +
+                               std::to_string(Cm) + "x" + std::to_string(h) + "x" +
+                               std::to_string(w));
+      const std::vector<float> values = msg.values();
+      const int64_t n = static_cast<int64_t>(msg.points());
+      std::vector<int64_t> idx(msg.cell_indices.begin(), msg.cell_indices.end());
+      torch::Tensor grid = torch::zeros({Cm, h * w});
+      torch::Tensor mask = torch::zeros({1, h * w});
+      if (n > 0) {
+        const torch::Tensor vt =
+            torch::from_blob(const_cast<float*>(values.data()), {n, Cm}, torch::kFloat32).t();
+        const torch::Tensor it = torch::from_blob(idx.data(), {n}, torch::kLong);
+        grid.index_copy_(1, it, vt);
+        mask.index_fill_(1, it, 1.0);
+      }
+      grids.push_back(grid.view({Cm, h, w}));
+      sent.push_back(mask.view({1, h, w}));
+      rel.push_back(relative_pose(ego_pose, msg.sender_pose));
+    }
+    if (sparse) {
+      sparse_received = receive_sparse(*net->decompressor, torch::stack(grids), torch::stack(sent),
+                                       rel, message_grid());
+      if (!net->collab)  // the other fusion modules take receive()'s dense maps
+        received = {densify(sparse_received, feats.size(1)), sparse_received.valid};
+    } else {
+      received = receive(torch::stack(grids), torch::stack(sent), rel);
+    }
+  }
+  if (timings) timings->decompress_warp_ms = ms_since(t0);
+  t0 = Clock::now();
+  torch::Tensor fused = sparse && net->collab && !sparse_received.partners.empty()
+                            ? collaborate_sparse(*net->collab, feats, sparse_received)
+                            : net->fuse(feats, received.features, received.valid);
+  if (timings) timings->fuse_ms = ms_since(t0);
+  return fused;
 }
 
 CoreModel::CoreModel(const CoreConfig& config) : impl_(std::make_unique<Impl>(config)) {}
@@ -153,51 +215,11 @@ Perception CoreModel::fuse(const Encoded& ego, const std::vector<SparseMessage>&
   torch::NoGradGuard no_grad;
   Perception p;
   p.timings = ego.timings;
-  const torch::Tensor& feats = ego.features->features;
+  const torch::Tensor fused =
+      m.fuse_partners(ego.features->features, ego.features->pose, partners, &p.timings);
+  if (m.net->sends_features()) p.partners_used = static_cast<int>(partners.size());
 
   auto t0 = Clock::now();
-  CoreModel::Impl::Received received;
-  if (m.net->sends_features() && !partners.empty()) {
-    const int Cm = m.config.net.message_channels;
-    const int64_t h = feats.size(2) / m.config.net.compressor_stride;
-    const int64_t w = feats.size(3) / m.config.net.compressor_stride;
-    std::vector<torch::Tensor> grids, sent;
-    std::vector<Rigid2> rel;
-    for (const SparseMessage& msg : partners) {
-      const std::string where =
-          "CoreModel::fuse: message of sender " + std::to_string(msg.sender_id);
-      msg.validate(where);
-      if (msg.channels != Cm || msg.rows != h || msg.cols != w)
-        throw Error(where, "grid " + std::to_string(msg.channels) + "x" + std::to_string(msg.rows) +
-                               "x" + std::to_string(msg.cols) + " does not match the model's " +
-                               std::to_string(Cm) + "x" + std::to_string(h) + "x" +
-                               std::to_string(w));
-      const std::vector<float> values = msg.values();
-      const int64_t n = static_cast<int64_t>(msg.points());
-      std::vector<int64_t> idx(msg.cell_indices.begin(), msg.cell_indices.end());
-      torch::Tensor grid = torch::zeros({Cm, h * w});
-      torch::Tensor mask = torch::zeros({1, h * w});
-      if (n > 0) {
-        const torch::Tensor vt =
-            torch::from_blob(const_cast<float*>(values.data()), {n, Cm}, torch::kFloat32).t();
-        const torch::Tensor it = torch::from_blob(idx.data(), {n}, torch::kLong);
-        grid.index_copy_(1, it, vt);
-        mask.index_fill_(1, it, 1.0);
-      }
-      grids.push_back(grid.view({Cm, h, w}));
-      sent.push_back(mask.view({1, h, w}));
-      rel.push_back(relative_pose(ego.features->pose, msg.sender_pose));
-    }
-    received = m.receive(torch::stack(grids), torch::stack(sent), rel);
-    p.partners_used = static_cast<int>(partners.size());
-  }
-  p.timings.decompress_warp_ms = ms_since(t0);
-
-  t0 = Clock::now();
-  const torch::Tensor fused = m.net->fuse(feats, received.features, received.valid);
-  p.timings.fuse_ms = ms_since(t0);
-
-  t0 = Clock::now();
   const Heads h = m.heads(fused, false);
   const torch::Tensor scores = torch::sigmoid(h.cls).flatten().contiguous();
   const torch::Tensor codes =

@@ -32,10 +32,18 @@ struct CoreModel::Impl {
   Received receive(const torch::Tensor& message_grids, const torch::Tensor& sent_masks,
                    const std::vector<Rigid2>& ego_to_partner);
   Heads heads(const torch::Tensor& fused, bool with_recon);
+  // Inference: ego features [1,C,h,w] at ego_pose and the partners' messages -> fused
+  // features (fuse()'s decompress, warp and fusion stages; their ms into timings).
+  torch::Tensor fuse_partners(const torch::Tensor& ego_features, const Pose& ego_pose,
+                              const std::vector<SparseMessage>& partners,
+                              StageTimings* timings = nullptr);
   BevGrid feature_grid() const;  // extent of the BEV grid, cells of feature stride
   BevGrid message_grid() const;  // ... cells of feature x compressor stride
 
   CoreConfig config;
+  // fuse() with receive() + CoreNet::fuse on dense maps instead of the sparse path
+  // (sparse_fusion.hpp); the same function, kept selectable to compare the two.
+  bool dense_fusion = false;
   CoreNet net{nullptr};
   AnchorGrid anchors;
 };

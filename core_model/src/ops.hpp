@@ -48,6 +48,10 @@ torch::Tensor confidence_mask(const torch::Tensor& confidence, double threshold,
 // point of the partner grid: ego_to_partner maps ego metres to partner metres. Both
 // grids cover `grid`'s extent (any resolution: normalized coordinates).
 torch::Tensor warp_theta(const Rigid2& ego_to_partner, const BevGrid& grid);
+// affine_grid's float arithmetic leaks ~1e-7 of a sent neighbour into cells whose every
+// sample is unsent (even an identity warp): below this a warped mask cell counts as
+// unsent, so "no data" is exactly 0 and not 1e-7 x relu(BN(0)).
+constexpr double kMaskFloor = 1e-3;
 // feats [J,C,H,W] in partner frames -> ego frame (bilinear, zeros outside). A mask
 // channel warped with the features (cat along C) gets the very same sampling.
 torch::Tensor warp_features(const torch::Tensor& feats, const std::vector<Rigid2>& ego_to_partner,
