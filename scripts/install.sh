@@ -18,6 +18,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev chromium
   iproute2  # `ip netns` for the two-host (network namespace) test
   python3-open3d  # the OpenCOOD interop test (tests/dataset/pcd_open3d_test.cpp)
+  slurm-wlm munge  # the single-node Slurm array test of `coopsim bench --shard` (tests/slurm)
   clang libclang-rt-14-dev  # the libFuzzer targets (tests/fuzz; the runtime is only Recommended)
 )
 
