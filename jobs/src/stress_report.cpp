@@ -2,8 +2,8 @@
 // check), stress.md and the printed table (the same rows), and the cost plot
 // cost_per_agent_step.svg (log x) / .png.
 //
-// The knee: the first count whose CPU cost per agent-step is over 1.2 x the lowest cost
-// of the smaller counts (none: the cost stays within 20% over the sweep). Next to it the
+// The knee: the smallest count from which every count's CPU cost per agent-step is over
+// 1.2 x the lowest cost of the smaller counts (none: no lasting rise over 20%). Next to it the
 // real-time limit: the largest count still at real-time factor >= 1 on this machine.
 #include <algorithm>
 #include <cmath>
@@ -35,21 +35,25 @@ std::string fmt(const char* f, double v) {
 }
 
 json knee_of(const json& counts) {
-  double lowest = 0;
-  bool have = false;
-  for (const json& c : counts) {
-    if (!c.value("ok", false) && c.value("agent_steps_window", 0) == 0) continue;
-    const double cost = num(c, "cpu_ms_per_agent_step");
-    if (have && cost > 1.2 * lowest)
-      return {{"cavs", c["cavs"]},
-              {"cpu_ms_per_agent_step", cost},
+  const char* rule =
+      "the smallest count from which every count costs over 1.2 x the lowest cost of the "
+      "counts below it (one noisy count does not make a knee)";
+  std::vector<std::pair<int, double>> v;  // (cavs, CPU ms per agent-step) of measured counts
+  for (const json& c : counts)
+    if (c.value("agent_steps_window", 0) > 0)
+      v.emplace_back(c["cavs"].get<int>(), num(c, "cpu_ms_per_agent_step"));
+  for (size_t k = 1; k < v.size(); ++k) {
+    double lowest = v[0].second;
+    for (size_t i = 0; i < k; ++i) lowest = std::min(lowest, v[i].second);
+    bool all_above = true;
+    for (size_t j = k; j < v.size(); ++j) all_above = all_above && v[j].second > 1.2 * lowest;
+    if (all_above)
+      return {{"cavs", v[k].first},
+              {"cpu_ms_per_agent_step", v[k].second},
               {"lowest_before_ms", lowest},
-              {"rule", "first count over 1.2 x the lowest cost of the smaller counts"}};
-    lowest = have ? std::min(lowest, cost) : cost;
-    have = true;
+              {"rule", rule}};
   }
-  return {{"cavs", nullptr},
-          {"rule", "first count over 1.2 x the lowest cost of the smaller counts"}};
+  return {{"cavs", nullptr}, {"rule", rule}};
 }
 
 // Cost per agent-step from 4 CAVs up: spread against the mean (the issue's +-20%).
@@ -169,7 +173,7 @@ std::string write_stress_report(const StressConfig& cfg, json& result) {
      << result["machine"]["cores"].get<int>() << " cores; commit "
      << result["commit"].get<std::string>() << ".\n\n"
      << table << "\nKnee: "
-     << (result["knee"]["cavs"].is_null() ? std::string("none (cost within 20% of the lowest)")
+     << (result["knee"]["cavs"].is_null() ? std::string("none (no lasting rise over 20%)")
                                           : result["knee"]["cavs"].dump() + " CAVs")
      << " (" << result["knee"]["rule"].get<std::string>() << "). Real time (RTF >= 1) up to "
      << rt_limit << " CAVs.";
