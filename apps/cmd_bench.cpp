@@ -74,7 +74,7 @@ void add_bench_command(CLI::App& app) {
                 "matrix, commit, shard and machine exists): fail if there is none");
   sub->add_flag("--new-night", a->options.new_night, "never resume: start a new night");
   sub->add_flag("!--no-progress", a->options.progress, "no progress line");
-  sub->excludes(sub->get_option("--resume"))->excludes(sub->get_option("--new-night"));
+  sub->get_option("--resume")->excludes(sub->get_option("--new-night"));
 
   auto* merge = sub->add_subcommand("merge",
                                     "Join shard stores into one (nights of one matrix, "
@@ -103,11 +103,15 @@ void add_bench_command(CLI::App& app) {
     if (failed) throw Error("bench merge", "regressions flagged (see the reports)");
   });
 
+  auto* show = sub->add_subcommand("show", "Print the store's bench nights and cells as JSON");
+  show->add_option("--store", a->options.store, "SQLite run store")->capture_default_str();
+  show->callback(
+      [a] { std::printf("%s\n", jobs::bench_store_json(a->options.store).dump(2).c_str()); });
+
   sub->callback([a, sub] {
-    if (sub->got_subcommand("merge")) return;
+    if (sub->got_subcommand("merge") || sub->got_subcommand("show")) return;
     if (a->options.matrix_path.empty())
       throw UsageError("bench", "a matrix file is required (e.g. bench/nightly.yaml)");
-    if (a->options.matrix_path == "merge") return;
     a->options.shard = jobs::shard_from_env(a->shard, a->shards);
     const StopSignals signals;
     const jobs::BenchOutcome r = jobs::run_bench(a->options, signals.flag());

@@ -10,7 +10,7 @@ runs:
   methods: [core, late]
   cavs: [3]
   seeds: [42]
-  steps: 30
+  steps: 25
   threads: 1
   connectivity:
     ideal: {}

@@ -8,6 +8,7 @@
 #include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
+#include <charconv>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -23,11 +24,11 @@ namespace coopsim::jobs::bench {
 
 namespace {
 
+// The shortest text that reads back as `v` ("0.3", not 0.29999999999999999).
 std::string num(double v) {
-  std::ostringstream s;
-  s.precision(17);
-  s << v;
-  return s.str();
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
 }
 
 // Outages have no CLI option: the scenario manifest again, with its sumocfg made

@@ -135,7 +135,8 @@ MetricInfo metric_info(const std::string& name);
 std::vector<std::string> checked_timings(const nlohmann::json& config);
 
 // COOPSIM_BENCH_INJECT (test injection only): "slowdown:F" scales every timing by 1+F
-// against its direction, "ap_drop:F" scales AP by 1-F. "" when unset.
+// against its direction, "ap_drop:F" scales AP by 1-F; both: "slowdown:F,ap_drop:G".
+// "" when unset.
 std::string injection_text();
 void apply_injection(const std::string& injection, nlohmann::json& metrics);
 

@@ -34,6 +34,17 @@ std::set<int> shard_set(const std::string& text, int& count) {
   return s;
 }
 
+// True when every incoming cell is in `have` with the same start (the same shard night).
+bool same_cells(const std::vector<CellRow>& have, const std::vector<CellRow>& incoming) {
+  std::map<std::string, std::string> started;
+  for (const CellRow& c : have) started[c.cell_key] = c.started_at;
+  for (const CellRow& c : incoming) {
+    const auto it = started.find(c.cell_key);
+    if (it == started.end() || it->second != c.started_at) return false;
+  }
+  return true;
+}
+
 std::string shard_text(const std::set<int>& s, int count) {
   std::string t;
   for (int i : s) t += (t.empty() ? "" : ",") + std::to_string(i);
@@ -60,15 +71,23 @@ BenchMergeResult merge_bench_stores(const std::string& out_store,
       int count = 0;
       const std::set<int> shards = shard_set(n.shard, count);
       std::int64_t target = 0;
+      const std::vector<CellRow> incoming = in.cells(n.id);
       if (count > 0) {
-        for (const Night& o : out.nights()) {
+        // The newest night of this matrix, commit and shard count that lacks these
+        // shards, or holds exactly these cells already (merging a store again); a
+        // second night of one commit (a rerun) so becomes a night of its own.
+        const std::vector<Night> have = out.nights();
+        for (auto o = have.rbegin(); o != have.rend(); ++o) {
           int c = 0;
-          shard_set(o.shard, c);
-          if (c == count && o.matrix == n.matrix && o.matrix_hash == n.matrix_hash &&
-              o.git_commit == n.git_commit) {
-            target = o.id;
-            break;
-          }
+          const std::set<int> held = shard_set(o->shard, c);
+          if (c != count || o->matrix != n.matrix || o->matrix_hash != n.matrix_hash ||
+              o->git_commit != n.git_commit)
+            continue;
+          bool overlap = false;
+          for (int i : shards) overlap = overlap || held.count(i);
+          if (overlap && !same_cells(out.cells(o->id), incoming)) continue;
+          target = o->id;
+          break;
         }
       }
       if (target == 0) {
@@ -93,7 +112,7 @@ BenchMergeResult merge_bench_stores(const std::string& out_store,
       }
       std::map<std::string, CellRow> have;
       for (CellRow& c : out.cells(target)) have[c.cell_key] = c;
-      for (CellRow c : in.cells(n.id)) {
+      for (CellRow c : incoming) {
         const auto it = have.find(c.cell_key);
         if (it != have.end() && it->second.status == "done" && c.status != "done") continue;
         c.night_id = target;

@@ -117,6 +117,11 @@ std::string injection_text() {
 
 void apply_injection(const std::string& injection, nlohmann::json& metrics) {
   if (injection.empty()) return;
+  if (const auto comma = injection.find(','); comma != std::string::npos) {
+    apply_injection(injection.substr(0, comma), metrics);  // "slowdown:0.2,ap_drop:0.2"
+    apply_injection(injection.substr(comma + 1), metrics);
+    return;
+  }
   const auto colon = injection.find(':');
   const std::string what = injection.substr(0, colon);
   double f = 0;

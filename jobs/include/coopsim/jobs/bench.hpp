@@ -156,4 +156,8 @@ BenchOutcome report_bench_night(const std::string& store, std::int64_t night_id,
                                 std::int64_t baseline_night, const std::string& out_dir,
                                 double tolerance = 0.10, double wall_s = 0.0);
 
+// Every bench night and cell of a store as JSON ({"nights": [...], "cells": [...]}, the
+// columns by name, metrics_json parsed): `coopsim bench show`.
+nlohmann::json bench_store_json(const std::string& store);
+
 }  // namespace coopsim::jobs
