@@ -17,6 +17,7 @@ packages=(
   libsqlite3-dev libcpp-httplib-dev
   libgtest-dev libgmock-dev libbenchmark-dev chromium
   iproute2  # `ip netns` for the two-host (network namespace) test
+  nftables  # packet loss on that test's link (tests/jobs/run_netns_faults_test.cpp)
   python3-open3d  # the OpenCOOD interop test (tests/dataset/pcd_open3d_test.cpp)
   slurm-wlm munge  # the single-node Slurm array test of `coopsim bench --shard` (tests/slurm)
   clang libclang-rt-14-dev  # the libFuzzer targets (tests/fuzz; the runtime is only Recommended)

@@ -57,11 +57,15 @@ json run_agent_process(const RunConfig& cfg, const std::atomic<bool>* stop) {
   std::int64_t last_step = 0;
   int done = 0;
   std::uint64_t messages_out = 0;
+  std::int64_t worlds_skipped = 0;  // stale worlds passed over to run the newest
   std::string error;
   auto last_world = Clock::now();
   std::vector<comm::WorldMsg> got;
   try {
-    while (done < steps && !(stop && stop->load())) {
+    // Until the world of the run's last step (steps are numbered 1..N by the bridge), not
+    // a count of steps done: an agent restarted mid-run, or one that skipped worlds
+    // while cut off, still ends with the run.
+    while (last_step < steps && !(stop && stop->load())) {
       got.clear();
       worlds.take_valid(comm::ValidationContext{last_step, nullptr}, got);
       if (got.empty()) {
@@ -73,6 +77,15 @@ json run_agent_process(const RunConfig& cfg, const std::atomic<bool>* stop) {
       last_world = Clock::now();
       std::sort(got.begin(), got.end(),
                 [](const comm::WorldMsg& a, const comm::WorldMsg& b) { return a.step < b.step; });
+      // Only the newest world is worth running: the bridge has already moved past the
+      // older ones (it waited ready_timeout_ms for them and went on). They queue up
+      // after a partition heals, and a restarted agent finds the last worlds in the
+      // transient-local history; running each would keep it behind for as many steps.
+      // In lockstep (no fault) there is one world at a time, so nothing is skipped.
+      while (got.size() > 1 && got.back().step > last_step) {
+        if (got.front().step > last_step) ++worlds_skipped;
+        got.erase(got.begin());
+      }
       for (const comm::WorldMsg& m : got) {
         if (m.step <= last_step) continue;  // a repeat (transient-local history)
         last_step = m.step;
@@ -135,6 +148,7 @@ json run_agent_process(const RunConfig& cfg, const std::atomic<bool>* stop) {
                   {"last_step", last_step},
                   {"messages_sent", messages_out},
                   {"invalid_worlds_dropped", worlds.drops().total()},
+                  {"worlds_skipped", worlds_skipped},
                   {"interrupted", stop && stop->load()}};
   if (!error.empty()) summary["error"] = error;
   std::ofstream(out / "summary.json") << summary.dump(2) << '\n';
