@@ -55,9 +55,14 @@ TEST(ScenarioManifests, EveryCommittedScenarioLoads) {
     EXPECT_EQ(m.name, entry.path().filename().string());
     EXPECT_TRUE(fs::exists(m.sumocfg_path));
     EXPECT_DOUBLE_EQ(m.step_length_s, 0.1);
-    EXPECT_GE(m.duration_steps, 600);  // city_500 (the SUMO benchmark) runs 3000
+    // The stress scenario (`coopsim stress`) names 64 CAVs for a few hundred steps.
+    const bool stress = m.name.size() > 7 && m.name.compare(m.name.size() - 7, 7, "_stress") == 0;
+    EXPECT_GE(m.duration_steps, stress ? 300 : 600);  // city_500 (the SUMO benchmark) runs 3000
     // The generated grids name their 5 CAVs; an imported city picks them by rate.
-    if (m.cavs.mode == CavMode::kIds) {
+    if (stress) {
+      EXPECT_EQ(m.cavs.mode, CavMode::kIds);
+      EXPECT_EQ(m.cavs.ids.size(), 64u);
+    } else if (m.cavs.mode == CavMode::kIds) {
       EXPECT_EQ(m.cavs.ids.size(), 5u);
     } else {
       EXPECT_EQ(m.cavs.mode, CavMode::kRate);
