@@ -62,7 +62,15 @@ double cpu_ms() {
   return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
 }
 
+// CPU time of the calling thread: a stage's own cost, whatever else the machine runs.
+double thread_cpu_ms() {
+  timespec ts;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
+}
+
 struct Row {
+  double fuse_cpu = 0;  // check: CPU of fuse() (decompress+warp, fuse, heads, nms)
   double bev = 0, encode = 0, compress = 0, dw = 0, fuse = 0, heads = 0, nms = 0, total = 0,
          cpu = 0;
   size_t bytes = 0, boxes = 0;
@@ -210,9 +218,11 @@ int check(int frames, int partners, Method method, const std::string& weights,
       CoreModel& m = k == 0 ? dense : sparse;
       const double c0 = cpu_ms();
       const Encoded e = m.encode(scene.clouds[0], scene.poses[0], 0, f);
+      const double c1 = thread_cpu_ms();
       out[k] = m.fuse(e, msgs);
       if (f < 0) continue;
       Row& r = rows[k];
+      r.fuse_cpu += thread_cpu_ms() - c1;
       r.cpu += cpu_ms() - c0;
       const StageTimings& t = out[k].timings;
       r.dw += t.decompress_warp_ms, r.fuse += t.fuse_ms, r.heads += t.heads_ms;
@@ -230,10 +240,10 @@ int check(int frames, int partners, Method method, const std::string& weights,
     for (std::size_t i = 0; i < out[0].seg_labels.size(); ++i)
       label_diff += out[0].seg_labels[i] != out[1].seg_labels[i];
   }
-  std::printf(
-      "%s, %d partners (%s), %d frames, 1 thread, ms per frame\n%-22s %10s %10s\n",
-      method_name(method).c_str(), partners, sweeps.empty() ? "synthetic clouds" : sweeps.c_str(),
-      frames, "stage", "dense", "sparse");
+  std::printf("%s, %d partners (%s), %d frames, 1 thread, ms per frame\n%-22s %10s %10s\n",
+              method_name(method).c_str(), partners,
+              sweeps.empty() ? "synthetic clouds" : sweeps.c_str(), frames, "stage", "dense",
+              "sparse");
   const auto line = [&](const char* name, double Row::*field) {
     std::printf("%-22s %10.2f %10.2f\n", name, rows[0].*field / frames, rows[1].*field / frames);
   };
@@ -242,6 +252,7 @@ int check(int frames, int partners, Method method, const std::string& weights,
   line("heads", &Row::heads);
   line("total (wall)", &Row::total);
   line("total (process cpu)", &Row::cpu);
+  line("fuse() (thread cpu)", &Row::fuse_cpu);
   std::printf(
       "outputs: %zu boxes, box count differs in %zu frames, max |score diff| %.3g, max |box "
       "diff| %.3g (m, rad), seg labels differing %zu\n",

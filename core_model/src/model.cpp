@@ -107,16 +107,21 @@ torch::Tensor CoreModel::Impl::fuse_partners(const torch::Tensor& feats, const P
       const std::vector<float> values = msg.values();
       const int64_t n = static_cast<int64_t>(msg.points());
       std::vector<int64_t> idx(msg.cell_indices.begin(), msg.cell_indices.end());
-      torch::Tensor grid = torch::zeros({Cm, h * w});
+      // The sparse receiver reads cell-major rows (the message's own layout), the dense
+      // one channel planes.
+      torch::Tensor grid = sparse ? torch::zeros({h * w, Cm}) : torch::zeros({Cm, h * w});
       torch::Tensor mask = torch::zeros({1, h * w});
       if (n > 0) {
-        const torch::Tensor vt =
-            torch::from_blob(const_cast<float*>(values.data()), {n, Cm}, torch::kFloat32).t();
+        const torch::Tensor rows =
+            torch::from_blob(const_cast<float*>(values.data()), {n, Cm}, torch::kFloat32);
         const torch::Tensor it = torch::from_blob(idx.data(), {n}, torch::kLong);
-        grid.index_copy_(1, it, vt);
+        if (sparse)
+          grid.index_copy_(0, it, rows);
+        else
+          grid.index_copy_(1, it, rows.t());
         mask.index_fill_(1, it, 1.0);
       }
-      grids.push_back(grid.view({Cm, h, w}));
+      grids.push_back(sparse ? grid : grid.view({Cm, h, w}));
       sent.push_back(mask.view({1, h, w}));
       rel.push_back(relative_pose(ego_pose, msg.sender_pose));
     }

@@ -134,6 +134,30 @@ void collaborate_cells(const CollabTerms& t, const int64_t* cells, const float* 
   collaborate_cells_portable(t, cells, valid, n, G, row_of, sum, present);
 }
 
+// grid_sample (bilinear, zeros outside, align_corners false: x_pix = ((x + 1) w - 1) / 2)
+// of a cell-major map [h*w][Cm] at normalized points pts [n][2] -> out [n][Cm], corners
+// weighed and summed in grid_sample's order. Cell-major rows make each corner one run
+// of Cm floats; grid_sample on the channel-major map read Cm scattered planes per corner.
+void sample_cells(const float* map, int64_t h, int64_t w, int64_t Cm, const float* pts, int64_t n,
+                  float* out) {
+  for (int64_t i = 0; i < n; ++i) {
+    const float ix = ((pts[2 * i] + 1) * static_cast<float>(w) - 1) / 2;
+    const float iy = ((pts[2 * i + 1] + 1) * static_cast<float>(h) - 1) / 2;
+    const float fx = std::floor(ix), fy = std::floor(iy);
+    const int64_t x0 = static_cast<int64_t>(fx), y0 = static_cast<int64_t>(fy);
+    const float wx1 = ix - fx, wx0 = (fx + 1) - ix, wy1 = iy - fy, wy0 = (fy + 1) - iy;
+    float* __restrict o = out + i * Cm;
+    for (int64_t c = 0; c < Cm; ++c) o[c] = 0.0f;
+    const int64_t ys[4] = {y0, y0, y0 + 1, y0 + 1}, xs[4] = {x0, x0 + 1, x0, x0 + 1};
+    const float ws[4] = {wx0 * wy0, wx1 * wy0, wx0 * wy1, wx1 * wy1};
+    for (int k = 0; k < 4; ++k) {
+      if (ys[k] < 0 || ys[k] >= h || xs[k] < 0 || xs[k] >= w) continue;
+      const float* __restrict v = map + (ys[k] * w + xs[k]) * Cm;
+      for (int64_t c = 0; c < Cm; ++c) o[c] += ws[k] * v[c];
+    }
+  }
+}
+
 }  // namespace
 
 bool sparse_receive_applies(const CoreNetImpl& net, int compressor_stride) {
@@ -144,11 +168,13 @@ SparseReceived receive_sparse(DecompressorImpl& dec, const torch::Tensor& grids,
                               const torch::Tensor& sent_masks,
                               const std::vector<Rigid2>& ego_to_partner, const BevGrid& grid) {
   SparseReceived r;
-  const int64_t J = grids.size(0), Cm = grids.size(1), h = grids.size(2), w = grids.size(3);
+  const int64_t J = grids.size(0), Cm = grids.size(2), h = sent_masks.size(2),
+                w = sent_masks.size(3);
   r.H = h, r.W = w;
   if (J == 0) return r;
   if (static_cast<int64_t>(ego_to_partner.size()) != J)
     throw Error("receive_sparse", "one relative pose per partner message needed");
+  const torch::Tensor maps = grids.contiguous();
   // The mask alone through the same affine_grid + grid_sample as receive()'s cat of
   // features and mask: grid_sample's interpolation weights are per output cell, the
   // same for every channel, so this is receive()'s mask channel bit for bit (and the
@@ -170,12 +196,11 @@ SparseReceived receive_sparse(DecompressorImpl& dec, const torch::Tensor& grids,
     p.cells = vj.nonzero().flatten();  // ascending
     p.valid = vj.index_select(0, p.cells);
     const int64_t n = p.cells.numel();
-    // The features sampled at S_j only: the same sampling points, as a 1 x n grid.
-    const torch::Tensor pts =
-        sampling[j].view({h * w, 2}).index_select(0, p.cells).view({1, 1, n, 2});
-    const torch::Tensor x =
-        n == 0 ? torch::zeros({0, Cm})
-               : F::grid_sample(grids.narrow(0, j, 1), pts, opts).view({Cm, n}).t();  // [n,C']
+    // The features sampled at S_j only, at the mask's sampling points.
+    const torch::Tensor pts = sampling[j].view({h * w, 2}).index_select(0, p.cells).contiguous();
+    torch::Tensor x = torch::empty({n, Cm});  // [n,C']
+    sample_cells(maps[j].data_ptr<float>(), h, w, Cm, pts.data_ptr<float>(), n,
+                 x.data_ptr<float>());
     // Decompressor (stride 1: no pixel shuffle): relu(BN(up x)), relu(BN(expand .)).
     const torch::Tensor y = pointwise_bn_relu(x, *up.deconv, *up.bn);
     p.features = pointwise_bn_relu(y, *dec.expand, *dec.expand_bn).mul_(p.valid.unsqueeze(1));

@@ -32,8 +32,9 @@ struct SparseReceived {
 // (compressor_stride 1; a coarser message grid takes the dense path).
 bool sparse_receive_applies(const CoreNetImpl& net, int compressor_stride);
 
-// grids [J,C',h,w] scattered message values, sent_masks [J,1,h,w] {0,1} in partner
-// frames, ego_to_partner per partner, the message grid's extent.
+// grids [J,h*w,C'] scattered message values, cell-major (a message's rows as sent),
+// sent_masks [J,1,h,w] {0,1} in partner frames, ego_to_partner per partner, the message
+// grid's extent.
 SparseReceived receive_sparse(DecompressorImpl& decompressor, const torch::Tensor& grids,
                               const torch::Tensor& sent_masks,
                               const std::vector<Rigid2>& ego_to_partner, const BevGrid& grid);

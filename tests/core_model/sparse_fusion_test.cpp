@@ -138,8 +138,9 @@ TEST(SparseFusion, MaskIsReceivesBitForBitAndFeaturesMatch) {
     rel.push_back(relative_pose(Pose{}, s.poses[j]));
   }
   const CoreModel::Impl::Received dense = m.receive(torch::stack(grids), torch::stack(sent), rel);
-  const SparseReceived sparse = receive_sparse(*m.net->decompressor, torch::stack(grids),
-                                               torch::stack(sent), rel, m.message_grid());
+  const torch::Tensor cell_major = torch::stack(grids).flatten(2).transpose(1, 2).contiguous();
+  const SparseReceived sparse =
+      receive_sparse(*m.net->decompressor, cell_major, torch::stack(sent), rel, m.message_grid());
   EXPECT_TRUE(torch::equal(dense.valid, sparse.valid));
   EXPECT_LT(max_abs_diff(dense.features, densify(sparse, c.net.feature_channels)), 1e-5);
   // Sparse indeed: each partner's cells are a part of the grid, and all of its data.
