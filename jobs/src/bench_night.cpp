@@ -157,9 +157,13 @@ BenchOutcome run_bench(const BenchOptions& o, const std::atomic<bool>* stop) {
         ++it;
       }
     }
-    if (o.progress)
+    if (o.progress) {
+      char rate[48];
+      std::snprintf(rate, sizeof rate, ", %.1f cells/min",
+                    60.0 * out.cells_run / std::max(1e-9, progress.elapsed_s()));
       progress.update(out.cells_run, "running " + std::to_string(active.size()) + ", failed " +
-                                         std::to_string(out.cells_failed));
+                                         std::to_string(out.cells_failed) + rate);
+    }
     ::usleep(50000);
   }
   if (o.progress) progress.finish("failed " + std::to_string(out.cells_failed));

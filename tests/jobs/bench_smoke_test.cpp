@@ -122,5 +122,32 @@ TEST(BenchSmoke, BadMatrixNamesFileAndKey) {
   EXPECT_NE(inject.output.find("COOPSIM_BENCH_INJECT"), std::string::npos) << inject.output;
 }
 
+// A component program that is not there and a run past its timeout are failed cells
+// with their causes (the run's child and its process group killed), not a crash.
+TEST(BenchSmoke, MissingProgramAndTimeoutAreFailedCells) {
+  TempDir t;
+  const std::string matrix =
+      write_matrix(t.str(), "broken", 1, 25,
+                   "timeout_s: 1.5\nbin_dir: " + (t / "no_bin") + "\ncomponents:\n  raycast: {}\n");
+  const auto r = bench(matrix + " --store " + (t / "s.sqlite") + " --out " + (t / "out"));
+  EXPECT_EQ(r.rc, 1) << r.output;
+  EXPECT_NE(r.output.find("0 regression(s), 2 failed cell(s)"), std::string::npos) << r.output;
+  const auto cells = night_cells(store_json(t / "s.sqlite"), 1);
+  ASSERT_EQ(cells.size(), 2u);
+  EXPECT_EQ(cells.at("component/raycast")["status"], "failed");
+  EXPECT_NE(cells.at("component/raycast")["error"].get<std::string>().find(
+                "component program " + (t / "no_bin") + "/bench_raycast not found"),
+            std::string::npos)
+      << cells.at("component/raycast")["error"];
+  const auto& run = cells.at("run/urban_grid/core/manifest/cavs3/seed42/steps25");
+  EXPECT_EQ(run["status"], "failed");
+  EXPECT_NE(run["error"].get<std::string>().find("timed out after 1.5 s"), std::string::npos)
+      << run["error"];
+  EXPECT_EQ(store_json(t / "s.sqlite")["nights"][0]["status"], "failed");
+  const auto junit = check_junit(t / "out/junit.xml");
+  EXPECT_NE(junit.at("bench.broken.component/raycast/completed").find("error: component program"),
+            std::string::npos);
+}
+
 }  // namespace
 }  // namespace coopsim::jobs::testing
