@@ -210,11 +210,18 @@ SparseReceived receive_sparse(DecompressorImpl& dec, const torch::Tensor& grids,
 }
 
 torch::Tensor densify(const SparseReceived& r, int64_t C) {
-  const int64_t J = static_cast<int64_t>(r.partners.size());
-  torch::Tensor out = torch::zeros({J, C, r.H * r.W});
+  const int64_t J = static_cast<int64_t>(r.partners.size()), HW = r.H * r.W;
+  torch::Tensor out = torch::zeros({J, C, HW});
   for (int64_t j = 0; j < J; ++j) {
     const SparsePartner& p = r.partners[j];
-    if (p.cells.numel() > 0) out[j].index_copy_(1, p.cells, p.features.t());
+    const int64_t n = p.cells.numel();
+    const int64_t* cells = p.cells.data_ptr<int64_t>();
+    const float* f = p.features.data_ptr<float>();  // [n,C]
+    float* o = out[j].data_ptr<float>();            // [C,HW]
+    // Channel by channel: each plane is written in ascending cells (index_copy_ of the
+    // transposed rows wrote 32 planes 64 KiB apart per cell).
+    for (int64_t c = 0; c < C; ++c)
+      for (int64_t i = 0; i < n; ++i) o[c * HW + cells[i]] = f[i * C + c];
   }
   return out.view({J, C, r.H, r.W});
 }
