@@ -1,5 +1,5 @@
 // Does Debian's Cyclone DDS shared memory (iceoryx) lower the cost of ~450 KB messages
-// between two processes on one host? A writer process sends `--count` 450 KB samples
+// between two processes on one host? A writer process sends `--count` 450 KB (then 32 KB) samples
 // of a fixed-size type (shm_blob.idl) at `--hz` to a reader process, once over UDP
 // loopback and once with <SharedMemory> on (loaned samples, iox-roudi running: started
 // here unless one runs already). Prints, per mode, the CPU time per message of each
@@ -48,12 +48,11 @@ std::string config(bool shm) {
 
 struct Side {
   dds_entity_t participant = 0, topic = 0;
-  Side(uint32_t domain, bool shm) {
+  Side(uint32_t domain, bool shm, const dds_topic_descriptor_t* desc) {
     const std::string xml = config(shm);
     if (dds_create_domain(domain, xml.c_str()) < 0) std::exit(3);
     participant = dds_create_participant(domain, nullptr, nullptr);
-    topic = dds_create_topic(participant, &coopsim_bench_Blob450_desc, "coopsim_bench_blob",
-                             nullptr, nullptr);
+    topic = dds_create_topic(participant, desc, "coopsim_bench_blob", nullptr, nullptr);
     if (participant < 0 || topic < 0) std::exit(3);
   }
   dds_qos_t* qos() const {  // what the shared-memory path accepts
@@ -66,8 +65,9 @@ struct Side {
 };
 
 // The reader process: takes `count` samples, writes "cpu_s p50_us p99_us got" to fd.
-int reader_main(uint32_t domain, bool shm, int count, int fd) {
-  Side s(domain, shm);
+template <class Blob>
+int reader_main(uint32_t domain, bool shm, int count, int fd, const dds_topic_descriptor_t* desc) {
+  Side s(domain, shm, desc);
   dds_qos_t* q = s.qos();
   const dds_entity_t r = dds_create_reader(s.participant, s.topic, q, nullptr);
   dds_delete_qos(q);
@@ -85,7 +85,7 @@ int reader_main(uint32_t domain, bool shm, int count, int fd) {
     const dds_time_t now = dds_time();
     for (int i = 0; i < n; ++i) {
       if (!infos[i].valid_data) continue;
-      const auto* b = static_cast<const coopsim_bench_Blob450*>(samples[i]);
+      const auto* b = static_cast<const Blob*>(samples[i]);
       volatile unsigned sum = b->data[0] + b->data[sizeof b->data - 1];  // touch it
       (void)sum;
       if (cpu0 < 0) cpu0 = cpu_s();  // from the first sample: discovery stays out
@@ -112,16 +112,11 @@ struct Result {
   bool writer_shm = false, reader_shm = false;
 };
 
-Result run_mode(uint32_t domain, bool shm, int count, double hz) {
-  int p[2];
-  if (pipe(p) != 0) std::exit(5);
-  const pid_t child = fork();
-  if (child == 0) {
-    close(p[0]);
-    _exit(reader_main(domain, shm, count, p[1]));
-  }
-  close(p[1]);
-  Side s(domain, shm);
+// The writer process: sends `count` samples at `hz`, writes "cpu_ms_per_msg shm" to fd.
+template <class Blob>
+int writer_main(uint32_t domain, bool shm, int count, double hz, int fd,
+                const dds_topic_descriptor_t* desc) {
+  Side s(domain, shm, desc);
   dds_qos_t* q = s.qos();
   const dds_entity_t w = dds_create_writer(s.participant, s.topic, q, nullptr);
   dds_delete_qos(q);
@@ -132,35 +127,58 @@ Result run_mode(uint32_t domain, bool shm, int count, double hz) {
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
-  Result r;
-  r.writer_shm = dds_is_shared_memory_available(w);
-  auto* local = new coopsim_bench_Blob450();
+  const bool use_shm = dds_is_shared_memory_available(w);
+  auto* local = new Blob();
   const double cpu0 = cpu_s();
   const auto period = std::chrono::duration<double>(1.0 / hz);
   auto next = std::chrono::steady_clock::now();
   for (int i = 0; i < count; ++i) {
-    coopsim_bench_Blob450* b = local;
+    Blob* b = local;
     void* loaned = nullptr;
-    if (r.writer_shm && dds_loan_sample(w, &loaned) == DDS_RETCODE_OK)
-      b = static_cast<coopsim_bench_Blob450*>(loaned);
+    if (use_shm && dds_loan_sample(w, &loaned) == DDS_RETCODE_OK) b = static_cast<Blob*>(loaned);
     b->seq = i;
     std::memset(b->data, i & 0xff, sizeof b->data);  // the producer fills it either way
     dds_write(w, b);
     next += std::chrono::duration_cast<std::chrono::steady_clock::duration>(period);
     std::this_thread::sleep_until(next);
   }
-  r.writer_cpu_ms = (cpu_s() - cpu0) * 1e3 / count;
-  char line[160] = {0};
-  const ssize_t n = read(p[0], line, sizeof line - 1);
-  int status = 0;
-  waitpid(child, &status, 0);
-  double rcpu = 0;
-  int rshm = 0;
-  if (n > 0) std::sscanf(line, "%lf %lf %lf %zu %d", &rcpu, &r.p50_us, &r.p99_us, &r.got, &rshm);
-  r.reader_cpu_ms = r.got ? rcpu * 1e3 / static_cast<double>(r.got) : 0;
-  r.reader_shm = rshm != 0;
+  char line[96];
+  const int len =
+      std::snprintf(line, sizeof line, "%f %d\n", (cpu_s() - cpu0) * 1e3 / count, use_shm ? 1 : 0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));  // let the last samples land
   delete local;
   dds_delete(s.participant);
+  return write(fd, line, static_cast<size_t>(len)) == len ? 0 : 4;
+}
+
+// Both sides in child processes: the parent never starts DDS (or iceoryx's per-process
+// runtime, which a forked child must not inherit).
+template <class Blob>
+Result run_mode(uint32_t domain, bool shm, int count, double hz,
+                const dds_topic_descriptor_t* desc) {
+  int rp[2], wp[2];
+  if (pipe(rp) != 0 || pipe(wp) != 0) std::exit(5);
+  const pid_t reader = fork();
+  if (reader == 0) _exit(reader_main<Blob>(domain, shm, count, rp[1], desc));
+  const pid_t writer = fork();
+  if (writer == 0) _exit(writer_main<Blob>(domain, shm, count, hz, wp[1], desc));
+  close(rp[1]);
+  close(wp[1]);
+  char rl[160] = {0}, wl[96] = {0};
+  const ssize_t rn = read(rp[0], rl, sizeof rl - 1);
+  const ssize_t wn = read(wp[0], wl, sizeof wl - 1);
+  waitpid(reader, nullptr, 0);
+  waitpid(writer, nullptr, 0);
+  close(rp[0]);
+  close(wp[0]);
+  Result r;
+  double rcpu = 0;
+  int rshm = 0, wshm = 0;
+  if (rn > 0) std::sscanf(rl, "%lf %lf %lf %zu %d", &rcpu, &r.p50_us, &r.p99_us, &r.got, &rshm);
+  if (wn > 0) std::sscanf(wl, "%lf %d", &r.writer_cpu_ms, &wshm);
+  r.reader_cpu_ms = r.got ? rcpu * 1e3 / static_cast<double>(r.got) : 0;
+  r.reader_shm = rshm != 0;
+  r.writer_shm = wshm != 0;
   return r;
 }
 
@@ -192,19 +210,23 @@ int main(int argc, char** argv) {
     }
     std::this_thread::sleep_for(std::chrono::seconds(2));
   }
-  std::printf("%zu-byte samples, %d at %.0f Hz, writer -> reader process on one host\n",
-              sizeof(coopsim_bench_Blob450), count, hz);
+  std::printf("%d samples at %.0f Hz, writer -> reader process on one host\n", count, hz);
   std::printf(
-      "| mode | SHM used (writer/reader) | writer CPU ms/msg | reader CPU ms/msg | "
-      "latency p50 us | p99 us | received |\n|---|---|---|---|---|---|---|\n");
-  for (bool shm : {false, true}) {
-    const Result r = run_mode(domain + (shm ? 1 : 0), shm, count, hz);
-    std::printf("| %s | %s/%s | %.3f | %.3f | %.0f | %.0f | %zu of %d |\n",
-                shm ? "SharedMemory on" : "UDP loopback", r.writer_shm ? "yes" : "no",
-                r.reader_shm ? "yes" : "no", r.writer_cpu_ms, r.reader_cpu_ms, r.p50_us, r.p99_us,
-                r.got, count);
-    std::fflush(stdout);
-  }
+      "| sample | mode | SHM used (writer/reader) | writer CPU ms/msg | reader CPU ms/msg | "
+      "latency p50 us | p99 us | received |\n|---|---|---|---|---|---|---|---|\n");
+  uint32_t d = domain;
+  for (bool large : {true, false})
+    for (bool shm : {false, true}) {
+      const Result r =
+          large ? run_mode<coopsim_bench_Blob450>(d++, shm, count, hz, &coopsim_bench_Blob450_desc)
+                : run_mode<coopsim_bench_Blob32>(d++, shm, count, hz, &coopsim_bench_Blob32_desc);
+      std::printf("| %zu B | %s | %s/%s | %.3f | %.3f | %.0f | %.0f | %zu of %d |\n",
+                  large ? sizeof(coopsim_bench_Blob450) : sizeof(coopsim_bench_Blob32),
+                  shm ? "SharedMemory on" : "UDP loopback", r.writer_shm ? "yes" : "no",
+                  r.reader_shm ? "yes" : "no", r.writer_cpu_ms, r.reader_cpu_ms, r.p50_us, r.p99_us,
+                  r.got, count);
+      std::fflush(stdout);
+    }
   if (roudi > 0) {
     kill(roudi, SIGTERM);
     waitpid(roudi, nullptr, 0);

@@ -24,8 +24,9 @@ using nlohmann::json;
 double num(const json& j, const char* k) {
   return j.contains(k) && j[k].is_number() ? j[k].get<double>() : 0.0;
 }
+// A stage's CPU ms per agent-step: its thread time scaled to the agents' measured CPU.
 double stage(const json& c, const char* k) {
-  return num(c["stage_ms_per_agent_step"], k);
+  return c.contains("stage_cpu_ms_per_agent_step") ? num(c["stage_cpu_ms_per_agent_step"], k) : 0.0;
 }
 
 std::string fmt(const char* f, double v) {
