@@ -14,7 +14,7 @@
 //     steps: 60
 //     repetitions: 1
 //     threads: 2
-//     timing_checks: [cpu_ms_per_step]   # + real_time_factor, mean_step_ms, ...
+//     timing_checks: [cpu_ms_per_step]   # default with repetitions >= 2, else none
 //     connectivity:               # name -> profile ({} = the manifest's)
 //       ideal: {}
 //       lossy: {loss: 0.3, latency_steps: 2}
@@ -130,6 +130,7 @@ BenchRunGroup read_runs(YamlReader r, const fs::path& dir, const fs::path& root)
   r.get("steps", g.steps, 1, 100000);
   r.get("repetitions", g.repetitions, 1, 100);
   r.get("threads", g.threads, 1, 256);
+  if (g.repetitions >= 2) g.timing_checks = {"cpu_ms_per_step"};
   r.get("timing_checks", g.timing_checks);
   for (const auto& t : g.timing_checks)
     if (bench::metric_info(t).kind != bench::MetricKind::timing)

@@ -1,8 +1,8 @@
 // A night of `coopsim bench`: the matrix's cells (this shard's), the finished ones of
 // the latest incomplete night of the same matrix, commit, machine and shard skipped
-// (resume), components first and one at a time (nothing beside a timing), then the
-// run cells up to --jobs at once; every finished cell stored in its own transaction,
-// then the report against the baseline.
+// (resume), the timed cells first and one at a time (components and runs with timing
+// checks: nothing beside a timing), then the other run cells up to --jobs at once; every finished
+// cell stored in its own transaction, then the report against the baseline.
 #include <unistd.h>
 
 #include <algorithm>
@@ -43,6 +43,11 @@ std::string self_path(const std::string& given) {
   const auto p = fs::read_symlink("/proc/self/exe", ec);
   if (ec) throw Error("/proc/self/exe", "cannot find this executable: " + ec.message());
   return p.string();
+}
+
+// Cells whose timings are checked run alone: components, and runs with timing checks.
+bool exclusive(const BenchCell& c) {
+  return c.kind == "component" || !c.timing_checks.empty();
 }
 
 }  // namespace
@@ -100,15 +105,15 @@ BenchOutcome run_bench(const BenchOptions& o, const std::atomic<bool>* stop) {
   out.night_id = night.id;
   out.cells = static_cast<int>(cells.size());
 
-  std::deque<const BenchCell*> components, runs;
+  std::deque<const BenchCell*> timed, runs;  // timed: one at a time
   for (const BenchCell& c : cells) {
     if (finished.count(c.key + " " + c.config_hash)) {
       ++out.cells_skipped;
       continue;
     }
-    (c.kind == "component" ? components : runs).push_back(&c);
+    (exclusive(c) ? timed : runs).push_back(&c);
   }
-  const std::size_t todo = components.size() + runs.size();
+  const std::size_t todo = timed.size() + runs.size();
   ProgressLine progress("bench " + m.name, todo, "cells");
   std::vector<std::unique_ptr<CellJob>> active;
   const auto record = [&](const CellJob& job) {
@@ -128,7 +133,7 @@ BenchOutcome run_bench(const BenchOptions& o, const std::atomic<bool>* stop) {
     active.push_back(std::move(job));
   };
   const int jobs = std::max(1, o.jobs);
-  while (!components.empty() || !runs.empty() || !active.empty()) {
+  while (!timed.empty() || !runs.empty() || !active.empty()) {
     if (stop && stop->load()) {
       for (auto& j : active) {
         j->stop("interrupted (the bench was stopped by a signal)");
@@ -138,13 +143,13 @@ BenchOutcome run_bench(const BenchOptions& o, const std::atomic<bool>* stop) {
       out.interrupted = true;
       break;
     }
-    if (active.empty() && !components.empty()) {
-      start(components.front());  // alone: nothing else runs beside a component
-      components.pop_front();
+    if (active.empty() && !timed.empty()) {
+      start(timed.front());  // alone: nothing runs beside a timed cell
+      timed.pop_front();
     }
-    const bool component_running = std::any_of(
-        active.begin(), active.end(), [](const auto& j) { return j->cell().kind == "component"; });
-    while (components.empty() && !component_running && !runs.empty() &&
+    const bool exclusive_running = std::any_of(active.begin(), active.end(),
+                                               [](const auto& j) { return exclusive(j->cell()); });
+    while (timed.empty() && !exclusive_running && !runs.empty() &&
            static_cast<int>(active.size()) < jobs) {
       start(runs.front());
       runs.pop_front();

@@ -16,7 +16,8 @@ TEST(BenchRegression, InjectedRegressionFlaggedCleanRerunNot) {
   TempDir t;
   // Tolerance 1.0: a tiny run's CPU time on a shared machine may move by tens of per
   // cent; the injection triples it.
-  const std::string matrix = write_matrix(t.str(), "regress", 1, 25, "tolerance: 1.0\n");
+  const std::string matrix = write_matrix(t.str(), "regress", 1, 25, "tolerance: 1.0\n",
+                                          "  timing_checks: [cpu_ms_per_step]\n");
   const std::string common = matrix + " --store " + (t / "s.sqlite") + " --out ";
   const auto first = bench(common + (t / "n1"));
   ASSERT_EQ(first.rc, 0) << first.output;

@@ -46,10 +46,12 @@ struct BenchRunGroup {
   int steps = 60;
   int repetitions = 1;  // runs per cell: timings become lists, quality must repeat
   int threads = 2;      // --threads of each run
-  // Checked by the timing rule. CPU ms per step (the run process's user + system time,
-  // start-up included): wall-time metrics (real_time_factor, mean_step_ms) move with
-  // whatever else the machine runs and are stored, and checked only when listed.
-  std::vector<std::string> timing_checks{"cpu_ms_per_step"};
+  // Checked by the timing rule; a cell with timing checks runs alone. Default: none for
+  // a single repetition (one sample taken beside other cells is noise: 30% between two
+  // identical nights here), CPU ms per step (the run process's user + system time,
+  // start-up included) for 2 or more. Wall-time metrics (real_time_factor,
+  // mean_step_ms) move with whatever else the machine runs: stored, checked if listed.
+  std::vector<std::string> timing_checks;
 };
 
 struct BenchComponent {
