@@ -119,8 +119,8 @@ void write_plots(const std::string& dir, const json& counts, const json& knee) {
       wall.push_back(num(c, "wall_ms_per_agent_step"));
     }
   if (x.empty()) return;
-  const std::string knee_text =
-      knee["cavs"].is_null() ? "no knee (within 20%)" : "knee at " + knee["cavs"].dump() + " CAVs";
+  const std::string knee_text = knee["cavs"].is_null() ? "no knee (no lasting rise over 20%)"
+                                                       : "knee at " + knee["cavs"].dump() + " CAVs";
   server::SvgPlot p;
   p.title = "Cost per agent-step against CAV count (" + knee_text + ")";
   p.x_label = "CAVs (log scale)";
