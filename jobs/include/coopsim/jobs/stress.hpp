@@ -19,7 +19,7 @@ namespace coopsim::jobs {
 struct StressConfig {
   std::string scenario;  // a manifest whose `cavs` lists ids (mode: ids), enough for max(cavs)
   std::vector<int> cavs = {1, 2, 4, 8, 16, 32, 64};  // ascending, distinct, 1..120
-  int steps = 10;                                    // per run
+  int steps = 30;  // per run: the 1..64 sweep in about 4 (one process) to 5 minutes on 2 cores
   int warmup_steps = 2;     // first steps left out of the per-step figures (cold caches)
   int agent_processes = 1;  // 1: one `coopsim run` process; P > 1: bridge + P agents
   int hosts = 1;            // > 1: agent processes spread over that many netns "hosts"
