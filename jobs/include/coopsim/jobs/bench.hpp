@@ -147,8 +147,10 @@ struct BenchMergeResult {
   std::vector<std::int64_t> nights;  // the merged nights in the output store
   int cells_copied = 0;
 };
-// Joins shard stores: nights of one matrix (name + hash), commit and shard count become
-// one night whose shard text lists the shards merged ("1,2,3/3").
+// Joins shard stores: the shard nights of one matrix (name + hash), commit and shard
+// count become one night whose shard text lists the shards it holds ("1,2,3/3"); a
+// shard already held starts a night of its own (a second night of one commit), unless
+// it is the same shard night again (merging a store twice changes nothing).
 BenchMergeResult merge_bench_stores(const std::string& out_store,
                                     const std::vector<std::string>& in_stores);
 
