@@ -8,6 +8,7 @@ scenario_root: ../scenarios
 timeout_s: 600
 tolerance: 0.15
 repetitions: 3           # of each component
+retries: 1               # a failed child process runs once more (stored as `retries`)
 runs:
   # quality: methods x changing connectivity, 5 CAVs of the default scenario
   - scenarios: [urban_grid]

@@ -5,6 +5,7 @@ scenario_root: ../scenarios
 timeout_s: 180
 tolerance: 0.50     # tiny cells on a shared machine: timings only flag a 50% slip
 repetitions: 2      # of each component
+retries: 1          # a benchmark program that trips on a loaded machine runs again
 runs:
   scenarios: [urban_grid]
   methods: [core, late]

@@ -9,6 +9,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <charconv>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -103,6 +104,7 @@ CellJob::CellJob(const BenchCell& cell, const BenchMatrix& m, const std::string&
 void CellJob::start() {
   row_.started_at = utc_now();
   rep_ = 0;
+  retries_ = 0;
   reps_.clear();
   std::error_code ec;
   fs::remove_all(dir_, ec);  // a resumed cell starts clean
@@ -141,6 +143,13 @@ bool CellJob::poll() {
   if (!row_.status.empty()) return true;
   std::string error;
   if (!child_.poll(error)) return false;
+  if (!error.empty() && retries_ < matrix_.retries) {
+    ++retries_;  // a transient failure (a benchmark's own timeout on a loaded machine)
+    std::fprintf(stderr, "bench: cell %s: %s; running it again (retry %d of %d)\n",
+                 cell_.key.c_str(), error.c_str(), retries_, matrix_.retries);
+    start_rep();
+    return !row_.status.empty();
+  }
   if (!error.empty()) {
     row_.status = "failed";
     row_.error = (cell_.repetitions > 1 ? "repetition " + std::to_string(rep_) + ": " : "") + error;
@@ -154,6 +163,7 @@ bool CellJob::poll() {
     return !row_.status.empty();
   }
   row_.metrics = combine_reps(reps_);
+  row_.metrics["retries"] = retries_;
   apply_injection(injection_text(), row_.metrics);
   row_.status = "done";
   row_.ended_at = utc_now();

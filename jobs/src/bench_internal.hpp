@@ -105,7 +105,7 @@ class CellJob {
   const BenchCell cell_;
   const BenchMatrix& matrix_;
   std::string dir_, self_;
-  int rep_ = 0;
+  int rep_ = 0, retries_ = 0;
   Child child_;
   std::vector<nlohmann::json> reps_;  // flat metrics of each repetition
   CellRow row_;

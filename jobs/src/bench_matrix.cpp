@@ -6,6 +6,7 @@
 //   timeout_s: 600                # per child process
 //   tolerance: 0.10               # timing rule (bench_regression.cpp)
 //   repetitions: 3                # component repetitions
+//   retries: 0                    # a failed child run again (per cell; stored as `retries`)
 //   runs:                         # a mapping, or a list of them (groups)
 //     scenarios: [urban_grid]
 //     methods: [core, late]
@@ -192,6 +193,7 @@ BenchMatrix load_bench_matrix(const std::string& path) {
   r.get("timeout_s", m.timeout_s, 0.1, 86400.0);
   r.get("tolerance", m.tolerance, 0.0, 100.0);
   r.get("repetitions", m.repetitions, 1, 100);
+  r.get("retries", m.retries, 0, 5);
   r.get("bin_dir", m.bin_dir);
   if (r.has("runs")) {
     r.mark_seen("runs");

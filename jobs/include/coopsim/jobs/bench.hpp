@@ -66,6 +66,7 @@ struct BenchMatrix {
   double timeout_s = 600.0;  // per child process
   double tolerance = 0.10;   // timing rule (bench_regression.hpp)
   int repetitions = 3;       // component repetitions
+  int retries = 0;           // a failed child process is run again this often per cell
   std::string bin_dir;       // the bench_* programs (default: next to this binary)
   std::vector<BenchRunGroup> runs;
   std::vector<BenchComponent> components;
