@@ -128,13 +128,26 @@ class EmbeddedRun {
   bool step() {
     StepState st;
     st.t0 = Clock::now();
+    auto mark = st.t0;
+    auto phase = [&](const char* name) {  // adds the time since the last mark
+      const auto now = Clock::now();
+      tot_.phase_ms[name] += std::chrono::duration<double, std::milli>(now - mark).count();
+      mark = now;
+    };
     if (!advance_sumo(st)) return false;
+    phase("sumo_ms");
     publish_world(st);
+    phase("world_ms");
     perceive(st);
+    phase("agents_ms");
     barrier_and_control(st);
+    phase("barrier_ms");
     collect_perception(st);
+    phase("collect_ms");
     score(st);
+    phase("score_ms");
     log_links(st);
+    phase("logs_ms");
     tot_.step_ms += ms_since(st.t0);
     ++done_;
     report_progress(st);

@@ -73,6 +73,9 @@ void RunTotals::add_to_summary(json& summary, int steps_done) const {
   summary["mean_agent_stage_ms"] = stages;
   summary["mean_raycast_all_ms"] = steps_done ? raycast_ms / steps_done : 0.0;
   summary["mean_step_ms"] = steps_done ? step_ms / steps_done : 0.0;
+  json phases = json::object();
+  for (const auto& [phase, ms] : phase_ms) phases[phase] = steps_done ? ms / steps_done : 0.0;
+  summary["mean_step_phase_ms"] = phases;
 }
 
 }  // namespace coopsim::jobs

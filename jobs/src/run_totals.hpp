@@ -36,6 +36,11 @@ struct RunTotals {
   std::map<std::string, double> stage_ms;         // summed over agent-steps
   std::uint64_t agent_steps = 0;
   double raycast_ms = 0, step_ms = 0;  // summed over steps
+  // The step's phases, summed over steps: sumo (the TraCI / libsumo step), world (to
+  // DDS), agents (every CAV's lidar and model, raycast included), barrier (waiting for
+  // readys, applying controls), collect (perception from DDS), score, logs. They add up
+  // to step_ms, so a slow step says where its time went.
+  std::map<std::string, double> phase_ms;
   server::StreamingStats bytes_per_message, sent_ratio, partners_used;
   std::map<std::string, comm::DropCounters> drops;  // per agent, cumulative
 

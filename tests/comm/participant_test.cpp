@@ -49,7 +49,7 @@ TEST(CommParticipant, ConfigXmlDeclaresLoopbackMulticastAndPeers) {
   ParticipantConfig c;
   const std::string xml = cyclone_config_xml(c);
   EXPECT_NE(xml.find("<NetworkInterface name=\"lo\" multicast=\"true\"/>"), std::string::npos);
-  EXPECT_NE(xml.find("<MaxAutoParticipantIndex>63</MaxAutoParticipantIndex>"), std::string::npos);
+  EXPECT_NE(xml.find("<MaxAutoParticipantIndex>119</MaxAutoParticipantIndex>"), std::string::npos);
   c.interface_name = "eth0";
   c.multicast = false;
   c.peers = {"10.0.0.2", "host-b"};

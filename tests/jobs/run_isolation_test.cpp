@@ -26,7 +26,7 @@ using nlohmann::json;
 // the runs were given (the result must not depend on it).
 json without_timings(json s) {
   for (const char* k : {"wall_s", "real_time_factor", "mean_agent_stage_ms", "mean_raycast_all_ms",
-                        "mean_step_ms", "threads"})
+                        "mean_step_ms", "mean_step_phase_ms", "threads"})
     s.erase(k);
   s["dds"].erase("tag");
   return s;

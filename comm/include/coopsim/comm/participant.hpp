@@ -22,8 +22,11 @@ struct ParticipantConfig {
   std::string interface_name = "lo";  // empty: Cyclone picks the default interface
   bool multicast = true;              // SPDP discovery over multicast on the interface
   std::vector<std::string> peers;     // unicast discovery peers (addresses or host names)
-  uint32_t max_participants = 64;     // per host when discovering via unicast peers
-  bool large_samples = true;          // 64 KB datagrams + 8 MB socket buffers (features)
+  // Per host when discovering via unicast peers: the most one domain's ports hold
+  // (7410 + 2 x 119 < 7650). Every participant of a process must agree (Cyclone has one
+  // configuration per domain per process), so the default is what runs use.
+  uint32_t max_participants = 120;
+  bool large_samples = true;  // 64 KB datagrams + 8 MB socket buffers (features)
   // Readers of this participant skip samples from its own writers. Leave false when
   // several agents share one participant (they must hear each other); set true for a
   // participant per agent: it saves delivering (copying, deserializing) every own
@@ -43,7 +46,7 @@ struct ParticipantConfig {
 
 // Reads a `dds` block (keys as the fields above; `interface` for interface_name):
 //   dds: {domain_id: 7, interface: eth0, multicast: false, peers: [10.0.0.2],
-//         max_participants: 64, large_samples: true, ignore_own_samples: false,
+//         max_participants: 120, large_samples: true, ignore_own_samples: false,
 //         domain_tag: run-42}
 // Unknown keys and out-of-range values are errors naming the file and key.
 ParticipantConfig load_participant_config(YamlReader& reader);
