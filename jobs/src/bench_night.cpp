@@ -9,6 +9,7 @@
 #include <chrono>
 #include <deque>
 #include <filesystem>
+#include <fstream>
 #include <memory>
 #include <set>
 
@@ -18,6 +19,7 @@
 #include "coopsim/common/error.hpp"
 #include "coopsim/common/output_dir.hpp"
 #include "coopsim/common/progress.hpp"
+#include "coopsim/server/bench_history.hpp"
 
 namespace fs = std::filesystem;
 
@@ -218,6 +220,20 @@ BenchOutcome report_bench_night(const std::string& store_path, std::int64_t nigh
   write_report_md(in, (fs::path(out_dir) / "report.md").string());
   write_junit_xml(in, (fs::path(out_dir) / "junit.xml").string());
   nlohmann::json summary = summary_json(in);
+  // Each metric over this matrix's nights on this machine (the dashboard's /bench page
+  // draws the same), linked from report.md.
+  const auto trends =
+      server::write_bench_trend_plots(store_path, night->matrix, night->machine_fingerprint,
+                                      (fs::path(out_dir) / "trends").string());
+  if (!trends.empty()) {
+    std::ofstream md(fs::path(out_dir) / "report.md", std::ios::app);
+    md << "\n## Trends over nights (this machine)\n\n";
+    for (const std::string& t : trends) {
+      const std::string name = fs::path(t).filename().string();
+      md << "![" << fs::path(t).stem().string() << "](trends/" << name << ")\n";
+      summary["trend_plots"].push_back("trends/" + name);
+    }
+  }
   BenchOutcome r;
   r.night_id = night_id;
   r.baseline_id = in.baseline ? in.baseline->id : 0;

@@ -63,8 +63,15 @@ TEST(BenchSmoke, SmokeMatrixEndToEnd) {
   const auto summary = test_support::read_json(t / "out/summary.json");
   EXPECT_EQ(summary["regressions"].size(), 0u);
   EXPECT_EQ(summary["cells"].size(), 6u);
-  EXPECT_NE(test_support::read_bytes(t / "out/report.md").find("## run/urban_grid/late/lossy"),
-            std::string::npos);
+  const std::string report = test_support::read_bytes(t / "out/report.md");
+  EXPECT_NE(report.find("## run/urban_grid/late/lossy"), std::string::npos);
+  // The trends over nights (one night so far) are drawn and linked.
+  EXPECT_NE(report.find("## Trends over nights"), std::string::npos);
+  ASSERT_FALSE(summary["trend_plots"].empty());
+  for (const auto& p : summary["trend_plots"])
+    EXPECT_NE(test_support::read_bytes(t / ("out/" + p.get<std::string>())).find("<svg"),
+              std::string::npos)
+        << p;
 }
 
 // Each bad matrix exits 2 with one line naming the file and the dotted key.
