@@ -18,6 +18,7 @@
 #include "coopsim/common/atomic_file.hpp"
 #include "coopsim/common/error.hpp"
 #include "coopsim/common/output_dir.hpp"
+#include "coopsim/common/utc_time.hpp"
 
 namespace fs = std::filesystem;
 
@@ -102,7 +103,7 @@ CellJob::CellJob(const BenchCell& cell, const BenchMatrix& m, const std::string&
 }
 
 void CellJob::start() {
-  row_.started_at = utc_now();
+  row_.started_at = utc_now_iso8601();
   rep_ = 0;
   retries_ = 0;
   reps_.clear();
@@ -127,7 +128,7 @@ void CellJob::start_rep() {
     if (!why.empty()) {
       row_.status = "failed";
       row_.error = why;
-      row_.ended_at = utc_now();
+      row_.ended_at = utc_now_iso8601();
       return;
     }
   }
@@ -153,7 +154,7 @@ bool CellJob::poll() {
   if (!error.empty()) {
     row_.status = "failed";
     row_.error = (cell_.repetitions > 1 ? "repetition " + std::to_string(rep_) + ": " : "") + error;
-    row_.ended_at = utc_now();
+    row_.ended_at = utc_now_iso8601();
     return true;
   }
   finish_rep();
@@ -166,7 +167,7 @@ bool CellJob::poll() {
   row_.metrics["retries"] = retries_;
   apply_injection(injection_text(), row_.metrics);
   row_.status = "done";
-  row_.ended_at = utc_now();
+  row_.ended_at = utc_now_iso8601();
   return true;
 }
 
@@ -202,7 +203,7 @@ void CellJob::finish_rep() {
     row_.status = "failed";
     row_.error = why;
   }
-  if (!row_.status.empty()) row_.ended_at = utc_now();
+  if (!row_.status.empty()) row_.ended_at = utc_now_iso8601();
 }
 
 void CellJob::stop(const std::string& why) {
@@ -213,7 +214,7 @@ void CellJob::stop(const std::string& why) {
   for (int i = 0; i < 50 && !child_.poll(ignored); ++i) ::usleep(100000);
   row_.status = "failed";
   row_.error = why;
-  row_.ended_at = utc_now();
+  row_.ended_at = utc_now_iso8601();
 }
 
 }  // namespace coopsim::jobs::bench

@@ -59,8 +59,6 @@ class Store {
   std::string path_;
 };
 
-std::string utc_now();  // 2026-12-17T17:02:05Z
-
 // ---- child processes (bench_child.cpp) ----
 
 class Child {

@@ -19,6 +19,7 @@
 #include "coopsim/common/error.hpp"
 #include "coopsim/common/output_dir.hpp"
 #include "coopsim/common/progress.hpp"
+#include "coopsim/common/utc_time.hpp"
 #include "coopsim/server/bench_history.hpp"
 
 namespace fs = std::filesystem;
@@ -87,7 +88,7 @@ BenchOutcome run_bench(const BenchOptions& o, const std::atomic<bool>* stop) {
   night.machine_fingerprint = machine_fingerprint();
   night.machine_json = machine_json(injection);
   night.shard = o.shard.text();
-  night.started_at = utc_now();
+  night.started_at = utc_now_iso8601();
   night.status = "running";
   std::set<std::string> finished;
   BenchOutcome out;
@@ -180,7 +181,7 @@ BenchOutcome run_bench(const BenchOptions& o, const std::atomic<bool>* stop) {
   const std::string status = done == static_cast<int>(cells.size()) && !out.interrupted ? "done"
                              : done > 0                                                 ? "partial"
                                                                                         : "failed";
-  store.end_night(night.id, status, utc_now());
+  store.end_night(night.id, status, utc_now_iso8601());
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   BenchOutcome r =

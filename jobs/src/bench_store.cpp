@@ -1,11 +1,11 @@
 // bench_nights and bench_cells in the SQLite run store file (next to server/'s runs
 // table, which this file never touches). WAL, so the dashboard reads while a night
 // writes; one transaction per cell; the schema is the dashboard's interface.
-#include <ctime>
 
 #include "bench_internal.hpp"
 #include "coopsim/common/error.hpp"
 #include "coopsim/common/output_dir.hpp"
+#include "coopsim/common/utc_time.hpp"
 
 #include <filesystem>
 
@@ -85,15 +85,6 @@ bool injected(const Night& n) {
 }
 
 }  // namespace
-
-std::string utc_now() {
-  const std::time_t t = std::time(nullptr);
-  std::tm tm{};
-  gmtime_r(&t, &tm);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
-  return buf;
-}
 
 Store::Store(const std::string& path) : path_(path) {
   const auto parent = std::filesystem::path(path).parent_path();

@@ -2,11 +2,11 @@
 
 #include <sqlite3.h>
 
-#include <ctime>
 #include <limits>
 
 #include "coopsim/common/build_info.hpp"
 #include "coopsim/common/error.hpp"
+#include "coopsim/common/utc_time.hpp"
 #include "coopsim/server/machine_json.hpp"
 #include "run_store_stmt.hpp"
 #include "writer_identity.hpp"
@@ -36,15 +36,6 @@ CREATE TABLE IF NOT EXISTS buckets (
   bytes_per_message REAL, partners_mean REAL, messages INTEGER, drops INTEGER,
   PRIMARY KEY (run_id, dimension, label));
 )sql";
-
-std::string utc_now() {
-  const std::time_t t = std::time(nullptr);
-  std::tm tm{};
-  gmtime_r(&t, &tm);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
-  return buf;
-}
 
 const char* kRunColumns =
     "SELECT r.id, r.scenario, r.method, r.config_json, r.git_commit, r.started_at, r.ended_at, "
@@ -110,7 +101,7 @@ std::int64_t RunStore::create_run(const RunInfo& info) {
          "writer_pid, writer_host, writer_start, machine_fingerprint, machine_json) "
          "VALUES (?, ?, ?, ?, ?, 'running', ?, ?, ?, ?, ?)");
   s.bind(1, info.scenario).bind(2, info.method).bind(3, info.config_json);
-  s.bind(4, info.git_commit.empty() ? build_commit() : info.git_commit).bind(5, utc_now());
+  s.bind(4, info.git_commit.empty() ? build_commit() : info.git_commit).bind(5, utc_now_iso8601());
   s.bind(6, w.pid).bind(7, w.host).bind(8, w.start).bind(9, fingerprint).bind(10, machine);
   s.run();
   return sqlite3_last_insert_rowid(db_);
@@ -171,7 +162,7 @@ void RunStore::write_buckets(std::int64_t run_id, const std::vector<BucketMetric
 
 void RunStore::set_status(std::int64_t run_id, const std::string& status, bool ended) {
   Stmt s(db_, path_, "UPDATE runs SET status = ?, ended_at = ? WHERE id = ?");
-  s.bind(1, status).bind(2, ended ? utc_now() : std::string()).bind(3, run_id);
+  s.bind(1, status).bind(2, ended ? utc_now_iso8601() : std::string()).bind(3, run_id);
   s.run();
 }
 
@@ -198,7 +189,7 @@ std::vector<std::int64_t> RunStore::interrupt_orphaned_runs() {
     Stmt u(db_, path_,
            "UPDATE runs SET status = 'interrupted', ended_at = ? WHERE id = ? AND "
            "status = 'running' AND writer_pid = ? AND writer_host = ? AND writer_start = ?");
-    u.bind(1, utc_now()).bind(2, id).bind(3, writer.pid).bind(4, writer.host);
+    u.bind(1, utc_now_iso8601()).bind(2, id).bind(3, writer.pid).bind(4, writer.host);
     u.bind(5, writer.start);
     u.run();
     if (sqlite3_changes(db_) > 0) interrupted.push_back(id);

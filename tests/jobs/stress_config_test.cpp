@@ -41,7 +41,7 @@ TEST(StressConfig, OutOfRangeSettingsAreUsageErrors) {
     }
   };
   usage_error_on([](StressConfig& c) { c.steps = 1; }, "--steps");
-  usage_error_on([](StressConfig& c) { c.warmup_steps = 10; }, "--warmup-steps");
+  usage_error_on([](StressConfig& c) { c.warmup_steps = c.steps; }, "--warmup-steps");
   usage_error_on([](StressConfig& c) { c.agent_processes = 0; }, "--agent-processes");
   usage_error_on([](StressConfig& c) { c.hosts = 3; }, "--hosts");  // 1 agent process
   usage_error_on([](StressConfig& c) { c.cavs = {4, 2}; }, "--cavs");
