@@ -85,28 +85,16 @@ void summary(std::ostringstream& md, const std::vector<RunView>& runs) {
 // One table per totals map (drops, links, timings): keys as rows, runs as columns.
 void keyed(std::ostringstream& md, const std::vector<RunView>& runs, const char* key,
            const std::string& title, int decimals) {
-  std::map<std::string, int> keys;
+  std::vector<std::string> labels;
+  std::vector<std::map<std::string, double>> per_run;
   for (const auto& r : runs) {
-    const nlohmann::json m =
-        r.totals.value(key, nlohmann::json::object());  // named: items() is a view
-    for (const auto& [k, v] : m.items()) keys.emplace(k, 0);
+    labels.push_back(r.label);
+    auto& m = per_run.emplace_back();
+    const nlohmann::json t = r.totals.value(key, nlohmann::json::object());
+    for (const auto& [k, v] : t.items())
+      if (v.is_number()) m[k] = v.get<double>();
   }
-  md << "\n## " << title << "\n\n";
-  if (keys.empty()) {
-    md << "none recorded\n";
-    return;
-  }
-  std::vector<std::string> h{""};
-  for (const auto& r : runs) h.push_back(r.label);
-  md << header(h);
-  for (const auto& [k, unused] : keys) {
-    std::vector<std::string> c{k};
-    for (const auto& r : runs) {
-      const auto m = r.totals.value(key, nlohmann::json::object());
-      c.push_back(m.contains(k) ? num(m[k].get<double>(), decimals) : "-");
-    }
-    md << row(c);
-  }
+  md << md_keyed_table(title, labels, per_run, decimals);
 }
 
 void buckets(std::ostringstream& md, const std::vector<RunView>& runs) {

@@ -67,6 +67,28 @@ std::string md_header(const std::vector<std::string>& cells) {
   return s + "\n";
 }
 
+std::string md_keyed_table(const std::string& title, const std::vector<std::string>& labels,
+                           const std::vector<std::map<std::string, double>>& per_run,
+                           int decimals) {
+  std::map<std::string, int> keys;
+  for (const auto& m : per_run)
+    for (const auto& [k, v] : m) keys.emplace(k, 0);
+  std::string md = "\n## " + title + "\n\n";
+  if (keys.empty()) return md + "none recorded\n";
+  std::vector<std::string> h{""};
+  h.insert(h.end(), labels.begin(), labels.end());
+  md += md_header(h);
+  for (const auto& [k, unused] : keys) {
+    std::vector<std::string> c{k};
+    for (const auto& m : per_run) {
+      const auto it = m.find(k);
+      c.push_back(it == m.end() ? "-" : md_num(it->second, decimals));
+    }
+    md += md_row(c);
+  }
+  return md;
+}
+
 double bucket_x(const std::string& dimension, const std::string& label) {
   if (label == "none") return -1.0;
   if (label.front() == '[') {

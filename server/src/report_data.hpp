@@ -48,5 +48,9 @@ std::vector<std::string> write_report_plots(const std::vector<RunView>& runs,
 std::string md_num(double v, int decimals = 3);
 std::string md_row(const std::vector<std::string>& cells);
 std::string md_header(const std::vector<std::string>& cells);  // row + "| --- | ---: |"
+// "## title" and a table with the union of the runs' keys as rows and one column per run
+// (labels), "-" where a run lacks the key; "none recorded" when no run has any.
+std::string md_keyed_table(const std::string& title, const std::vector<std::string>& labels,
+                           const std::vector<std::map<std::string, double>>& per_run, int decimals);
 
 }  // namespace coopsim::server

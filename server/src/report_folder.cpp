@@ -81,26 +81,15 @@ void summary_table(std::ostringstream& md, const std::vector<FolderRun>& runs) {
 template <typename Map, typename F>
 void keyed(std::ostringstream& md, const std::vector<FolderRun>& runs, const std::string& title,
            F map_of, int decimals) {
-  std::map<std::string, int> keys;
-  for (const auto& r : runs)
-    for (const auto& [k, v] : map_of(r)) keys.emplace(k, 0);
-  md << "\n## " << title << "\n\n";
-  if (keys.empty()) {
-    md << "none recorded\n";
-    return;
+  std::vector<std::string> labels;
+  std::vector<std::map<std::string, double>> per_run;
+  for (const auto& r : runs) {
+    labels.push_back(r.label);
+    auto& m = per_run.emplace_back();
+    const Map& src = map_of(r);
+    for (const auto& [k, v] : src) m[k] = static_cast<double>(v);
   }
-  std::vector<std::string> h{""};
-  for (const auto& r : runs) h.push_back(r.label);
-  md << md_header(h);
-  for (const auto& [k, unused] : keys) {
-    std::vector<std::string> c{k};
-    for (const auto& r : runs) {
-      const Map& m = map_of(r);
-      const auto it = m.find(k);
-      c.push_back(it == m.end() ? "-" : md_num(static_cast<double>(it->second), decimals));
-    }
-    md << md_row(c);
-  }
+  md << md_keyed_table(title, labels, per_run, decimals);
 }
 
 // One curve per run (and per named quantity) of a per-step figure; `value` returns

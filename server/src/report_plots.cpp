@@ -59,7 +59,9 @@ std::vector<std::string> write_report_plots(const std::vector<RunView>& runs,
   SvgPlot bytes;
   bytes.title = "AP vs bytes per message (runs of the scenario)";
   bytes.x_label = "KB per message", bytes.y_label = "AP";
-  bytes.series = {{"AP@0.5", {}, {}, true, {}}, {"AP@0.7", {}, {}, true, {}}};
+  bytes.series.resize(2);
+  bytes.series[0].name = "AP@0.5";
+  bytes.series[1].name = "AP@0.7";
   for (const RunView& r : scenario_runs) {
     if (r.info.steps == 0) continue;
     for (int k = 0; k < 2; ++k) {
