@@ -72,7 +72,7 @@ comm::ParticipantConfig participant_config(const RunConfig& cfg) {
   // the 11th process of a distributed run on one host; a run's processes cannot know how
   // many others share the host, so every one allows the most that one domain's ports
   // hold (7410 + 2 * 119 < 7650, the next domain's base): 120 processes per host.
-  dds.max_participants = kMaxParticipantsPerHost;
+  dds.max_participants = comm::kMaxParticipantsPerHost;
   if (!cfg.dds_security.empty()) {
     if (cfg.hosted_cavs.size() > 1)
       throw UsageError("--dds-security",

@@ -58,8 +58,9 @@ void release_domain(uint32_t id) {
 
 void check_participant_config(const ParticipantConfig& c, const std::string& where) {
   if (c.domain_id > 232) throw Error(where + ": domain_id", "must be in [0, 232]");
-  if (c.max_participants < 1 || c.max_participants > 120) {
-    throw Error(where + ": max_participants", "must be in [1, 120]");
+  if (c.max_participants < 1 || c.max_participants > kMaxParticipantsPerHost) {
+    throw Error(where + ": max_participants",
+                "must be in [1, " + std::to_string(kMaxParticipantsPerHost) + "]");
   }
   for (const auto& p : c.peers) {
     if (p.empty() || p.find_first_of("<>\"&'") != std::string::npos) {

@@ -19,7 +19,7 @@ ParticipantConfig load_participant_config(YamlReader& r) {
       c.peers.push_back(p.Scalar());
     }
   }
-  r.get("max_participants", c.max_participants, 1u, 120u);
+  r.get("max_participants", c.max_participants, 1u, kMaxParticipantsPerHost);
   r.get("large_samples", c.large_samples);
   r.get("ignore_own_samples", c.ignore_own_samples);
   r.get("domain_tag", c.domain_tag);

@@ -31,10 +31,6 @@ struct RunSetup {
 // expects (--cavs, else the manifest's selection). The manifest is read once, here.
 RunSetup make_run_setup(const RunConfig& cfg, int agents_in_process = -1);
 
-// DDS processes one host may hold in a run (the participant index range, run_setup.cpp).
-// Equal to comm::ParticipantConfig's default: every participant of a process must agree.
-inline constexpr std::uint32_t kMaxParticipantsPerHost = 120;
-
 // The DDS participant settings of a run (domain id, discovery tag, interface and
 // peers from the CLI; peers mean unicast discovery; the security identity by role, see
 // RunConfig::dds_security: a secured agent process hosts one CAV, since a participant

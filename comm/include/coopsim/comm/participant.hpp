@@ -17,15 +17,18 @@
 
 namespace coopsim::comm {
 
+// The most participants one host can hold in a domain with unicast discovery: each takes
+// a port pair from 7410 + 2 * index, and 7410 + 2 * 119 < 7650, the next domain's base.
+inline constexpr uint32_t kMaxParticipantsPerHost = 120;
+
 struct ParticipantConfig {
   uint32_t domain_id = 0;             // 0..232
   std::string interface_name = "lo";  // empty: Cyclone picks the default interface
   bool multicast = true;              // SPDP discovery over multicast on the interface
   std::vector<std::string> peers;     // unicast discovery peers (addresses or host names)
-  // Per host when discovering via unicast peers: the most one domain's ports hold
-  // (7410 + 2 x 119 < 7650). Every participant of a process must agree (Cyclone has one
-  // configuration per domain per process), so the default is what runs use.
-  uint32_t max_participants = 120;
+  // Per host when discovering via unicast peers (kMaxParticipantsPerHost). Every
+  // participant of a process must agree: Cyclone has one configuration per domain.
+  uint32_t max_participants = kMaxParticipantsPerHost;
   bool large_samples = true;  // 64 KB datagrams + 8 MB socket buffers (features)
   // Readers of this participant skip samples from its own writers. Leave false when
   // several agents share one participant (they must hear each other); set true for a
