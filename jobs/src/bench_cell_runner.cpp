@@ -137,7 +137,8 @@ void CellJob::start_rep() {
     for (const auto& a : argv) s += a + " ";
     return s + "\n";
   }();
-  child_.start(argv, dir_, so, se, matrix_.timeout_s);
+  child_.start(argv, dir_, so, se, matrix_.timeout_s,
+               cell_.kind == "run" ? cell_.memory.sample_s : 0.0);
 }
 
 bool CellJob::poll() {
@@ -188,6 +189,14 @@ void CellJob::finish_rep() {
       nlohmann::json m = run_metrics(s);
       m["cpu_s"] = child_.cpu_s();
       m["cpu_ms_per_step"] = 1000.0 * child_.cpu_s() / std::max(1, cell_.steps);
+      if (cell_.memory.enabled()) {
+        const auto& samples = child_.memory_samples();
+        m.update(memory_metrics(samples, cell_.memory.warmup_frac));
+        write_memory_series(samples, (fs::path(dir_) / (tag + ".memory.csv")).string(),
+                            (fs::path(dir_) / (tag + ".memory.svg")).string(),
+                            "Process memory of " + cell_.key + " (" + tag + ")",
+                            cell_.memory.warmup_frac, cell_.memory.max_growth);
+      }
       reps_.push_back(std::move(m));
     }
     return;

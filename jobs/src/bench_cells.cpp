@@ -74,6 +74,7 @@ std::vector<BenchCell> expand_cells(const BenchMatrix& m) {
               c.repetitions = g.repetitions;
               c.threads = g.threads;
               c.timing_checks = g.timing_checks;
+              c.memory = g.memory;
               c.key = "run/" + scenario_name(scenario) + "/" + method + "/" + conn.name + "/cavs" +
                       std::to_string(cavs) + "/seed" + std::to_string(seed) + "/steps" +
                       std::to_string(g.steps);
@@ -88,6 +89,10 @@ std::vector<BenchCell> expand_cells(const BenchMatrix& m) {
                           {"repetitions", g.repetitions},
                           {"threads", g.threads},
                           {"timing_checks", g.timing_checks}};
+              if (g.memory.enabled())  // absent otherwise: older cells keep their hashes
+                c.config["memory"] = {{"sample_s", g.memory.sample_s},
+                                      {"warmup_frac", g.memory.warmup_frac},
+                                      {"max_growth", g.memory.max_growth}};
               c.config_hash = hash_of(c.config);
               cells.push_back(std::move(c));
             }

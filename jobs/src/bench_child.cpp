@@ -37,11 +37,14 @@ std::string last_line(const std::string& path) {
 }
 
 void Child::start(const std::vector<std::string>& argv, const std::string& dir,
-                  const std::string& stdout_path, const std::string& stderr_path,
-                  double timeout_s) {
+                  const std::string& stdout_path, const std::string& stderr_path, double timeout_s,
+                  double memory_sample_s) {
   stderr_path_ = stderr_path;
   timeout_s_ = timeout_s;
   timed_out_ = false;
+  memory_sample_s_ = memory_sample_s;
+  next_sample_s_ = 0;
+  memory_.clear();
   std::vector<char*> args;
   for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
@@ -78,6 +81,14 @@ void Child::start(const std::vector<std::string>& argv, const std::string& dir,
   started_ = std::chrono::steady_clock::now();
 }
 
+void Child::sample_memory() {
+  const double t = seconds_since(started_);
+  if (memory_sample_s_ <= 0 || t < next_sample_s_) return;
+  next_sample_s_ = t + memory_sample_s_;
+  const std::int64_t kb = process_group_rss_kb(pid_);
+  if (kb > 0) memory_.push_back({t, kb});  // 0: the group is already gone
+}
+
 void Child::kill_group(int sig) {
   if (pid_ > 0) ::kill(-pid_, sig);
 }
@@ -88,6 +99,7 @@ bool Child::poll(std::string& error) {
   struct rusage ru {};
   const pid_t r = ::wait4(pid_, &status, WNOHANG, &ru);
   if (r == 0) {
+    sample_memory();
     if (!timed_out_ && seconds_since(started_) > timeout_s_) {
       timed_out_ = true;
       killed_at_ = std::chrono::steady_clock::now();

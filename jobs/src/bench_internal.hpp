@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "coopsim/jobs/bench.hpp"
+#include "coopsim/jobs/process_memory.hpp"
 
 namespace coopsim::jobs::bench {
 
@@ -59,13 +60,24 @@ class Store {
   std::string path_;
 };
 
+// ---- process memory (bench_memory.cpp) ----
+
+// The sampler and the metrics are public (coopsim/jobs/process_memory.hpp).
+// The samples as CSV (t_s, rss_mb) and as an SVG plot with the warm-up level and the limit.
+void write_memory_series(const std::vector<MemorySample>& samples, const std::string& csv_path,
+                         const std::string& svg_path, const std::string& title, double warmup_frac,
+                         double max_growth);
+
 // ---- child processes (bench_child.cpp) ----
 
 class Child {
  public:
   // fork + exec in its own process group, stdout/stderr to files, cwd `dir`.
+  // `memory_sample_s` > 0: the process group's RSS every that many seconds, read while
+  // polling (memory_samples()).
   void start(const std::vector<std::string>& argv, const std::string& dir,
-             const std::string& stdout_path, const std::string& stderr_path, double timeout_s);
+             const std::string& stdout_path, const std::string& stderr_path, double timeout_s,
+             double memory_sample_s = 0);
   // True once the child has ended; `error` is empty on exit 0, else the cause.
   bool poll(std::string& error);
   void kill_group(int sig);
@@ -74,11 +86,14 @@ class Child {
   // (wait4): on a machine others share, far steadier than its wall time.
   double cpu_s() const { return cpu_s_; }
   pid_t pid() const { return pid_; }
+  const std::vector<MemorySample>& memory_samples() const { return memory_; }
 
  private:
+  void sample_memory();
   pid_t pid_ = -1;
   std::string stderr_path_;
-  double timeout_s_ = 0, cpu_s_ = 0;
+  double timeout_s_ = 0, cpu_s_ = 0, memory_sample_s_ = 0, next_sample_s_ = 0;
+  std::vector<MemorySample> memory_;
   bool timed_out_ = false;
   std::chrono::steady_clock::time_point started_, killed_at_;
 };

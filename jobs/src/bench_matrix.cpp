@@ -16,6 +16,7 @@
 //     repetitions: 1
 //     threads: 2
 //     timing_checks: [cpu_ms_per_step]   # default with repetitions >= 2, else none
+//     memory: {sample_s: 5, warmup_frac: 0.1, max_growth: 0.10}   # a soak (RSS sampled)
 //     connectivity:               # name -> profile ({} = the manifest's)
 //       ideal: {}
 //       lossy: {loss: 0.3, latency_steps: 2}
@@ -139,8 +140,18 @@ BenchRunGroup read_runs(YamlReader r, const fs::path& dir, const fs::path& root)
                                   "' is not a timing metric (cpu_ms_per_step, "
                                   "real_time_factor, mean_step_ms, mean_raycast_all_ms, "
                                   "agent_<stage>_ms, wall_s, cpu_s)");
+  if (r.has("memory")) {
+    YamlReader mem = r.child("memory");
+    if (!mem.has("sample_s")) mem.fail("sample_s", "required (seconds between samples)");
+    mem.get("sample_s", g.memory.sample_s, 0.05, 3600.0);
+    mem.get("warmup_frac", g.memory.warmup_frac, 0.0, 0.9);
+    mem.get("max_growth", g.memory.max_growth, 0.0, 10.0);
+    mem.finish();
+  }
   if (!r.has("connectivity")) {
-    g.connectivity.push_back(BenchConnectivity{"manifest"});
+    BenchConnectivity manifest;
+    manifest.name = "manifest";
+    g.connectivity.push_back(manifest);
   } else {
     YamlReader c = r.child("connectivity");
     for (const auto& kv : c.node()) {

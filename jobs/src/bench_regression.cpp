@@ -83,6 +83,35 @@ Check compare_metric(const CellRow& cur, const CellRow& base, const std::string&
   return c;
 }
 
+// A soak's memory: absolute, like "completed" (a leak is a leak whatever the baseline).
+Check memory_check(const CellRow& c, const nlohmann::json& config) {
+  const double warmup = config["memory"].value("warmup_frac", 0.1);
+  const double limit = config["memory"].value("max_growth", 0.1);
+  Check k;
+  k.cell_key = c.cell_key;
+  k.metric = "rss_growth";
+  k.rule = "peak RSS after the first " + fmt(100 * warmup) +
+           "% of the wall time <= " + fmt(100 * limit) + "% above the RSS at that point";
+  const std::vector<double> v = values_of(c.metrics, "rss_growth");
+  if (v.empty()) {
+    k.verdict = "failed";
+    k.message = "no memory samples (the run was too short for its sample_s?)";
+    return k;
+  }
+  k.has_value = true;
+  k.value = *std::max_element(v.begin(), v.end());  // the worst repetition
+  k.has_baseline = true;
+  k.baseline = limit;
+  k.verdict = k.value > limit ? "regression" : "ok";
+  char text[200];
+  std::snprintf(text, sizeof text,
+                "RSS %.1f MB after warm-up, peak %.1f MB: growth %.2f%% (limit %.0f%%)",
+                c.metrics.value("rss_warm_mb", 0.0), c.metrics.value("rss_peak_mb", 0.0),
+                100 * k.value, 100 * limit);
+  k.message = text;
+  return k;
+}
+
 }  // namespace
 
 std::vector<Check> compare_cells(const std::vector<CellRow>& cells,
@@ -100,6 +129,7 @@ std::vector<Check> compare_cells(const std::vector<CellRow>& cells,
     out.push_back(run);
     if (c.status != "done") continue;
     const auto config = nlohmann::json::parse(c.config_json, nullptr, false);
+    if (config.is_object() && config.contains("memory")) out.push_back(memory_check(c, config));
     std::vector<std::pair<std::string, bool>> metrics;  // name, timing
     for (const auto& [name, v] : c.metrics.items())
       if (metric_info(name).kind == MetricKind::quality) metrics.emplace_back(name, false);

@@ -1,11 +1,14 @@
 // report.md (a table per cell: value, baseline, ratio, verdict) and summary.json of a
 // night against its baseline.
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <map>
 
 #include "bench_internal.hpp"
 #include "coopsim/common/atomic_file.hpp"
+
+namespace fs = std::filesystem;
 
 namespace coopsim::jobs::bench {
 
@@ -66,9 +69,10 @@ void write_report_md(const ReportInput& in, const std::string& path) {
     s += "| metric | value | baseline | ratio | verdict |\n| --- | ---: | ---: | ---: | --- |\n";
     for (const Check* c : by_cell[cell.cell_key]) {
       if (c->metric == "completed") continue;
-      const std::string verdict = c->verdict == "regression" ? "**REGRESSION**"
-                                  : c->verdict == "new"      ? "new: " + c->message
-                                                             : c->verdict;
+      std::string verdict = c->verdict == "regression" ? "**REGRESSION**"
+                            : c->verdict == "new"      ? "new: " + c->message
+                                                       : c->verdict;
+      if (c->metric == "rss_growth") verdict += ": " + c->message;  // baseline = the limit
       s += "| " + c->metric + " | " + (c->has_value ? fmt(c->value) : "-") + " | " +
            (c->has_baseline ? fmt(c->baseline) : "-") + " | " +
            (c->has_value && c->has_baseline && c->baseline != 0 ? fmt(c->value / c->baseline)
@@ -80,6 +84,15 @@ void write_report_md(const ReportInput& in, const std::string& path) {
       if (v.is_number() && metric_info(name).kind != MetricKind::quality)
         info += (info.empty() ? "" : ", ") + name + " " + fmt(v.get<double>());
     s += "\nAlso measured: " + info + "\n\n";
+    // A soak cell's memory over its wall time (bench_memory.cpp), one picture per repetition.
+    for (int rep = 0; rep < 100; ++rep) {
+      const fs::path svg = fs::path(cell.out_dir) / ("rep" + std::to_string(rep) + ".memory.svg");
+      std::error_code ec;
+      if (!fs::exists(svg, ec)) break;
+      const std::string rel = fs::relative(svg, fs::absolute(path).parent_path(), ec).string();
+      s += "![memory, repetition " + std::to_string(rep) + "](" + (ec ? svg.string() : rel) +
+           ")\n\n";
+    }
   }
   write_file_atomic(path, s);
 }

@@ -94,6 +94,10 @@ TEST(BenchSmoke, BadMatrixNamesFileAndKey) {
       {"name: bad\nruns:\n  scenarios: [no_such_place]\n  methods: [core]\n  cavs: [1]\n"
        "  seeds: [1]\n",
        "runs.scenarios", "no_such_place"},
+      {base + "  methods: [core]\n  memory: {warmup_frac: 0.1}\n", "runs.memory.sample_s",
+       "required"},
+      {base + "  methods: [core]\n  memory: {sample_s: 5, max_growth: -1}\n",
+       "runs.memory.max_growth", "outside"},
       {"name: bad\ncomponents:\n  gpu_magic: {}\n", "components.gpu_magic", "unknown component"},
       {"name: bad\n", "runs", "no runs and no components"},
   };

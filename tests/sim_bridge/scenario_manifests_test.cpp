@@ -82,6 +82,32 @@ TEST(ScenarioManifests, EveryCommittedScenarioLoads) {
   EXPECT_GE(found, 4);
 }
 
+// The soak's scenario (bench/soak.yaml) is the main job's world for an hour: the same
+// net and buildings, and a CAV convoy that the real `sumo` still has on the road at the
+// last step (its loop route repeats), while the background flows keep departing.
+TEST(ScenarioManifests, SoakUrbanGridKeepsTheConvoyDrivingForAnHour) {
+  const ScenarioManifest m = load_scenario(kScenarios + "urban_grid/soak.yaml");
+  EXPECT_EQ(m.name, "urban_grid_soak");
+  EXPECT_EQ(m.duration_steps, 36000);
+  const StaticWorld soak = static_world_from_sumocfg(m.sumocfg_path);
+  const StaticWorld main_job = load("urban_grid");
+  EXPECT_EQ(soak.net.path, main_job.net.path);
+  EXPECT_EQ(soak.buildings.size(), main_job.buildings.size());
+  EXPECT_TRUE(soak.warnings.empty());
+  test_support::TempDir t;
+  const std::string trips = t / "tripinfo.xml";
+  const std::string cmd = "sumo -c " + m.sumocfg_path + " --end 3600 --no-step-log --no-warnings " +
+                          "--tripinfo-output " + trips + " > " + (t / "sumo.log") + " 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  std::ifstream in(trips);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(text.find("id=\"cav"), std::string::npos) << "a CAV finished its route";
+  std::size_t arrived = 0;
+  for (auto p = text.find("<tripinfo "); p != std::string::npos; p = text.find("<tripinfo ", p + 1))
+    ++arrived;
+  EXPECT_GT(arrived, 2000u);  // 40 flows every 60 s for the hour, plus the first fill
+}
+
 TEST(ScenarioManifests, DegradedUrbanGridCarriesTheConnectivityKnobs) {
   const ScenarioManifest m = load_scenario(kScenarios + "urban_grid/degraded.yaml");
   EXPECT_EQ(m.name, "urban_grid_degraded");

@@ -37,6 +37,17 @@ struct BenchConnectivity {  // one named profile; unset values keep the manifest
   std::vector<BenchOutage> outages;
 };
 
+// Process memory sampled while each run of a group runs (a soak, bench/soak.yaml): the
+// RSS of the run's process group every `sample_s`; after the first `warmup_frac` of the
+// wall time the peak may exceed the RSS at that point by at most `max_growth` (a check of
+// the night, as absolute as the "completed" one: no baseline needed).
+struct BenchMemory {
+  double sample_s = 0;  // 0: not sampled
+  double warmup_frac = 0.10;
+  double max_growth = 0.10;
+  bool enabled() const { return sample_s > 0; }
+};
+
 struct BenchRunGroup {
   std::vector<std::string> scenarios;  // manifest paths, resolved
   std::vector<std::string> methods;
@@ -52,6 +63,7 @@ struct BenchRunGroup {
   // start-up included) for 2 or more. Wall-time metrics (real_time_factor,
   // mean_step_ms) move with whatever else the machine runs: stored, checked if listed.
   std::vector<std::string> timing_checks;
+  BenchMemory memory;
 };
 
 struct BenchComponent {
@@ -89,6 +101,7 @@ struct BenchCell {
   int cavs = 0, steps = 0, repetitions = 1, threads = 2;
   std::uint64_t seed = 0;
   std::vector<std::string> timing_checks;
+  BenchMemory memory;
   // component cells
   BenchComponent component;
 };
