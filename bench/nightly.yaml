@@ -10,10 +10,11 @@ tolerance: 0.15
 repetitions: 3           # of each component
 retries: 1               # a failed child process runs once more (stored as `retries`)
 runs:
-  # quality: methods x changing connectivity, 5 CAVs of the default scenario
+  # quality: methods x changing connectivity, the default scenario's 5 CAVs (0: the
+  # manifest's convoy cav0..cav4, as the main job runs; N would be the first N to depart)
   - scenarios: [urban_grid]
     methods: [core, late, none]
-    cavs: [5]
+    cavs: [0]
     seeds: [42]
     steps: 100
     threads: 1
@@ -35,7 +36,7 @@ runs:
   # timing: the main job's shape, repeated
   - scenarios: [urban_grid]
     methods: [core]
-    cavs: [5]
+    cavs: [0]
     seeds: [42]
     steps: 60
     repetitions: 3

@@ -13,7 +13,7 @@ tolerance: 0.15
 runs:
   scenarios: [../scenarios/urban_grid/soak.yaml]
   methods: [core]
-  cavs: [5]
+  cavs: [0]                # the manifest's CAVs: the main job's convoy cav0..cav4
   seeds: [42]
   steps: 36000
   threads: 1

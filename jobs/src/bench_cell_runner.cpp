@@ -68,8 +68,6 @@ std::vector<std::string> run_argv(const BenchCell& c, const std::string& self,
                              manifest,
                              "--method",
                              c.method,
-                             "--cavs",
-                             std::to_string(c.cavs),
                              "--steps",
                              std::to_string(c.steps),
                              "--seed",
@@ -81,6 +79,9 @@ std::vector<std::string> run_argv(const BenchCell& c, const std::string& self,
                              "--no-progress",
                              "--out",
                              rep_dir};
+  // 0: the manifest's own CAVs (urban_grid's convoy cav0..cav4, as the main job runs);
+  // N: `--cavs N`, the first N vehicles to depart, whoever they are.
+  if (c.cavs > 0) a.insert(a.end(), {"--cavs", std::to_string(c.cavs)});
   if (p.range_m >= 0) a.insert(a.end(), {"--comm-range", num(p.range_m)});
   if (p.loss >= 0) a.insert(a.end(), {"--loss", num(p.loss)});
   if (p.latency_steps >= 0) a.insert(a.end(), {"--latency", std::to_string(p.latency_steps)});

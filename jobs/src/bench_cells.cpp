@@ -76,8 +76,8 @@ std::vector<BenchCell> expand_cells(const BenchMatrix& m) {
               c.timing_checks = g.timing_checks;
               c.memory = g.memory;
               c.key = "run/" + scenario_name(scenario) + "/" + method + "/" + conn.name + "/cavs" +
-                      std::to_string(cavs) + "/seed" + std::to_string(seed) + "/steps" +
-                      std::to_string(g.steps);
+                      (cavs > 0 ? std::to_string(cavs) : std::string("_manifest")) + "/seed" +
+                      std::to_string(seed) + "/steps" + std::to_string(g.steps);
               c.config = {{"kind", "run"},
                           {"scenario", scenario_name(scenario)},
                           {"manifest_hash", manifest_hash},

@@ -10,7 +10,7 @@
 //   runs:                         # a mapping, or a list of them (groups)
 //     scenarios: [urban_grid]
 //     methods: [core, late]
-//     cavs: [3]
+//     cavs: [3]                   # --cavs N: the first N departing; 0: the manifest's
 //     seeds: [42]
 //     steps: 60
 //     repetitions: 1
@@ -127,7 +127,8 @@ BenchRunGroup read_runs(YamlReader r, const fs::path& dir, const fs::path& root)
       r.fail("methods", "unknown method '" + m + "' (" + method_name_list(false) + ")");
   g.cavs = nonempty_list<int>(r, "cavs");
   for (int n : g.cavs)
-    if (n < 1 || n > 256) r.fail("cavs", "value " + std::to_string(n) + " outside [1, 256]");
+    if (n < 0 || n > 256)
+      r.fail("cavs", "value " + std::to_string(n) + " outside [0, 256] (0: the manifest's CAVs)");
   g.seeds = nonempty_list<std::uint64_t>(r, "seeds");
   r.get("steps", g.steps, 1, 100000);
   r.get("repetitions", g.repetitions, 1, 100);

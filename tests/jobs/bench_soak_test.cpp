@@ -9,6 +9,7 @@
 
 #include <chrono>
 #include <fstream>
+#include <set>
 #include <thread>
 
 #include "bench_test_util.hpp"
@@ -91,12 +92,15 @@ TEST(ProcessMemory, MetricsOfAKnownSeries) {
 }
 
 // A run cell with `memory:` samples its process group: the metrics are in the store and
-// summary.json, the check is in report.md and junit.xml, the series is CSV and SVG.
+// summary.json, the check is in report.md and junit.xml, the series is CSV and SVG. Its
+// `cavs: [0]` runs the manifest's CAVs (the convoy), not the first N vehicles to depart.
 TEST(BenchSoak, AMemoryCellReportsItsRssAndTheCheck) {
   TempDir t;
-  const std::string matrix =
-      write_matrix(t.str(), "soakcell", 1, 25, "",
-                   "  memory: {sample_s: 0.2, warmup_frac: 0.5, max_growth: 5.0}\n");
+  const std::string matrix = t / "soakcell.yaml";
+  std::ofstream(matrix) << "name: soakcell\nscenario_root: " << test_support::source_dir()
+                        << "/scenarios\nruns:\n  scenarios: [urban_grid]\n  methods: [core]\n"
+                        << "  cavs: [0]\n  seeds: [42]\n  steps: 40\n  threads: 1\n"
+                        << "  memory: {sample_s: 0.2, warmup_frac: 0.5, max_growth: 5.0}\n";
   const auto r = bench(matrix + " --store " + (t / "s.sqlite") + " --out " + (t / "out"));
   ASSERT_EQ(r.rc, 0) << r.output;
   const auto cells = night_cells(store_json(t / "s.sqlite"), 1);
@@ -109,6 +113,14 @@ TEST(BenchSoak, AMemoryCellReportsItsRssAndTheCheck) {
   EXPECT_GT(metrics["rss_warm_mb"].get<double>(), 100.0) << metrics.dump();
   EXPECT_LT(metrics["rss_peak_mb"].get<double>(), 4096.0) << metrics.dump();
   const std::string dir = cell["out_dir"].get<std::string>();
+  EXPECT_EQ(cell["cell_key"], "run/urban_grid/core/manifest/cavs_manifest/seed42/steps40");
+  EXPECT_EQ(test_support::read_bytes(dir + "/rep0.cmd").find("--cavs"), std::string::npos);
+  // cav0 departs at step 0, cav1 at 15, cav2 at 30: the convoy, and nobody else.
+  std::set<std::string> agents;
+  std::ifstream perception(dir + "/rep0/perception.jsonl");
+  for (std::string line; std::getline(perception, line);)
+    agents.insert(nlohmann::json::parse(line)["agent"].get<std::string>());
+  EXPECT_EQ(agents, (std::set<std::string>{"cav0", "cav1", "cav2"}));
   EXPECT_NE(test_support::read_bytes(dir + "/rep0.memory.csv").find("t_s,rss_mb\n"),
             std::string::npos);
   EXPECT_NE(test_support::read_bytes(dir + "/rep0.memory.svg").find("<svg"), std::string::npos);
@@ -141,6 +153,7 @@ TEST(BenchSoak, TheSoakMatrixIsTheDefaultScenarioForAnHour) {
   const auto cells = expand_cells(m);
   ASSERT_EQ(cells.size(), 1u);
   EXPECT_TRUE(cells[0].config.contains("memory"));
+  EXPECT_EQ(cells[0].cavs, 0);  // the manifest's convoy, as the main job runs it
 }
 
 }  // namespace

@@ -52,7 +52,7 @@ struct BenchRunGroup {
   std::vector<std::string> scenarios;  // manifest paths, resolved
   std::vector<std::string> methods;
   std::vector<BenchConnectivity> connectivity;
-  std::vector<int> cavs;
+  std::vector<int> cavs;  // --cavs N of each run (the first N to depart); 0: the manifest's
   std::vector<std::uint64_t> seeds;
   int steps = 60;
   int repetitions = 1;  // runs per cell: timings become lists, quality must repeat
