@@ -27,10 +27,14 @@ function(coopsim_add_component)
   set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON)
 endfunction()
 
-# coopsim_add_test_suite(NAME <folder> LIBS ...): one GoogleTest binary per folder of
-# tests/, built from tests/<folder>/*_test.cpp, each test registered with ctest.
+# coopsim_add_test_suite(NAME <folder> LIBS ... [TIMEOUT s] [PROCESSORS n]): one
+# GoogleTest binary per folder of tests/, built from tests/<folder>/*_test.cpp, each test
+# registered with ctest. PROCESSORS: the cores each of its tests keeps busy (ctest -j N
+# runs tests side by side only while their sum fits N): 2 for the suites whose tests
+# start several processes that each want a core (a run, its agents, SUMO, DDS peers),
+# so that on the 2-core machine they run alone and their deadlines stay honest.
 function(coopsim_add_test_suite)
-  cmake_parse_arguments(ARG "" "NAME;TIMEOUT" "LIBS;SOURCES" ${ARGN})
+  cmake_parse_arguments(ARG "" "NAME;TIMEOUT;PROCESSORS" "LIBS;SOURCES" ${ARGN})
   file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
   list(APPEND srcs ${ARG_SOURCES})
   if(NOT srcs)
@@ -38,6 +42,9 @@ function(coopsim_add_test_suite)
   endif()
   if(NOT ARG_TIMEOUT)
     set(ARG_TIMEOUT 300)
+  endif()
+  if(NOT ARG_PROCESSORS)
+    set(ARG_PROCESSORS 1)
   endif()
   set(target tests_${ARG_NAME})
   add_executable(${target} ${srcs})
@@ -48,7 +55,7 @@ function(coopsim_add_test_suite)
     COOPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     COOPSIM_BINARY_DIR="${PROJECT_BINARY_DIR}")
   gtest_discover_tests(${target} DISCOVERY_TIMEOUT 120
-    PROPERTIES TIMEOUT ${ARG_TIMEOUT} LABELS ${ARG_NAME})
+    PROPERTIES TIMEOUT ${ARG_TIMEOUT} LABELS ${ARG_NAME} PROCESSORS ${ARG_PROCESSORS})
 endfunction()
 
 # coopsim_add_benchmark(NAME target SOURCES ... LIBS ...): one benchmark program, built

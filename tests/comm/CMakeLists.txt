@@ -1,4 +1,5 @@
-coopsim_add_test_suite(NAME comm LIBS coopsim_comm spdlog::spdlog CycloneDDS::ddsc TIMEOUT 60)
+coopsim_add_test_suite(NAME comm LIBS coopsim_comm spdlog::spdlog CycloneDDS::ddsc TIMEOUT 60
+  PROCESSORS 2)
 # A second process for the cross-process round trip (comm_process_test.cpp).
 add_executable(comm_echo comm_echo.cpp)
 target_compile_options(comm_echo PRIVATE ${COOPSIM_WARNINGS})
