@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages coopsim needs (only those missing), then
-# configures and builds the release preset and the fuzz preset (tests/fuzz).
+# configures and builds the release preset.
 # Idempotent: a second run installs nothing and rebuilds only what changed.
 #   usage: bash scripts/install.sh [preset]      (preset: release | debug | asan)
 set -euo pipefail
@@ -47,12 +47,5 @@ fi
 # Two jobs: a TU including torch takes ~1.2 GB and the machine has 2 cores.
 cmake --build --preset "$preset" -j "${COOPSIM_JOBS:-2}"
 
-# The fuzz tree (tests/fuzz): the parsing sources under clang's libFuzzer + ASan/UBSan,
-# whose fuzzers ctest runs for a bounded time (fuzz.* tests). Small: no torch, Embree,
-# PCL or SUMO. COOPSIM_FUZZ=0 skips it (ctest then reports the fuzz tests skipped).
-if [ "${COOPSIM_FUZZ:-1}" != 0 ]; then
-  if [ ! -f build/fuzz/build.ninja ]; then
-    cmake --preset fuzz >/dev/null
-  fi
-  cmake --build --preset fuzz -j "${COOPSIM_JOBS:-2}"
-fi
+# The fuzz tree (tests/fuzz, clang's libFuzzer) is built by ctest's fuzz.build test
+# (tests/fuzz/build_fuzz_tree.sh), so only the test command pays for it.

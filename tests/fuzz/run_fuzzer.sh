@@ -12,7 +12,7 @@ set -euo pipefail
 build="$1" name="$2" source="$3"
 bin="$build/bin/fuzz_$name"
 if [ ! -x "$bin" ]; then
-  echo "fuzz.$name skipped: no $bin (scripts/install.sh builds the fuzz preset with clang;" \
+  echo "fuzz.$name skipped: no $bin (the fuzz.build test builds the fuzz preset with clang;" \
        "COOPSIM_FUZZ=0 turned it off, or it has not run)"
   exit 77
 fi
