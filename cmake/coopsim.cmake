@@ -49,6 +49,11 @@ function(coopsim_add_test_suite)
   set(target tests_${ARG_NAME})
   add_executable(${target} ${srcs})
   target_compile_options(${target} PRIVATE ${COOPSIM_WARNINGS})
+  # Test code at -O1 in the optimised builds: the tests are 44% of a clean build's
+  # compile time, -O3 costs them ~25% more than -O1 (gtest and JSON templates), and what
+  # they test, the libraries, stays at the build type's level. -O1, not -O0: test
+  # bodies loop over clouds and grids themselves.
+  target_compile_options(${target} PRIVATE $<$<CONFIG:Release,RelWithDebInfo>:-O1>)
   target_link_libraries(${target} PRIVATE ${ARG_LIBS} coopsim_test_support GTest::gtest
                         GTest::gtest_main)
   target_compile_definitions(${target} PRIVATE
