@@ -254,12 +254,30 @@ class EmbeddedRun {
     while (true) {
       got.clear();
       perception_in_.take_valid(comm::ValidationContext{st.world->step, &st.cav_ids}, got);
-      for (auto& pm : got)
-        if (pm.step == st.world->step && st.slot.count(pm.agent))
-          st.perceptions[pm.agent] = std::move(pm);
+      for (auto& pm : got) {
+        if (pm.step != st.world->step || !st.slot.count(pm.agent)) continue;
+        // An agent publishes one perception per world: a second one for the same CAV
+        // and step is a second publisher claiming that CAV (on a plain domain anyone
+        // may; --dds-security refuses it). The first is kept, the other counted.
+        if (st.perceptions.count(pm.agent)) {
+          note_perception_conflict(pm.agent, st.world->step);
+          continue;
+        }
+        st.perceptions[pm.agent] = std::move(pm);
+      }
       if (st.perceptions.size() >= want || Clock::now() >= deadline) break;
       perception_in_.wait(std::chrono::milliseconds(20));
     }
+  }
+
+  void note_perception_conflict(const std::string& cav, int step) {
+    if (perception_conflicts_[cav]++ == 0)
+      spdlog::warn(
+          "run: two perception messages for {} at step {}: a second publisher as {} (another "
+          "participant, or its agent restarted within the step; kept the first, counted in "
+          "summary.json perception_conflicts; --dds-security lets only {}'s certificate "
+          "publish as it)",
+          cav, step, cav, cav);
   }
 
   void score(StepState& st) {
@@ -365,6 +383,7 @@ class EmbeddedRun {
   comm::Participant participant_;
   LockstepBarrier lockstep_;
   comm::Inbox<comm::PerceptionMsg> perception_in_;
+  std::map<std::string, std::int64_t> perception_conflicts_;  // CAV -> second messages
   RunLive live_;
   sim_bridge::SimBridge bridge_;
   AgentHost host_;
@@ -416,6 +435,7 @@ json EmbeddedRun::finish(const std::string& error, bool interrupted) {
                              {"budget_policy", comm::to_string(conn.budget_policy)},
                              {"outages", conn.outages.size()}};
   tot_.add_to_summary(summary, done_);
+  summary["perception_conflicts"] = perception_conflicts_;  // {} when nobody impersonated
   summary["interrupted"] = interrupted;
   summary["ended_by_sumo"] = bridge_.ended();
   summary["bridge_collisions"] = bridge_.stats().collisions;

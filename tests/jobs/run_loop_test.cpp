@@ -1,6 +1,7 @@
 // The closed loop and the run's robustness: the planner's speeds reach SUMO (closed vs
 // open loop differ), a rogue DDS writer's malformed features are dropped and counted
-// while the run goes on, and SIGINT to a `coopsim run` child leaves a valid summary.json
+// while the run goes on, a second publisher of a CAV's perception is counted, and SIGINT
+// to a `coopsim run` child leaves a valid summary.json
 // and the jsonl files, then exits 130.
 #include <gtest/gtest.h>
 
@@ -101,6 +102,56 @@ TEST(RunLoop, RogueFeatureWriterIsDroppedAndCountedWhileTheRunGoesOn) {
   EXPECT_GT(s["invalid_dropped_total"].get<int>(), 0) << s.dump(1);
   // The honest CAVs still heard each other.
   EXPECT_GT(outcomes(c.out_dir)["delivered"], 0);
+}
+
+// A participant on the run's domain that publishes perception as cav0 (valid messages,
+// for each step the world topic announces): on a plain domain it cannot be refused, but
+// it is no longer silent: each second message for a CAV and step is counted
+// (perception_conflicts) and the first kept, so the honest cav0 is scored as before.
+TEST(RunLoop, SecondPublisherOfACavsPerceptionIsCounted) {
+  RunConfig c = small_run("impostor", 203, 24);
+  c.domain_tag = "coopsim-jobs-tests-impostor";
+  std::atomic<bool> done{false};
+  std::atomic<int> written{0};
+  std::thread impostor([&] {
+    comm::ParticipantConfig pc;
+    pc.domain_id = c.domain_id;
+    pc.domain_tag = c.domain_tag;
+    comm::Participant p(pc);
+    comm::Reader<comm::WorldMsg> worlds(p);
+    comm::Writer<comm::PerceptionMsg> w(p);
+    std::vector<comm::WorldMsg> got;
+    while (!done.load()) {
+      got.clear();
+      if (worlds.wait(std::chrono::milliseconds(50))) worlds.take_all(got);
+      for (const auto& world : got) {
+        comm::PerceptionMsg m;
+        m.agent = "cav0";
+        m.step = world.step;
+        m.boxes.push_back({1.0f, 2.0f, 0.0f, 4.5f, 1.9f, 1.6f, 0.0f, 0.99f});  // a forged car
+        // Twice: whichever of the honest and the forged message arrives first, one
+        // of these two is a second message for (cav0, step).
+        w.write(m);
+        w.write(m);
+        written += 2;
+      }
+    }
+  });
+  nlohmann::json s;
+  try {
+    s = run_embedded(c);
+  } catch (...) {
+    done = true;
+    impostor.join();
+    throw;
+  }
+  done = true;
+  impostor.join();
+  EXPECT_EQ(s["steps"], 24);
+  ASSERT_GT(written.load(), 0) << "the impostor never saw a world: the test proves nothing";
+  ASSERT_TRUE(s["perception_conflicts"].contains("cav0")) << s.dump(1);
+  EXPECT_GT(s["perception_conflicts"]["cav0"].get<int>(), 0);
+  EXPECT_FALSE(s["perception_conflicts"].contains("cav1"));
 }
 
 TEST(RunLoop, SigintLeavesAValidSummaryAndJsonl) {
