@@ -2,7 +2,8 @@
 # simulated time (36,000 steps of scenarios/urban_grid/soak.yaml: the same net, buildings,
 # CAVs and traffic density as the main job, driven in a loop), with the run's process
 # memory sampled every 5 s. The night fails when the peak RSS after the first 10% of the
-# wall time is more than 10% above the RSS at that point. About 50 minutes at the main
+# wall time is more than 10% above the highest RSS of that 10% (the working set has
+# reached its high-water mark; a leak grows past it). About 50 minutes at the main
 # job's real-time factor on 2 idle cores; run beside the nightly matrix, not in CI:
 #   coopsim bench bench/soak.yaml --jobs 1
 # Its quality metrics are compared exactly with the previous soak night like any cell's.

@@ -91,7 +91,7 @@ Check memory_check(const CellRow& c, const nlohmann::json& config) {
   k.cell_key = c.cell_key;
   k.metric = "rss_growth";
   k.rule = "peak RSS after the first " + fmt(100 * warmup) +
-           "% of the wall time <= " + fmt(100 * limit) + "% above the RSS at that point";
+           "% of the wall time <= " + fmt(100 * limit) + "% above the highest RSS of that part";
   const std::vector<double> v = values_of(c.metrics, "rss_growth");
   if (v.empty()) {
     k.verdict = "failed";
@@ -105,7 +105,7 @@ Check memory_check(const CellRow& c, const nlohmann::json& config) {
   k.verdict = k.value > limit ? "regression" : "ok";
   char text[200];
   std::snprintf(text, sizeof text,
-                "RSS %.1f MB after warm-up, peak %.1f MB: growth %.2f%% (limit %.0f%%)",
+                "warm-up RSS up to %.1f MB, peak after it %.1f MB: growth %.2f%% (limit %.0f%%)",
                 c.metrics.value("rss_warm_mb", 0.0), c.metrics.value("rss_peak_mb", 0.0),
                 100 * k.value, 100 * limit);
   k.message = text;

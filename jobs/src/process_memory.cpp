@@ -62,7 +62,14 @@ nlohmann::json memory_metrics(const std::vector<MemorySample>& samples, double w
   while (first_after < samples.size() && samples[first_after].t_s <= warm_end_s) ++first_after;
   // At least one sample on each side: the last warm-up sample is the reference.
   first_after = std::clamp<std::size_t>(first_after, 1, samples.size() - 1);
-  const double warm_kb = static_cast<double>(samples[first_after - 1].rss_kb);
+  // The reference is the highest RSS of the warm-up, not its last sample: a process
+  // reaches its working set in steps (a pool grows once, the first frame with four
+  // partners), and the first soak here stepped from 314 to 375 MB once, 9 minutes into
+  // 90, then held it for the rest: a leak grows past the warm-up's high-water mark, a
+  // working set does not.
+  double warm_kb = 0;
+  for (std::size_t i = 0; i < first_after; ++i)
+    warm_kb = std::max(warm_kb, static_cast<double>(samples[i].rss_kb));
   double peak_kb = 0, sum_t = 0, sum_y = 0, sum_tt = 0, sum_ty = 0;
   const double n = static_cast<double>(samples.size() - first_after);
   for (std::size_t i = first_after; i < samples.size(); ++i) {
@@ -78,6 +85,7 @@ nlohmann::json memory_metrics(const std::vector<MemorySample>& samples, double w
   m["rss_peak_mb"] = peak_kb / 1024.0;
   m["rss_final_mb"] = samples.back().rss_kb / 1024.0;
   m["rss_max_mb"] = std::max(peak_kb, warm_kb) / 1024.0;
+  m["rss_warm_last_mb"] = samples[first_after - 1].rss_kb / 1024.0;
   if (warm_kb > 0) m["rss_growth"] = peak_kb / warm_kb - 1.0;
   // Least-squares slope after the warm-up, MB per hour of wall time: a leak is a slope.
   if (n >= 2 && var_t > 0) m["rss_slope_mb_per_h"] = (sum_ty - sum_t * sum_y / n) / var_t;

@@ -89,6 +89,17 @@ TEST(ProcessMemory, MetricsOfAKnownSeries) {
   // The least-squares slope of a 0.1 MB/s staircase: about 360 MB per hour.
   EXPECT_NEAR(m["rss_slope_mb_per_h"].get<double>(), 360.0, 40.0);
   EXPECT_EQ(memory_metrics({{0, 1}, {1, 2}}, 0.1).size(), 1u);  // only memory_samples
+  // A working set reached in a step during the warm-up and held is no growth; the same
+  // step after the warm-up is.
+  std::vector<MemorySample> step_in_warmup, step_after;
+  for (int t = 0; t <= 100; t += 5) {
+    // 100, then 130 at 5 s, 125 at the end of the warm-up (10 s), 130 again after it.
+    step_in_warmup.push_back({double(t), 1024 * (t == 0 ? 100 : t == 10 ? 125 : 130)});
+    step_after.push_back({double(t), 1024 * (t < 50 ? 100 : 125)});
+  }
+  EXPECT_DOUBLE_EQ(memory_metrics(step_in_warmup, 0.1)["rss_growth"].get<double>(), 0.0);
+  EXPECT_DOUBLE_EQ(memory_metrics(step_in_warmup, 0.1)["rss_warm_last_mb"].get<double>(), 125.0);
+  EXPECT_DOUBLE_EQ(memory_metrics(step_after, 0.1)["rss_growth"].get<double>(), 0.25);
 }
 
 // A run cell with `memory:` samples its process group: the metrics are in the store and

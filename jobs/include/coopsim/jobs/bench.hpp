@@ -39,7 +39,7 @@ struct BenchConnectivity {  // one named profile; unset values keep the manifest
 
 // Process memory sampled while each run of a group runs (a soak, bench/soak.yaml): the
 // RSS of the run's process group every `sample_s`; after the first `warmup_frac` of the
-// wall time the peak may exceed the RSS at that point by at most `max_growth` (a check of
+// wall time the peak may exceed the highest RSS of that part by at most `max_growth` (a check of
 // the night, as absolute as the "completed" one: no baseline needed).
 struct BenchMemory {
   double sample_s = 0;  // 0: not sampled

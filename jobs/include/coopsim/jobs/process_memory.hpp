@@ -20,12 +20,12 @@ struct MemorySample {
 // statm); 0 when there is none.
 std::int64_t process_group_rss_kb(pid_t pgid);
 
-// What the samples say, as flat metrics: rss_warm_mb (the last sample of the first
-// `warmup_frac` of the time: start-up, model loading and the first allocations of each
-// pool are over), rss_peak_mb (the largest sample after it), rss_growth (peak / warm - 1;
-// the soak's check), rss_final_mb, rss_max_mb, rss_slope_mb_per_h (least squares after
-// the warm-up: a leak is a slope), memory_samples and memory_warmup_s. With fewer than 3
-// samples only memory_samples.
+// What the samples say, as flat metrics: rss_warm_mb (the largest sample of the first
+// `warmup_frac` of the time: start-up, model loading and the working set's first
+// high-water mark), rss_warm_last_mb (its last sample), rss_peak_mb (the largest sample
+// after it), rss_growth (peak / warm - 1; the soak's check), rss_final_mb, rss_max_mb,
+// rss_slope_mb_per_h (least squares after the warm-up: a leak is a slope),
+// memory_samples and memory_warmup_s. With fewer than 3 samples only memory_samples.
 nlohmann::json memory_metrics(const std::vector<MemorySample>& samples, double warmup_frac);
 
 }  // namespace coopsim::jobs
