@@ -65,8 +65,7 @@ TEST(RunLoop, RogueFeatureWriterIsDroppedAndCountedWhileTheRunGoesOn) {
   // The rogue joins the run's own DDS scope (an embedded run is otherwise alone on a
   // unique tag that no other participant matches).
   c.domain_tag = "coopsim-jobs-tests-rogue";
-  std::atomic<bool> done{false};
-  std::thread rogue([&] {
+  const nlohmann::json s = run_embedded_beside(c, [&](const std::atomic<bool>& done) {
     comm::ParticipantConfig pc;
     pc.domain_id = c.domain_id;
     pc.domain_tag = c.domain_tag;
@@ -88,16 +87,6 @@ TEST(RunLoop, RogueFeatureWriterIsDroppedAndCountedWhileTheRunGoesOn) {
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }
   });
-  nlohmann::json s;
-  try {
-    s = run_embedded(c);
-  } catch (...) {
-    done = true;
-    rogue.join();
-    throw;
-  }
-  done = true;
-  rogue.join();
   EXPECT_EQ(s["steps"], 24);
   EXPECT_GT(s["invalid_dropped_total"].get<int>(), 0) << s.dump(1);
   // The honest CAVs still heard each other.
@@ -111,9 +100,8 @@ TEST(RunLoop, RogueFeatureWriterIsDroppedAndCountedWhileTheRunGoesOn) {
 TEST(RunLoop, SecondPublisherOfACavsPerceptionIsCounted) {
   RunConfig c = small_run("impostor", 203, 24);
   c.domain_tag = "coopsim-jobs-tests-impostor";
-  std::atomic<bool> done{false};
   std::atomic<int> written{0};
-  std::thread impostor([&] {
+  const nlohmann::json s = run_embedded_beside(c, [&](const std::atomic<bool>& done) {
     comm::ParticipantConfig pc;
     pc.domain_id = c.domain_id;
     pc.domain_tag = c.domain_tag;
@@ -137,16 +125,6 @@ TEST(RunLoop, SecondPublisherOfACavsPerceptionIsCounted) {
       }
     }
   });
-  nlohmann::json s;
-  try {
-    s = run_embedded(c);
-  } catch (...) {
-    done = true;
-    impostor.join();
-    throw;
-  }
-  done = true;
-  impostor.join();
   EXPECT_EQ(s["steps"], 24);
   ASSERT_GT(written.load(), 0) << "the impostor never saw a world: the test proves nothing";
   ASSERT_TRUE(s["perception_conflicts"].contains("cav0")) << s.dump(1);

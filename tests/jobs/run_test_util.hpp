@@ -4,9 +4,11 @@
 // are isolated by their own unique discovery tag).
 #include <nlohmann/json.hpp>
 
+#include <atomic>
 #include <fstream>
 #include <map>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "coopsim/agent/run_config.hpp"
@@ -66,6 +68,24 @@ inline std::map<std::string, int> outcomes(const std::string& dir) {
   for (const auto& line : read_jsonl(dir + "/connectivity.jsonl"))
     for (const auto& l : line["links"]) ++n[l["outcome"].get<std::string>()];
   return n;
+}
+
+// Runs `c` embedded while `beside(done)` runs in a thread of its own (a rogue writer, an
+// impostor, a wire counter); `done` turns true when the run has ended, also by an
+// exception, and the thread is joined before this returns or rethrows.
+template <class Beside>
+nlohmann::json run_embedded_beside(const RunConfig& c, Beside beside) {
+  std::atomic<bool> done{false};
+  std::thread side([&] { beside(done); });
+  struct JoinAtEnd {
+    std::atomic<bool>& done;
+    std::thread& side;
+    ~JoinAtEnd() {
+      done = true;
+      side.join();
+    }
+  } join{done, side};
+  return run_embedded(c);
 }
 
 }  // namespace coopsim::jobs::testing
