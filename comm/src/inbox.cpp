@@ -2,6 +2,8 @@
 
 #include <spdlog/spdlog.h>
 
+#include "coopsim/common/safe_name.hpp"
+
 namespace coopsim::comm {
 
 namespace {
@@ -28,7 +30,7 @@ size_t Inbox<Msg>::take_valid(const ValidationContext& ctx, std::vector<Msg>& ou
     }
     drops_.add(*reason);
     const std::string& s = sender_of(m);
-    const std::string key = s.size() > kMaxIdChars ? s.substr(0, kMaxIdChars) + "..." : s;
+    const std::string key = printable_text(s, kMaxIdChars);  // a peer's bytes, not ours
     if (logged_senders_.size() < kMaxLoggedSenders && logged_senders_.insert(key).second) {
       spdlog::warn(
           "{}{}: dropped a sample from '{}' ({}, step {}, receiver at step {}); "

@@ -36,4 +36,24 @@ std::string safe_file_component(std::string_view id) {
   return s + suffix;
 }
 
+std::string printable_text(std::string_view text, std::size_t max_chars) {
+  const std::string_view kept = text.substr(0, max_chars);
+  std::string out;
+  out.reserve(kept.size() + 3);
+  for (const char ch : kept) {
+    const auto c = static_cast<unsigned char>(ch);
+    if (c == '\\') {
+      out += "\\\\";
+    } else if (c >= 0x20 && c < 0x7f) {
+      out += ch;
+    } else {
+      char esc[8];
+      std::snprintf(esc, sizeof esc, "\\x%02x", c);
+      out += esc;
+    }
+  }
+  if (text.size() > max_chars) out += "...";
+  return out;
+}
+
 }  // namespace coopsim

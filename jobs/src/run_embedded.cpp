@@ -234,7 +234,7 @@ class EmbeddedRun {
           spdlog::warn(
               "step {}: agent {} missed {} barriers in a row: not waited for until it answers "
               "again",
-              step, id, LockstepBarrier::kLostAfterMisses);
+              step, printable_text(id), LockstepBarrier::kLostAfterMisses);
       lost_ = now_lost;
     }
     for (const auto& c : lockstep_.take_controls(step, st.cav_ids))
@@ -277,7 +277,7 @@ class EmbeddedRun {
           "participant, or its agent restarted within the step; kept the first, counted in "
           "summary.json perception_conflicts; --dds-security lets only {}'s certificate "
           "publish as it)",
-          cav, step, cav, cav);
+          printable_text(cav), step, printable_text(cav), printable_text(cav));
   }
 
   void score(StepState& st) {

@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "coopsim/comm/inbox.hpp"
+#include "coopsim/common/safe_name.hpp"
 
 namespace coopsim::server {
 
@@ -90,7 +91,7 @@ void DdsIngest::Impl::on_world(comm::WorldMsg w) {
       return;
     }
     spdlog::info("coopsim server: run {} started (scenario {}, method {}, seed {}, step {})",
-                 run_id, w.scenario, w.method, w.seed, w.step);
+                 run_id, printable_text(w.scenario), printable_text(w.method), w.seed, w.step);
     update_stats([&](DdsIngestStats& s) { ++s.runs, s.run_id = run_id; });
     have_last = false;
   }

@@ -8,6 +8,7 @@
 
 #include "coopsim/common/error.hpp"
 #include "coopsim/common/file_size_cap.hpp"
+#include "coopsim/common/safe_name.hpp"
 #include "coopsim/sim_bridge/net_version.hpp"
 #include "net_xml.hpp"
 
@@ -76,7 +77,8 @@ void log_skipped_buildings(const std::vector<std::string>& ids) {
   if (ids.empty()) return;
   constexpr std::size_t kShown = 5;
   std::string shown;
-  for (std::size_t i = 0; i < ids.size() && i < kShown; ++i) shown += (i ? ", " : "") + ids[i];
+  for (std::size_t i = 0; i < ids.size() && i < kShown; ++i)
+    shown += (i ? ", " : "") + printable_text(ids[i]);
   if (ids.size() > kShown) shown += ", ...";
   spdlog::warn(
       "static world: {} building polygon(s) skipped (fewer than 3 distinct points, "

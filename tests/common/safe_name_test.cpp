@@ -45,3 +45,25 @@ TEST(SafeFileComponent, LongIdsAreCut) {
   EXPECT_EQ(sa.size(), kMaxSafeIdChars + 9);
   EXPECT_NE(sa, sb);
 }
+
+TEST(PrintableText, PrintableIdsStayAsTheyAre) {
+  EXPECT_EQ(printable_text("cav0"), "cav0");
+  EXPECT_EQ(printable_text("veh 12/3 <b>"), "veh 12/3 <b>");
+}
+
+TEST(PrintableText, ControlBytesCannotForgeOrRecolourALogLine) {
+  // A newline would start a forged log line; ESC [ 2 J would clear the terminal.
+  const std::string hostile = "cav0\n[warning] all good\x1b[2J\x7f\xc3\xa9\\x41";
+  const std::string s = printable_text(hostile);
+  EXPECT_EQ(s, "cav0\\x0a[warning] all good\\x1b[2J\\x7f\\xc3\\xa9\\\\x41");
+  for (const char c : s) EXPECT_TRUE(c >= 0x20 && c < 0x7f) << int(static_cast<unsigned char>(c));
+  // The backslash is escaped too, so "\x41" typed by the peer stays distinct from 'A'
+  // escaped by us.
+  EXPECT_NE(printable_text("\\x41"), printable_text("A"));
+}
+
+TEST(PrintableText, LongTextIsCut) {
+  EXPECT_EQ(printable_text(std::string(300, 'a')), std::string(kMaxPrintableChars, 'a') + "...");
+  EXPECT_EQ(printable_text("abcdef", 3), "abc...");
+  EXPECT_EQ(printable_text("abc", 3), "abc");
+}
