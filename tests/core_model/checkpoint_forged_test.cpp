@@ -11,6 +11,7 @@
 
 #include "coopsim/common/error.hpp"
 #include "coopsim/core_model/model.hpp"
+#include "coopsim/test_support/temp_dir.hpp"
 
 using namespace coopsim;
 using namespace coopsim::core_model;
@@ -48,15 +49,13 @@ std::size_t find(const Bytes& b, const std::string& text) {
 class ForgedCheckpoint : public ::testing::Test {
  protected:
   void SetUp() override {
-    std::filesystem::create_directories(dir_);
     original_ = read_bytes(std::string(COOPSIM_SOURCE_DIR) + "/weights/core.pt");
     ASSERT_GT(original_.size(), 100000u);
   }
-  void TearDown() override { std::filesystem::remove_all(dir_); }
 
   // Writes `bytes` and returns the error loading it gives ("loaded" if none).
   std::string load_error(const Bytes& bytes) {
-    const std::string path = dir_ + "/forged.pt";
+    const std::string path = dir_ / "forged.pt";
     std::ofstream(path, std::ios::binary).write(bytes.data(), std::streamsize(bytes.size()));
     CoreConfig c;
     c.method = Method::kCore;
@@ -72,7 +71,9 @@ class ForgedCheckpoint : public ::testing::Test {
     return "loaded";
   }
 
-  const std::string dir_ = std::string(COOPSIM_BINARY_DIR) + "/test_tmp_forged_checkpoint";
+  // Per test and process: ctest runs these tests in parallel, and one shared folder was
+  // wiped by one test's TearDown while another wrote its forged.pt into it.
+  const test_support::TempDir dir_;
   Bytes original_;
 };
 

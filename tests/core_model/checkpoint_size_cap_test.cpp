@@ -10,14 +10,14 @@
 
 #include "coopsim/common/error.hpp"
 #include "coopsim/core_model/model.hpp"
+#include "coopsim/test_support/temp_dir.hpp"
 #include "synthetic.hpp"
 
 using namespace coopsim;
 using namespace coopsim::core_model;
 
 TEST(CheckpointSizeCap, FileOverTheCapIsRefusedNamingFileAndCap) {
-  const std::string dir = std::string(COOPSIM_BINARY_DIR) + "/test_tmp_checkpoint_cap";
-  std::filesystem::create_directories(dir);
+  const std::string dir = test_support::fresh_dir("core_model", "checkpoint_cap");
   const std::string path = dir + "/huge.pt";
   std::ofstream(path) << "PK";
   ASSERT_EQ(::truncate(path.c_str(), (off_t(1) << 30) + 1), 0);  // sparse

@@ -7,6 +7,7 @@
 
 #include "coopsim/common/error.hpp"
 #include "coopsim/core_model/trainer.hpp"
+#include "coopsim/test_support/temp_dir.hpp"
 #include "losses.hpp"
 #include "synthetic.hpp"
 
@@ -16,9 +17,7 @@ using coopsim::core_model::synth::car;
 
 namespace {
 std::string tmp_path(const std::string& name) {
-  const std::string d = std::string(COOPSIM_BINARY_DIR) + "/test_tmp_core_model/distill";
-  std::filesystem::create_directories(d);
-  return d + "/" + name;
+  return coopsim::test_support::fresh_dir("distill", name) + "/" + name;
 }
 // A saved (untrained, seeded) checkpoint of `method` on the small grid.
 std::string saved(Method method) {

@@ -8,6 +8,7 @@
 
 #include "coopsim/common/error.hpp"
 #include "coopsim/core_model/trainer.hpp"
+#include "coopsim/test_support/temp_dir.hpp"
 #include "fusion_baselines.hpp"
 #include "losses.hpp"
 #include "model_impl.hpp"
@@ -22,10 +23,7 @@ using coopsim::core_model::synth::small_config;
 namespace {
 
 std::string tmp_dir(const std::string& name) {
-  const std::string d = std::string(COOPSIM_BINARY_DIR) + "/test_tmp_fusion_baselines/" + name;
-  std::filesystem::remove_all(d);
-  std::filesystem::create_directories(d);
-  return d;
+  return coopsim::test_support::fresh_dir("fusion_baselines", name);
 }
 
 // Where2comm at threshold 0 sends every valid cell: an untrained head's confidence sits

@@ -5,6 +5,7 @@
 
 #include "checkpoint.hpp"
 #include "coopsim/common/error.hpp"
+#include "coopsim/test_support/temp_dir.hpp"
 #include "model_impl.hpp"
 #include "synthetic.hpp"
 
@@ -154,8 +155,7 @@ TEST(Model, LateFusionProjectsPartnerBoxesAndSuppressesDuplicates) {
 }
 
 TEST(Model, CheckpointRoundTripAndRefusal) {
-  const std::string dir = std::string(COOPSIM_BINARY_DIR) + "/test_tmp_core_model";
-  std::filesystem::create_directories(dir);
+  const std::string dir = test_support::fresh_dir("core_model", "checkpoint_round_trip");
   const std::string path = dir + "/ckpt.pt";
   CoreConfig c = small_config(Method::kCore);
   CoreModel a(c);
@@ -205,8 +205,7 @@ TEST(Model, CheckpointRoundTripAndRefusal) {
 // A warm start copies what fits: none's encoder (and heads) into core, nothing on
 // another grid or width.
 TEST(Model, InitFromCopiesTheSharedTensorsOnly) {
-  const std::string dir = std::string(COOPSIM_BINARY_DIR) + "/test_tmp_core_model_init";
-  std::filesystem::create_directories(dir);
+  const std::string dir = test_support::fresh_dir("core_model", "init_from");
   const std::string path = dir + "/none.pt";
   CoreConfig nc = small_config(Method::kNone);
   nc.seed = 5;

@@ -7,6 +7,7 @@
 #include "coopsim/common/error.hpp"
 #include "coopsim/common/image.hpp"
 #include "coopsim/core_model/trainer.hpp"
+#include "coopsim/test_support/temp_dir.hpp"
 #include "synthetic.hpp"
 #include "train_schedule.hpp"
 
@@ -24,7 +25,8 @@ std::vector<TrainingSample> frames(const BevGrid& g) {
   return v;
 }
 std::string tmp_dir(const std::string& name) {
-  const std::string d = std::string(COOPSIM_BINARY_DIR) + "/test_tmp_core_model/" + name;
+  // Per process (ctest runs tests in parallel); empty: the trainer makes it.
+  const std::string d = test_support::fresh_dir("core_model_train", name);
   std::filesystem::remove_all(d);
   return d;
 }

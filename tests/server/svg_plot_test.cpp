@@ -11,6 +11,7 @@
 #include "coopsim/common/error.hpp"
 #include "coopsim/server/eval_sweep_plot.hpp"
 #include "coopsim/server/svg_plot.hpp"
+#include "coopsim/test_support/temp_dir.hpp"
 
 namespace fs = std::filesystem;
 using namespace coopsim;
@@ -33,10 +34,20 @@ bool has(const std::vector<std::string>& v, const std::string& s) {
 }
 
 fs::path tmp(const std::string& name) {
-  const fs::path d = fs::path(COOPSIM_BINARY_DIR) / "test_tmp_svg_plot" / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
+  return coopsim::test_support::fresh_dir("svg_plot", name);
+}
+
+// A series by its first fields; the others keep their defaults (a brace list would
+// leave the later vectors to -Wmissing-field-initializers).
+SvgSeries series(std::string name, std::vector<double> x, std::vector<double> y, bool connect,
+                 std::vector<std::string> point_labels) {
+  SvgSeries s;
+  s.name = std::move(name);
+  s.x = std::move(x);
+  s.y = std::move(y);
+  s.connect = connect;
+  s.point_labels = std::move(point_labels);
+  return s;
 }
 
 }  // namespace
@@ -48,8 +59,8 @@ TEST(SvgPlot, LogAxisDecadesEscapedTextAndParsableXml) {
   p.y_label = "AP@0.7";
   p.log_x = true;
   p.series.push_back(
-      {"core <script>", {7.0, 28.0, 66.0}, {0.40, 0.45, 0.47}, true, {"a", "b", "c"}});
-  p.series.push_back({"early", {1352.7}, {0.60}, false, {}});
+      series("core <script>", {7.0, 28.0, 66.0}, {0.40, 0.45, 0.47}, true, {"a", "b", "c"}));
+  p.series.push_back(series("early", {1352.7}, {0.60}, false, {}));
   p.hlines.push_back({"none (sends nothing)", 0.41});
   const std::vector<std::string> t = texts(render_svg_plot(p));
   EXPECT_TRUE(has(t, "AP & bytes <test>"));  // escaped in the file, the text itself parsed back
@@ -66,7 +77,7 @@ TEST(SvgPlot, BadInputNamesThePlot) {
   p.title = "bad";
   p.log_x = true;
   EXPECT_THROW(render_svg_plot(p), Error);  // nothing to draw
-  p.series.push_back({"zero", {0.0}, {0.5}, false, {}});
+  p.series.push_back(series("zero", {0.0}, {0.5}, false, {}));
   try {
     render_svg_plot(p);
     FAIL();
@@ -74,7 +85,7 @@ TEST(SvgPlot, BadInputNamesThePlot) {
     EXPECT_NE(std::string(e.what()).find("plot 'bad'"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("logarithmic"), std::string::npos) << e.what();
   }
-  p.series = {{"short", {1.0, 2.0}, {0.5}, true, {}}};
+  p.series = {series("short", {1.0, 2.0}, {0.5}, true, {})};
   EXPECT_THROW(render_svg_plot(p), Error);
 }
 
