@@ -3,8 +3,8 @@
 # CAVs and traffic density as the main job, driven in a loop), with the run's process
 # memory sampled every 5 s. The night fails when the peak RSS after the first 10% of the
 # wall time is more than 10% above the highest RSS of that 10% (the working set has
-# reached its high-water mark; a leak grows past it). About 50 minutes at the main
-# job's real-time factor on 2 idle cores; run beside the nightly matrix, not in CI:
+# reached its high-water mark; a leak grows past it). 84 minutes on 2 cores (rtf 0.71:
+# 5 agents all the hour, measured at d57894d); run beside the nightly matrix, not in CI:
 #   coopsim bench bench/soak.yaml --jobs 1
 # Its quality metrics are compared exactly with the previous soak night like any cell's.
 name: soak

@@ -35,7 +35,7 @@ void write_memory_series(const std::vector<MemorySample>& samples, const std::st
   const nlohmann::json m = memory_metrics(samples, warmup_frac);
   if (m.contains("rss_warm_mb")) {
     const double warm_mb = m["rss_warm_mb"].get<double>();
-    plot.hlines.push_back({"at the end of the warm-up", warm_mb});
+    plot.hlines.push_back({"highest in the warm-up", warm_mb});
     char limit[64];
     std::snprintf(limit, sizeof limit, "limit (+%.0f%%)", 100.0 * max_growth);
     if (max_growth > 0) plot.hlines.push_back({limit, warm_mb * (1.0 + max_growth)});
