@@ -60,7 +60,7 @@ nlohmann::json memory_metrics(const std::vector<MemorySample>& samples, double w
   const double warm_end_s = warmup_frac * end_s;
   std::size_t first_after = 0;
   while (first_after < samples.size() && samples[first_after].t_s <= warm_end_s) ++first_after;
-  // At least one sample on each side: the last warm-up sample is the reference.
+  // At least one sample on each side of the warm-up's end.
   first_after = std::clamp<std::size_t>(first_after, 1, samples.size() - 1);
   // The reference is the highest RSS of the warm-up, not its last sample: a process
   // reaches its working set in steps (a pool grows once, the first frame with four

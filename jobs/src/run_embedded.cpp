@@ -271,13 +271,14 @@ class EmbeddedRun {
   }
 
   void note_perception_conflict(const std::string& cav, int step) {
-    if (perception_conflicts_[cav]++ == 0)
-      spdlog::warn(
-          "run: two perception messages for {} at step {}: a second publisher as {} (another "
-          "participant, or its agent restarted within the step; kept the first, counted in "
-          "summary.json perception_conflicts; --dds-security lets only {}'s certificate "
-          "publish as it)",
-          printable_text(cav), step, printable_text(cav), printable_text(cav));
+    if (perception_conflicts_[cav]++ > 0) return;
+    const std::string id = printable_text(cav);
+    spdlog::warn(
+        "run: two perception messages for {} at step {}: a second publisher as {} (another "
+        "participant, or its agent restarted within the step; kept the first, counted in "
+        "summary.json perception_conflicts; --dds-security lets only {}'s certificate "
+        "publish as it)",
+        id, step, id, id);
   }
 
   void score(StepState& st) {

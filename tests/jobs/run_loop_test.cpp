@@ -14,6 +14,7 @@
 #include <cmath>
 #include <thread>
 
+#include "coopsim/agent/run_setup.hpp"
 #include "coopsim/comm/endpoint.hpp"
 #include "coopsim/jobs/run.hpp"
 #include "run_test_util.hpp"
@@ -66,10 +67,7 @@ TEST(RunLoop, RogueFeatureWriterIsDroppedAndCountedWhileTheRunGoesOn) {
   // unique tag that no other participant matches).
   c.domain_tag = "coopsim-jobs-tests-rogue";
   const nlohmann::json s = run_embedded_beside(c, [&](const std::atomic<bool>& done) {
-    comm::ParticipantConfig pc;
-    pc.domain_id = c.domain_id;
-    pc.domain_tag = c.domain_tag;
-    comm::Participant p(pc);
+    comm::Participant p(agent::participant_config(c));  // the run's own scope
     comm::Writer<comm::FeatureMsg> w(p);
     int k = 0;
     while (!done.load()) {
@@ -102,10 +100,7 @@ TEST(RunLoop, SecondPublisherOfACavsPerceptionIsCounted) {
   c.domain_tag = "coopsim-jobs-tests-impostor";
   std::atomic<int> written{0};
   const nlohmann::json s = run_embedded_beside(c, [&](const std::atomic<bool>& done) {
-    comm::ParticipantConfig pc;
-    pc.domain_id = c.domain_id;
-    pc.domain_tag = c.domain_tag;
-    comm::Participant p(pc);
+    comm::Participant p(agent::participant_config(c));  // the run's own scope
     comm::Reader<comm::WorldMsg> worlds(p);
     comm::Writer<comm::PerceptionMsg> w(p);
     std::vector<comm::WorldMsg> got;
