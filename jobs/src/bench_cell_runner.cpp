@@ -139,7 +139,8 @@ void CellJob::start_rep() {
     return s + "\n";
   }();
   child_.start(argv, dir_, so, se, matrix_.timeout_s,
-               cell_.kind == "run" ? cell_.memory.sample_s : 0.0);
+               cell_.kind == "run" ? cell_.memory.sample_s : 0.0,
+               (fs::path(dir_) / (tag + ".memory.csv")).string());
 }
 
 bool CellJob::poll() {

@@ -38,13 +38,21 @@ std::string last_line(const std::string& path) {
 
 void Child::start(const std::vector<std::string>& argv, const std::string& dir,
                   const std::string& stdout_path, const std::string& stderr_path, double timeout_s,
-                  double memory_sample_s) {
+                  double memory_sample_s, const std::string& memory_csv_path) {
   stderr_path_ = stderr_path;
   timeout_s_ = timeout_s;
   timed_out_ = false;
   memory_sample_s_ = memory_sample_s;
   next_sample_s_ = 0;
   memory_.clear();
+  memory_csv_.reset();
+  if (memory_sample_s > 0 && !memory_csv_path.empty()) {
+    std::FILE* f = std::fopen(memory_csv_path.c_str(), "w");
+    if (!f) throw Error(memory_csv_path, std::string("cannot create: ") + std::strerror(errno));
+    memory_csv_.reset(f, [](std::FILE* p) { std::fclose(p); });
+    std::fputs("t_s,rss_mb\n", f);
+    std::fflush(f);
+  }
   std::vector<char*> args;
   for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
@@ -86,7 +94,12 @@ void Child::sample_memory() {
   if (memory_sample_s_ <= 0 || t < next_sample_s_) return;
   next_sample_s_ = t + memory_sample_s_;
   const std::int64_t kb = process_group_rss_kb(pid_);
-  if (kb > 0) memory_.push_back({t, kb});  // 0: the group is already gone
+  if (kb <= 0) return;  // the group is already gone
+  memory_.push_back({t, kb});
+  if (memory_csv_) {
+    std::fprintf(memory_csv_.get(), "%.3f,%.3f\n", t, kb / 1024.0);
+    std::fflush(memory_csv_.get());
+  }
 }
 
 void Child::kill_group(int sig) {
@@ -111,6 +124,7 @@ bool Child::poll(std::string& error) {
   }
   const pid_t pid = pid_;
   pid_ = -1;
+  memory_csv_.reset();  // the series so far is on disk; finish_rep rewrites it whole
   cpu_s_ = static_cast<double>(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) +
            1e-6 * static_cast<double>(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec);
   ::kill(-pid, SIGKILL);  // nothing of the cell outlives it (no-op when the group is gone)

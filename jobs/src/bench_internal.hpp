@@ -8,6 +8,8 @@
 
 #include <chrono>
 #include <cstdint>
+#include <cstdio>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -74,10 +76,11 @@ class Child {
  public:
   // fork + exec in its own process group, stdout/stderr to files, cwd `dir`.
   // `memory_sample_s` > 0: the process group's RSS every that many seconds, read while
-  // polling (memory_samples()).
+  // polling (memory_samples()), and appended to `memory_csv_path` as each is taken, so
+  // an hour's series survives a child that is killed, times out or takes `bench` down.
   void start(const std::vector<std::string>& argv, const std::string& dir,
              const std::string& stdout_path, const std::string& stderr_path, double timeout_s,
-             double memory_sample_s = 0);
+             double memory_sample_s = 0, const std::string& memory_csv_path = "");
   // True once the child has ended; `error` is empty on exit 0, else the cause.
   bool poll(std::string& error);
   void kill_group(int sig);
@@ -94,6 +97,7 @@ class Child {
   std::string stderr_path_;
   double timeout_s_ = 0, cpu_s_ = 0, memory_sample_s_ = 0, next_sample_s_ = 0;
   std::vector<MemorySample> memory_;
+  std::shared_ptr<std::FILE> memory_csv_;  // open while a sampled child runs
   bool timed_out_ = false;
   std::chrono::steady_clock::time_point started_, killed_at_;
 };

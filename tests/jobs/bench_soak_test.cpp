@@ -7,6 +7,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <fstream>
 #include <set>
@@ -141,6 +142,30 @@ TEST(BenchSoak, AMemoryCellReportsItsRssAndTheCheck) {
   const auto junit = check_junit(t / "out/junit.xml");
   EXPECT_EQ(junit.count("bench.soakcell." + cell["cell_key"].get<std::string>() + "/rss_growth"),
             1u);
+}
+
+// A soak that dies (here: its timeout) keeps the memory series up to its end: the CSV
+// grows as the samples are taken, not only when the run finishes.
+TEST(BenchSoak, AKilledMemoryCellKeepsItsSeriesSoFar) {
+  TempDir t;
+  const std::string matrix = t / "soakkill.yaml";
+  std::ofstream(matrix) << "name: soakkill\nscenario_root: " << test_support::source_dir()
+                        << "/scenarios\ntimeout_s: 6\nruns:\n  scenarios: [urban_grid]\n"
+                        << "  methods: [core]\n  cavs: [0]\n  seeds: [42]\n  steps: 36000\n"
+                        << "  threads: 1\n"
+                        << "  memory: {sample_s: 0.2, warmup_frac: 0.1, max_growth: 0.1}\n";
+  const auto r = bench(matrix + " --store " + (t / "s.sqlite") + " --out " + (t / "out"));
+  EXPECT_NE(r.rc, 0) << r.output;
+  const auto cells = night_cells(store_json(t / "s.sqlite"), 1);
+  ASSERT_EQ(cells.size(), 1u);
+  const nlohmann::json& cell = cells.begin()->second;
+  EXPECT_EQ(cell["status"], "failed") << cell.dump();
+  EXPECT_NE(cell["error"].get<std::string>().find("timed out"), std::string::npos) << cell.dump();
+  const std::string csv =
+      test_support::read_bytes(cell["out_dir"].get<std::string>() + "/rep0.memory.csv");
+  EXPECT_EQ(csv.rfind("t_s,rss_mb\n", 0), 0u) << csv;
+  // ~6 s at one sample per 0.2 s, whatever the machine's load.
+  EXPECT_GE(std::count(csv.begin(), csv.end(), '\n'), 10) << csv;
 }
 
 TEST(BenchSoak, TheSoakMatrixIsTheDefaultScenarioForAnHour) {
