@@ -27,11 +27,6 @@ torch::Tensor pointwise_bn_relu(const torch::Tensor& x, const PointwiseImpl& pw,
   return torch::addmm(shift, x, w.t()).relu_();
 }
 
-// x W^T (+ b) for cell-major x [n,in]: PointwiseImpl on a list of cells.
-torch::Tensor pointwise_cells(const torch::Tensor& x, const PointwiseImpl& pw) {
-  return pw.bias.defined() ? torch::addmm(pw.bias, x, pw.weight.t()) : x.mm(pw.weight.t());
-}
-
 // Weights of CollaborationImpl on one partner's cells, in the layouts the loop reads.
 struct CollabTerms {
   int64_t C = 0, H = 0, W = 0, l = 0;
