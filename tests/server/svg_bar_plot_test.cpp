@@ -180,13 +180,19 @@ TEST(SvgPlot, LongLegendNamesWidenThePictureInsteadOfBeingCut) {
   SvgPlot p;
   p.title = "links";
   const std::string name = "links delivered (fraction), /tmp/some/long/run/folder (core)";
-  p.series.push_back({name, {0, 1}, {0, 1}, true, {}});
+  SvgSeries series;
+  series.name = name;
+  series.x = {0, 1};
+  series.y = {0, 1};
+  p.series.push_back(series);
   pugi::xml_document doc;
   ASSERT_TRUE(doc.load_string(render_svg_plot(p).c_str()));
   const double width = doc.child("svg").attribute("width").as_double();
-  for (const auto& n : doc.select_nodes("//text"))
-    if (n.node().text().get() == name)
+  for (const auto& n : doc.select_nodes("//text")) {
+    if (n.node().text().get() == name) {
       EXPECT_LE(n.node().attribute("x").as_double() + kLabelCharPx * 13 / 12 * name.size(), width);
+    }
+  }
   EXPECT_GT(width, 940);
 }
 
